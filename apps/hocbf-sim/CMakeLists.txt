@@ -1,0 +1,4 @@
+add_executable(hocbf-sim
+  main.cpp)
+target_link_libraries(hocbf-sim PRIVATE hocbf::core CLI11::CLI11)
+target_compile_options(hocbf-sim PRIVATE -Wall -Wextra -Wpedantic)

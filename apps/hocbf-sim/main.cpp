@@ -1,0 +1,2 @@
+#include <iostream>
+int main() { std::cout << "hocbf-sim (skeleton)\n"; return 0; }

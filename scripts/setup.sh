@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian packages hocbf-sim needs; does nothing when they are present.
+set -euo pipefail
+PACKAGES=(
+  cmake g++ make pkg-config
+  libeigen3-dev libsundials-dev libnlopt-dev libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev
+  libgtest-dev libbenchmark-dev
+  python3 python3-matplotlib python3-numpy parallel
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "setup: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

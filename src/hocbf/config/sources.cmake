@@ -1,0 +1,1 @@
+# Sources of the config concern (explicit list).

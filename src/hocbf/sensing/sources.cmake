@@ -1,0 +1,1 @@
+# Sources of the sensing concern (explicit list).

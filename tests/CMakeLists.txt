@@ -1,0 +1,15 @@
+include(GoogleTest)
+
+# One GoogleTest program per concern; each folder's tests.cmake calls this.
+function(hocbf_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hocbf::core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    HOCBF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HOCBF_CLI="$<TARGET_FILE:hocbf-sim>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+foreach(concern model barrier robust sensing control filter sim config io cli regression)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${concern}/tests.cmake)
+endforeach()

@@ -1,4 +1,7 @@
 add_executable(hocbf-sim
-  main.cpp)
+  main.cpp
+  common.cpp
+  cmd_run.cpp
+  cmd_validate.cpp)
 target_link_libraries(hocbf-sim PRIVATE hocbf::core CLI11::CLI11)
 target_compile_options(hocbf-sim PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,2 +1,44 @@
+// hocbf-sim: batch simulator for safe control under state-measurement error.
+// Exit codes (DESIGN.md section 2): 0 done, 2 bad input, 1 failure while running.
+#include <CLI/CLI.hpp>
 #include <iostream>
-int main() { std::cout << "hocbf-sim (skeleton)\n"; return 0; }
+
+#include "commands.hpp"
+#include "hocbf/errors.hpp"
+#include "hocbf/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "hocbf-sim: closed-loop simulation of a unicycle robot whose controller sees only a biased "
+      "or noisy state estimate, with HOCBF / MR-CBF / HO-MR-CBF safety filters.\n"
+      "Exit codes: 0 done (a collision is a result), 2 bad input, 1 failure while running."};
+  app.set_version_flag("--version", std::string("hocbf-sim ") + hocbf::version());
+  app.require_subcommand(1);
+  hocbf::app::Action action;
+  hocbf::app::register_run(app, action);
+  hocbf::app::register_validate(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "hocbf-sim: " << e.what() << " (see hocbf-sim --help)\n";
+    return 2;
+  }
+  try {
+    return action();
+  } catch (const hocbf::InputError& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  } catch (const hocbf::RuntimeFailure& e) {
+    std::cerr << "hocbf-sim: failure: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "hocbf-sim: failure: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <memory>
 
+#include "hocbf/config/diagnostics.hpp"
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/types.hpp"
 
@@ -28,6 +29,10 @@ class PerformanceController {
   /// Forget warm-start data (a new run starts).
   virtual void reset() = 0;
 };
+
+/// Checks of the controller settings that need the controller itself (e.g. that
+/// controller.algorithm names a gradient-based NLopt algorithm).
+void validate_controller(const config::Scenario& scenario, config::Diagnostics& diagnostics);
 
 /// The controller selected by scenario.controller.type. The scenario must be valid.
 std::unique_ptr<PerformanceController> make_performance_controller(

@@ -1,1 +1,5 @@
 # Sources of the io concern (explicit list).
+list(APPEND HOCBF_CORE_SOURCES
+  ${HOCBF_SRC}/io/atomic_output.cpp
+  ${HOCBF_SRC}/io/run_output.cpp
+  ${HOCBF_SRC}/io/pending_components.cpp)  # TEMPORARY until the component branches merge

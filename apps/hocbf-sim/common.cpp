@@ -1,0 +1,16 @@
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+
+namespace hocbf::app {
+
+std::string default_output_dir(const std::string& scenario) {
+  return (std::filesystem::path("out") / std::filesystem::path(scenario).stem()).string();
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "warning: " << w << '\n';
+}
+
+}  // namespace hocbf::app

@@ -1,0 +1,509 @@
+#include "hocbf/config/scenario_reader.hpp"
+
+#include "hocbf/io/number_format.hpp"
+
+#include <cmath>
+#include <functional>
+#include <set>
+#include <string>
+
+namespace hocbf::config {
+namespace {
+
+std::string join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string describe(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "nothing";
+}
+
+// A rule on a number: the predicate and the words for what it expects.
+struct Rule {
+  std::function<bool(double)> holds;
+  std::string expected;
+};
+const Rule kAny{[](double) { return true; }, "a finite number"};
+const Rule kPositive{[](double v) { return v > 0.0; }, "a finite number > 0"};
+const Rule kNonNegative{[](double v) { return v >= 0.0; }, "a finite number >= 0"};
+
+// Reads one YAML map, remembering which keys were asked for, so that every
+// other key is reported as unknown when the reader is done.
+class MapReader {
+ public:
+  MapReader(YamlDocument& doc, Diagnostics& diag, const YAML::Node& node, std::string path)
+      : doc_(doc), diag_(diag), node_(node), path_(std::move(path)) {
+    doc_.record(path_.empty() ? std::string("(document)") : path_, node_);
+    if (!node_.IsMap()) {
+      diag_.error(path_.empty() ? "(document)" : path_, "expected a map, found " + describe(node_),
+                  "a YAML mapping of keys");
+      valid_ = false;
+    }
+  }
+  MapReader(const MapReader&) = delete;
+  ~MapReader() { finish(); }
+
+  bool valid() const { return valid_; }
+  const std::string& path() const { return path_; }
+  YamlDocument& doc() { return doc_; }
+  Diagnostics& diag() { return diag_; }
+
+  /// The node under KEY if present (and marks KEY as known).
+  bool get(const std::string& key, YAML::Node& out) {
+    known_.insert(key);
+    if (!valid_) return false;
+    const YAML::Node child = node_[key];
+    if (!child.IsDefined()) return false;
+    out.reset(child);
+    doc_.record(join(path_, key), out);
+    return true;
+  }
+  bool has(const std::string& key) const { return valid_ && node_[key].IsDefined(); }
+  void allow(const std::string& key) { known_.insert(key); }
+
+  void number(const std::string& key, double& out, const Rule& rule = kAny) {
+    YAML::Node n;
+    if (get(key, n)) read_number(n, join(path_, key), out, rule);
+  }
+  void integer(const std::string& key, int& out, long lo, long hi) {
+    YAML::Node n;
+    if (get(key, n)) read_integer(n, join(path_, key), out, lo, hi);
+  }
+  void seed(const std::string& key, std::uint64_t& out) {
+    YAML::Node n;
+    if (!get(key, n)) return;
+    const std::string p = join(path_, key);
+    try {
+      if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-') throw YAML::Exception({}, "");
+      out = n.as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      diag_.error(p, "expected an integer, found " + describe(n), "an integer in [0, 2^64)");
+    }
+  }
+  void boolean(const std::string& key, bool& out) {
+    YAML::Node n;
+    if (!get(key, n)) return;
+    try {
+      if (!n.IsScalar()) throw YAML::Exception({}, "");
+      out = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      diag_.error(join(path_, key), "expected true or false, found " + describe(n),
+                  "true or false");
+    }
+  }
+  /// A string from a fixed set; returns the index of the choice or -1.
+  int choice(const std::string& key, const std::vector<std::string>& choices) {
+    YAML::Node n;
+    if (!get(key, n)) return -1;
+    std::string all;
+    for (const auto& c : choices) all += (all.empty() ? "" : ", ") + c;
+    if (n.IsScalar()) {
+      for (std::size_t i = 0; i < choices.size(); ++i)
+        if (n.Scalar() == choices[i]) return static_cast<int>(i);
+    }
+    diag_.error(join(path_, key), "unknown value " + describe(n), "one of " + all);
+    return -2;
+  }
+  void text(const std::string& key, std::string& out) {
+    YAML::Node n;
+    if (!get(key, n)) return;
+    if (!n.IsScalar() || n.Scalar().empty()) {
+      diag_.error(join(path_, key), "expected a string, found " + describe(n), "a non-empty string");
+      return;
+    }
+    out = n.Scalar();
+  }
+  /// A list of exactly N finite numbers, written [a, b, ...].
+  bool numbers(const std::string& key, double* out, std::size_t count, const std::string& what) {
+    YAML::Node n;
+    if (!get(key, n)) return false;
+    return read_numbers(n, join(path_, key), out, count, what);
+  }
+  bool read_numbers(const YAML::Node& n, const std::string& p, double* out, std::size_t count,
+                    const std::string& what) {
+    if (!n.IsSequence() || n.size() != count) {
+      diag_.error(p, "expected a list of " + std::to_string(count) + " numbers, found " + describe(n),
+                  what);
+      return false;
+    }
+    bool ok = true;
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::string pi = p + "." + std::to_string(i);
+      doc_.record(pi, n[i]);
+      ok = read_number(n[i], pi, out[i], kAny) && ok;
+    }
+    return ok;
+  }
+
+  bool read_number(const YAML::Node& n, const std::string& p, double& out, const Rule& rule) {
+    double v = 0.0;
+    try {
+      if (!n.IsScalar()) throw YAML::Exception({}, "");
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      diag_.error(p, "expected a number, found " + describe(n), rule.expected);
+      return false;
+    }
+    if (!std::isfinite(v)) {
+      diag_.error(p, "NaN and infinity are not allowed, found " + describe(n), rule.expected);
+      return false;
+    }
+    if (!rule.holds(v)) {
+      diag_.error(p, "out of range, found " + describe(n), rule.expected);
+      return false;
+    }
+    out = v;
+    return true;
+  }
+  bool read_integer(const YAML::Node& n, const std::string& p, int& out, long lo, long hi) {
+    const std::string expected =
+        "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    long v = 0;
+    try {
+      if (!n.IsScalar()) throw YAML::Exception({}, "");
+      v = n.as<long>();
+    } catch (const YAML::Exception&) {
+      diag_.error(p, "expected an integer, found " + describe(n), expected);
+      return false;
+    }
+    if (v < lo || v > hi) {
+      diag_.error(p, "out of range, found " + describe(n), expected);
+      return false;
+    }
+    out = static_cast<int>(v);
+    return true;
+  }
+
+ private:
+  void finish() {
+    if (!valid_) return;
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      if (known_.count(key)) continue;
+      std::string all;
+      for (const auto& k : known_) all += (all.empty() ? "" : ", ") + k;
+      doc_.record(join(path_, key), kv.first);
+      diag_.error(join(path_, key), "unknown key", "one of: " + all);
+    }
+  }
+
+  YamlDocument& doc_;
+  Diagnostics& diag_;
+  YAML::Node node_;
+  std::string path_;
+  bool valid_ = true;
+  std::set<std::string> known_;
+};
+
+// A sub-map under KEY, if present.
+template <class Fn>
+void sub_map(MapReader& parent, const std::string& key, Fn&& fn) {
+  YAML::Node n;
+  if (!parent.get(key, n)) return;
+  MapReader child(parent.doc(), parent.diag(), n, join(parent.path(), key));
+  if (child.valid()) fn(child);
+}
+
+void read_bounds_pair(MapReader& r, const std::string& key, double& lo, double& hi,
+                      const std::string& unit) {
+  double pair[2] = {lo, hi};
+  if (!r.numbers(key, pair, 2, "[lo, hi] in " + unit)) return;
+  if (pair[0] > pair[1]) {
+    r.diag().error(join(r.path(), key), "lo > hi", "[lo, hi] with lo <= hi");
+    return;
+  }
+  lo = pair[0];
+  hi = pair[1];
+}
+
+void read_grid_axis(MapReader& r, const std::string& key, GridAxis& axis) {
+  YAML::Node n;
+  if (!r.get(key, n)) return;
+  const std::string p = join(r.path(), key);
+  if (!n.IsSequence() || n.size() != 3) {
+    r.diag().error(p, "expected [min, max, count], found " + describe(n),
+                   "[min, max, count] with min < max and count >= 1");
+    return;
+  }
+  double mn = 0, mx = 0;
+  int count = 0;
+  r.doc().record(p + ".0", n[0]);
+  r.doc().record(p + ".1", n[1]);
+  r.doc().record(p + ".2", n[2]);
+  bool ok = r.read_number(n[0], p + ".0", mn, kAny);
+  ok = r.read_number(n[1], p + ".1", mx, kAny) && ok;
+  ok = r.read_integer(n[2], p + ".2", count, 1, 100000) && ok;
+  if (!ok) return;
+  if (count > 1 && !(mn < mx)) {
+    r.diag().error(p, "min >= max", "[min, max, count] with min < max");
+    return;
+  }
+  axis = GridAxis{mn, mx, count};
+}
+
+void read_simulation(MapReader& r, SimulationConfig& s) {
+  r.number("duration", s.duration, kPositive);
+  r.number("control_period", s.control_period, kPositive);
+  r.number("rel_tol", s.rel_tol, kPositive);
+  r.number("abs_tol", s.abs_tol, kPositive);
+  r.integer("max_internal_steps", s.max_internal_steps, 1, 100000000);
+  if (s.duration < s.control_period) {
+    r.diag().error(join(r.path(), "duration"),
+                   "shorter than control_period (" + io::format_number(s.control_period) + " s)",
+                   "duration >= control_period");
+  }
+}
+
+void read_obstacles(MapReader& r, std::vector<Obstacle>& obstacles) {
+  YAML::Node n;
+  if (!r.get("obstacles", n)) return;
+  if (!n.IsSequence()) {
+    r.diag().error("obstacles", "expected a list, found " + describe(n),
+                   "a list of {center: [x, y], radius: D}");
+    return;
+  }
+  obstacles.clear();
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = "obstacles." + std::to_string(i);
+    MapReader o(r.doc(), r.diag(), n[i], p);
+    Obstacle obstacle;
+    if (o.valid()) {
+      double c[2] = {obstacle.center.x(), obstacle.center.y()};
+      if (o.numbers("center", c, 2, "[xo, yo] in m")) obstacle.center = Vec2(c[0], c[1]);
+      if (!o.has("center")) r.diag().error(p + ".center", "missing", "[xo, yo] in m");
+      o.number("radius", obstacle.radius, kPositive);
+      if (!o.has("radius")) r.diag().error(p + ".radius", "missing", "a radius > 0 in m");
+    }
+    obstacles.push_back(obstacle);
+  }
+}
+
+void read_sensing(MapReader& r, SensingConfig& s) {
+  r.seed("seed", s.seed);
+  sub_map(r, "error", [&](MapReader& e) {
+    const int t = e.choice("type", {"none", "constant_bias", "random_bias", "uniform_ball",
+                                    "worst_case"});
+    if (t >= 0) s.type = static_cast<SensingErrorType>(t);
+    if (t == -2) {
+      e.allow("bias");
+      e.allow("magnitude");
+      return;
+    }
+    const bool is_bias = s.type == SensingErrorType::kConstantBias;
+    const bool has_magnitude = s.type == SensingErrorType::kRandomBias ||
+                               s.type == SensingErrorType::kUniformBall ||
+                               s.type == SensingErrorType::kWorstCase;
+    if (is_bias) {
+      sub_map(e, "bias", [&](MapReader& b) {
+        b.number("x", s.bias.x());
+        b.number("y", s.bias.y());
+      });
+      if (!e.has("bias"))
+        e.diag().error(join(e.path(), "bias"), "missing for constant_bias", "bias: {x, y} in m");
+    } else if (e.has("bias")) {
+      e.allow("bias");
+      YAML::Node n;
+      e.get("bias", n);
+      e.diag().error(join(e.path(), "bias"), std::string("does not apply to type ") +
+                                                 to_string(s.type),
+                     "bias only with type constant_bias");
+    }
+    if (has_magnitude) {
+      e.number("magnitude", s.magnitude, kNonNegative);
+      if (!e.has("magnitude"))
+        e.diag().error(join(e.path(), "magnitude"),
+                       std::string("missing for ") + to_string(s.type), "a magnitude >= 0 in m");
+    } else if (e.has("magnitude")) {
+      YAML::Node n;
+      e.get("magnitude", n);
+      e.diag().error(join(e.path(), "magnitude"),
+                     std::string("does not apply to type ") + to_string(s.type),
+                     "magnitude only with random_bias, uniform_ball or worst_case");
+    }
+  });
+}
+
+void read_controller(MapReader& r, ControllerConfig& c) {
+  const int t = r.choice("type", {"mpc", "go_to_goal"});
+  if (t >= 0) c.type = static_cast<ControllerType>(t);
+  double goal[2] = {c.goal.x(), c.goal.y()};
+  if (r.numbers("goal", goal, 2, "[x, y] in m")) c.goal = Vec2(goal[0], goal[1]);
+  r.number("goal_tolerance", c.goal_tolerance, kPositive);
+  r.number("speed_ref", c.speed_ref, kNonNegative);
+  r.number("k_speed", c.k_speed, kPositive);
+  r.number("k_heading", c.k_heading, kPositive);
+  r.integer("horizon", c.horizon, 1, 1000);
+  r.number("step", c.step, kPositive);
+  sub_map(r, "weights", [&](MapReader& w) {
+    w.number("goal", c.weights.goal, kNonNegative);
+    w.number("speed", c.weights.speed, kNonNegative);
+    w.number("effort_a", c.weights.effort_a, kNonNegative);
+    w.number("effort_omega", c.weights.effort_omega, kNonNegative);
+    w.number("rate_a", c.weights.rate_a, kNonNegative);
+    w.number("rate_omega", c.weights.rate_omega, kNonNegative);
+    w.number("terminal", c.weights.terminal, kNonNegative);
+  });
+  r.text("algorithm", c.algorithm);
+  r.integer("max_iterations", c.max_iterations, 1, 1000000);
+  r.number("max_time", c.max_time, kPositive);
+  r.number("tolerance", c.tolerance, kPositive);
+}
+
+void read_filter(MapReader& r, FilterConfig& f) {
+  const int t = r.choice("type", {"none", "cbf", "hocbf", "mr-cbf", "ho-mr-cbf"});
+  if (t >= 0) f.type = static_cast<FilterType>(t);
+  r.number("epsilon", f.epsilon, kNonNegative);
+  r.boolean("allow_unsafe_start", f.allow_unsafe_start);
+  r.number("tolerance", f.tolerance, kPositive);
+  r.integer("max_iterations", f.max_iterations, 1, 1000000);
+  const int inf = r.choice("on_infeasible", {"least_violation", "performance", "brake"});
+  if (inf >= 0) f.on_infeasible = static_cast<OnInfeasible>(inf);
+  sub_map(r, "class_k", [&](MapReader& k) {
+    const int kt = k.choice("type", {"linear", "power"});
+    if (kt >= 0) f.class_k.type = static_cast<ClassKType>(kt);
+    YAML::Node p;
+    if (k.get("penalty", p)) {
+      const std::string path = join(k.path(), "penalty");
+      const Rule rule{[](double v) { return v > 0.0; }, "a number > 0, or a list of them, one per order"};
+      if (p.IsSequence()) {
+        if (p.size() == 0) {
+          k.diag().error(path, "empty list", rule.expected);
+        } else {
+          std::vector<double> values(p.size());
+          bool ok = true;
+          for (std::size_t i = 0; i < p.size(); ++i) {
+            k.doc().record(path + "." + std::to_string(i), p[i]);
+            ok = k.read_number(p[i], path + "." + std::to_string(i), values[i], rule) && ok;
+          }
+          if (ok) f.class_k.penalty = values;
+        }
+      } else {
+        double v = 0.0;
+        if (k.read_number(p, path, v, rule)) f.class_k.penalty = {v};
+      }
+    }
+    k.number("exponent", f.class_k.exponent, kPositive);
+  });
+  YAML::Node comps;
+  if (r.get("error_components", comps)) {
+    const std::string path = join(r.path(), "error_components");
+    const std::string expected = "a non-empty list of distinct state indices 0..3 (x, y, v, theta)";
+    if (!comps.IsSequence() || comps.size() == 0) {
+      r.diag().error(path, "expected a list, found " + describe(comps), expected);
+    } else {
+      std::vector<int> values;
+      bool ok = true;
+      for (std::size_t i = 0; i < comps.size(); ++i) {
+        int v = 0;
+        ok = r.read_integer(comps[i], path + "." + std::to_string(i), v, 0, 3) && ok;
+        for (int w : values)
+          if (w == v) {
+            r.diag().error(path, "index " + std::to_string(v) + " repeated", expected);
+            ok = false;
+          }
+        values.push_back(v);
+      }
+      if (ok) f.error_components = values;
+    }
+  }
+  sub_map(r, "lipschitz", [&](MapReader& l) {
+    const int m = l.choice("mode", {"analytic", "manual", "sampled"});
+    if (m >= 0) f.lipschitz.mode = static_cast<LipschitzMode>(m);
+    l.number("l_sum", f.lipschitz.l_sum, kNonNegative);
+    l.number("l_g", f.lipschitz.l_g, kNonNegative);
+    l.integer("samples", f.lipschitz.samples, 1, 1000000);
+    l.number("safety_factor", f.lipschitz.safety_factor,
+             Rule{[](double v) { return v >= 1.0; }, "a number >= 1"});
+    if (f.lipschitz.mode == LipschitzMode::kManual && !(l.has("l_sum") && l.has("l_g"))) {
+      l.diag().error(join(l.path(), "mode"), "manual needs both l_sum and l_g",
+                     "filter.lipschitz.l_sum and filter.lipschitz.l_g");
+    }
+  });
+}
+
+void read_bound_map(MapReader& r, BoundMapConfig& b) {
+  read_grid_axis(r, "x", b.x);
+  read_grid_axis(r, "y", b.y);
+  r.number("v", b.v);
+  r.number("theta", b.theta);
+  r.number("eps_max", b.eps_max, kPositive);
+  r.number("eps_tolerance", b.eps_tolerance, kPositive);
+}
+
+}  // namespace
+
+const char* to_string(FilterType type) {
+  switch (type) {
+    case FilterType::kNone: return "none";
+    case FilterType::kCbf: return "cbf";
+    case FilterType::kHocbf: return "hocbf";
+    case FilterType::kMrCbf: return "mr-cbf";
+    case FilterType::kHoMrCbf: return "ho-mr-cbf";
+  }
+  return "?";
+}
+
+const char* to_string(SensingErrorType type) {
+  switch (type) {
+    case SensingErrorType::kNone: return "none";
+    case SensingErrorType::kConstantBias: return "constant_bias";
+    case SensingErrorType::kRandomBias: return "random_bias";
+    case SensingErrorType::kUniformBall: return "uniform_ball";
+    case SensingErrorType::kWorstCase: return "worst_case";
+  }
+  return "?";
+}
+
+const char* to_string(ControllerType type) {
+  switch (type) {
+    case ControllerType::kMpc: return "mpc";
+    case ControllerType::kGoToGoal: return "go_to_goal";
+  }
+  return "?";
+}
+
+Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
+  Scenario s;
+  s.source = document.file();
+  MapReader root(document, diagnostics, document.root(), "");
+  if (!root.valid()) return s;
+
+  sub_map(root, "model", [&](MapReader& m) {
+    const int t = m.choice("type", {"unicycle"});
+    if (t >= 0) s.model = "unicycle";
+  });
+  sub_map(root, "initial_state", [&](MapReader& m) {
+    m.number("x", s.initial_state(0));
+    m.number("y", s.initial_state(1));
+    m.number("v", s.initial_state(2));
+    m.number("theta", s.initial_state(3));
+  });
+  sub_map(root, "input_bounds", [&](MapReader& m) {
+    read_bounds_pair(m, "a", s.input_bounds.lo(0), s.input_bounds.hi(0), "m/s^2");
+    read_bounds_pair(m, "omega", s.input_bounds.lo(1), s.input_bounds.hi(1), "rad/s");
+  });
+  sub_map(root, "simulation", [&](MapReader& m) { read_simulation(m, s.simulation); });
+  read_obstacles(root, s.obstacles);
+  sub_map(root, "sensing", [&](MapReader& m) { read_sensing(m, s.sensing); });
+  sub_map(root, "controller", [&](MapReader& m) { read_controller(m, s.controller); });
+  sub_map(root, "filter", [&](MapReader& m) { read_filter(m, s.filter); });
+  sub_map(root, "bound_map", [&](MapReader& m) { read_bound_map(m, s.bound_map); });
+
+  // Cross-key checks.
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const auto& o = s.obstacles[i];
+    const double distance = (s.initial_state.head<2>() - o.center).norm() - o.radius;
+    if (distance < 0.0) {
+      diagnostics.error("initial_state",
+                        "the start lies inside obstacle " + std::to_string(i) + " (" +
+                            io::format_number(-distance) + " m inside its boundary)",
+                        "a start outside every obstacle");
+    }
+  }
+  return s;
+}
+
+}  // namespace hocbf::config

@@ -1,0 +1,50 @@
+#pragma once
+// A scenario file as a YAML tree, with the command line's --set overrides
+// applied, and the knowledge of where each key came from so that every
+// problem can be reported as FILE:LINE:COL: KEY.PATH: message.
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hocbf/config/diagnostics.hpp"
+
+namespace hocbf::config {
+
+class YamlDocument {
+ public:
+  /// Parses FILE. A missing, unreadable or malformed file is an InputError
+  /// with one line naming the file (and line:col for a syntax error).
+  static YamlDocument from_file(const std::string& file);
+  /// Parses TEXT as if it were the file named NAME (tests, sweeps).
+  static YamlDocument from_string(const std::string& text, const std::string& name);
+
+  /// Applies one `key.path=value` override; VALUE is read as YAML. Missing
+  /// maps along the path are created; an index past a list's end or a path
+  /// through a scalar is an error in DIAGNOSTICS (the reader reports unknown keys).
+  void apply_override(const std::string& assignment, Diagnostics& diagnostics);
+
+  const YAML::Node& root() const { return root_; }
+  const std::string& file() const { return file_; }
+
+  /// Remembers where the node for PATH sits (called by the reader).
+  void record(const std::string& path, const YAML::Node& node);
+  /// "FILE:LINE:COL" of PATH, or of its nearest recorded ancestor, or "FILE:1:1".
+  std::string locate(const std::string& path) const;
+  /// One line a problem: "LOCATION: PATH: what (expected)".
+  std::string format(const Diagnostic& diagnostic) const;
+
+ private:
+  YamlDocument(YAML::Node root, std::string file) : root_(std::move(root)), file_(std::move(file)) {}
+
+  YAML::Node root_;
+  std::string file_;
+  std::map<std::string, std::string> locations_;
+  std::vector<std::string> overridden_;  // paths set on the command line
+};
+
+/// Joins the formatted errors of DIAGNOSTICS, one a line.
+std::string format_errors(const YamlDocument& document, const Diagnostics& diagnostics);
+
+}  // namespace hocbf::config

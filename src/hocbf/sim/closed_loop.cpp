@@ -1,0 +1,157 @@
+#include "hocbf/sim/closed_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "hocbf/control/performance_controller.hpp"
+#include "hocbf/errors.hpp"
+#include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/sensing/estimator.hpp"
+#include "hocbf/sensing/sensing_model.hpp"
+#include "hocbf/sim/cvode_integrator.hpp"
+#include "hocbf/sim/obstacle_metrics.hpp"
+
+namespace hocbf::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double microseconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+// Median and 99th percentile (nearest rank) of SAMPLES, which it reorders.
+void percentiles(std::vector<double>& samples, double& median, double& p99) {
+  if (samples.empty()) {
+    median = p99 = 0.0;
+    return;
+  }
+  std::sort(samples.begin(), samples.end());
+  const auto rank = [&](double q) {
+    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(samples.size())));
+    return samples[std::min(samples.size() - 1, k == 0 ? 0 : k - 1)];
+  };
+  median = rank(0.5);
+  p99 = rank(0.99);
+}
+
+void require_finite(const State& x, const char* what, double t) {
+  if (!x.allFinite()) {
+    throw RuntimeFailure(std::string("non-finite ") + what + " at t = " + std::to_string(t) +
+                         " s");
+  }
+}
+
+}  // namespace
+
+int step_count(const config::SimulationConfig& simulation) {
+  return static_cast<int>(std::floor(simulation.duration / simulation.control_period + 1e-9));
+}
+
+struct ClosedLoop::Components {
+  std::unique_ptr<sensing::SensingModel> sensing;
+  std::unique_ptr<sensing::Estimator> estimator;
+  std::unique_ptr<control::PerformanceController> controller;
+  std::unique_ptr<filter::SafetyFilter> safety_filter;
+  std::unique_ptr<CvodeIntegrator> integrator;
+};
+
+ClosedLoop::ClosedLoop(const config::Scenario& scenario)
+    : scenario_(scenario), components_(std::make_unique<Components>()) {
+  components_->sensing = sensing::make_sensing_model(scenario_);
+  components_->estimator = std::make_unique<sensing::PassThroughEstimator>();
+  components_->controller = control::make_performance_controller(scenario_);
+  components_->safety_filter = filter::make_safety_filter(scenario_);
+  components_->integrator =
+      std::make_unique<CvodeIntegrator>(scenario_.simulation, scenario_.obstacles);
+}
+
+ClosedLoop::~ClosedLoop() = default;
+
+RunResult ClosedLoop::run() {
+  const auto wall_start = Clock::now();
+  Components& c = *components_;
+  c.sensing->reset();
+  c.estimator->reset();
+  c.controller->reset();
+  c.safety_filter->reset();
+
+  const int steps = step_count(scenario_.simulation);
+  const double period = scenario_.simulation.control_period;
+  const auto& obstacles = scenario_.obstacles;
+  const Vec2 goal = scenario_.controller.goal;
+
+  RunResult result;
+  result.trajectory.reserve(static_cast<std::size_t>(steps));
+  std::vector<double> filter_us, mpc_us;
+  filter_us.reserve(static_cast<std::size_t>(steps));
+  mpc_us.reserve(static_cast<std::size_t>(steps));
+
+  RunSummary& s = result.summary;
+  const double inf = std::numeric_limits<double>::infinity();
+  s.min_h = s.min_h_hat = s.min_distance = s.min_distance_hat = inf;
+
+  State x = scenario_.initial_state;
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * period;
+    StepRecord row;
+    row.t = t;
+    row.x = x;
+    const State z = c.sensing->measure(x);
+    row.x_hat = c.estimator->estimate(t, z);
+    require_finite(row.x_hat, "state estimate", t);
+
+    const auto t0 = Clock::now();
+    const control::ControllerOutput perf = c.controller->compute(t, row.x_hat);
+    const auto t1 = Clock::now();
+    const filter::FilterResult& filtered = c.safety_filter->filter(row.x_hat, perf.u);
+    const auto t2 = Clock::now();
+    mpc_us.push_back(microseconds(t0, t1));
+    filter_us.push_back(microseconds(t1, t2));
+
+    row.u_perf = perf.u;
+    row.u = filtered.u;
+    row.mpc_fallback = perf.status == control::ControllerStatus::kFallback;
+    row.feasible = filtered.status == filter::FilterStatus::kSolved;
+    if (!row.u.allFinite() || !row.u_perf.allFinite()) {
+      throw RuntimeFailure("non-finite control input at t = " + std::to_string(t) + " s");
+    }
+    row.h = min_barrier(obstacles, x.head<2>());
+    row.h_hat = min_barrier(obstacles, row.x_hat.head<2>());
+
+    s.min_h_hat = std::min(s.min_h_hat, row.h_hat);
+    s.min_distance_hat = std::min(s.min_distance_hat, min_distance(obstacles, row.x_hat.head<2>()));
+    if (filtered.status == filter::FilterStatus::kInfeasible) ++s.infeasible_steps;
+    if (filtered.status == filter::FilterStatus::kFailed) ++s.filter_failed_steps;
+    if (row.mpc_fallback) ++s.mpc_fallback_steps;
+    if (s.time_to_goal < 0.0 && (x.head<2>() - goal).norm() <= scenario_.controller.goal_tolerance) {
+      s.time_to_goal = t;
+    }
+
+    const SegmentResult& segment = c.integrator->advance(t, t + period, x, row.u);
+    s.min_h = std::min(s.min_h, segment.min_h);
+    s.min_distance = std::min(s.min_distance, segment.min_distance);
+    if (segment.entered && !s.collided) {
+      s.collided = true;
+      s.collision_time = segment.entry_time;
+    }
+    x = segment.x_end;
+    require_finite(x, "true state", t + period);
+    result.trajectory.push_back(row);
+  }
+
+  s.steps = steps;
+  s.final_state = x;
+  s.final_goal_distance = (x.head<2>() - goal).norm();
+  s.reached_goal = s.final_goal_distance <= scenario_.controller.goal_tolerance;
+  if (s.time_to_goal < 0.0 && s.reached_goal) s.time_to_goal = steps * period;
+  percentiles(filter_us, s.timing.filter_us_median, s.timing.filter_us_p99);
+  percentiles(mpc_us, s.timing.mpc_us_median, s.timing.mpc_us_p99);
+  s.timing.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace hocbf::sim

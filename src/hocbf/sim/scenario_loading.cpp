@@ -1,0 +1,31 @@
+#include "hocbf/sim/scenario_loading.hpp"
+
+#include "hocbf/config/scenario_reader.hpp"
+#include "hocbf/control/performance_controller.hpp"
+#include "hocbf/errors.hpp"
+#include "hocbf/filter/safety_filter.hpp"
+
+namespace hocbf::sim {
+
+LoadedScenario validate_document(config::YamlDocument& document,
+                                 config::Diagnostics& diagnostics) {
+  LoadedScenario loaded;
+  loaded.scenario = config::read_scenario(document, diagnostics);
+  // The math-dependent checks only make sense on a structurally valid scenario.
+  if (diagnostics.ok()) {
+    control::validate_controller(loaded.scenario, diagnostics);
+    filter::validate_filter(loaded.scenario, diagnostics);
+  }
+  if (!diagnostics.ok()) throw InputError(config::format_errors(document, diagnostics));
+  for (const auto& w : diagnostics.warnings()) loaded.warnings.push_back(document.format(w));
+  return loaded;
+}
+
+LoadedScenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+  config::YamlDocument document = config::YamlDocument::from_file(file);
+  config::Diagnostics diagnostics;
+  for (const auto& o : overrides) document.apply_override(o, diagnostics);
+  return validate_document(document, diagnostics);
+}
+
+}  // namespace hocbf::sim

@@ -1,1 +1,2 @@
 # Tests of the config concern.
+hocbf_add_test(test_config config/test_scenario_reader.cpp)

@@ -2,6 +2,7 @@ add_executable(hocbf-sim
   main.cpp
   common.cpp
   cmd_run.cpp
-  cmd_validate.cpp)
+  cmd_validate.cpp
+  cmd_filter.cpp)
 target_link_libraries(hocbf-sim PRIVATE hocbf::core CLI11::CLI11)
 target_compile_options(hocbf-sim PRIVATE -Wall -Wextra -Wpedantic)

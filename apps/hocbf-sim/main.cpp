@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   hocbf::app::Action action;
   hocbf::app::register_run(app, action);
   hocbf::app::register_validate(app, action);
+  hocbf::app::register_filter(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

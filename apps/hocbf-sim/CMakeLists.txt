@@ -3,6 +3,8 @@ add_executable(hocbf-sim
   common.cpp
   cmd_run.cpp
   cmd_validate.cpp
-  cmd_filter.cpp)
+  cmd_filter.cpp
+  cmd_sweep.cpp
+  progress.cpp)
 target_link_libraries(hocbf-sim PRIVATE hocbf::core CLI11::CLI11)
 target_compile_options(hocbf-sim PRIVATE -Wall -Wextra -Wpedantic)

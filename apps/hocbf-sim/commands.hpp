@@ -13,6 +13,8 @@ using Action = std::function<int()>;
 void register_run(CLI::App& app, Action& action);
 void register_validate(CLI::App& app, Action& action);
 void register_filter(CLI::App& app, Action& action);
+void register_sweep(CLI::App& app, Action& action);
+void register_merge(CLI::App& app, Action& action);
 
 /// "out/<stem of SCENARIO>": where a command writes when -o is not given.
 std::string default_output_dir(const std::string& scenario);

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   hocbf::app::register_run(app, action);
   hocbf::app::register_validate(app, action);
   hocbf::app::register_filter(app, action);
+  hocbf::app::register_sweep(app, action);
+  hocbf::app::register_merge(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

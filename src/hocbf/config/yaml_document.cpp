@@ -56,7 +56,8 @@ YamlDocument YamlDocument::from_file(const std::string& file) {
   return from_string(text.str(), file);
 }
 
-void YamlDocument::apply_override(const std::string& assignment, Diagnostics& diagnostics) {
+void YamlDocument::apply_override(const std::string& assignment, Diagnostics& diagnostics,
+                                  const std::string& location) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     diagnostics.error("--set " + assignment, "an override must be KEY.PATH=VALUE",
@@ -65,6 +66,8 @@ void YamlDocument::apply_override(const std::string& assignment, Diagnostics& di
   }
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
+  overridden_.push_back(
+      {path, location.empty() ? "--set:1:" + std::to_string(path.size() + 2) : location});
   YAML::Node value;
   try {
     value = YAML::Load(text);
@@ -73,7 +76,6 @@ void YamlDocument::apply_override(const std::string& assignment, Diagnostics& di
                       "a YAML scalar, list or map");
     return;
   }
-  overridden_.push_back(path);
   const std::vector<std::string> parts = split_path(path);
   YAML::Node current;
   current.reset(root_);
@@ -119,8 +121,8 @@ void YamlDocument::apply_override(const std::string& assignment, Diagnostics& di
 
 void YamlDocument::record(const std::string& path, const YAML::Node& node) {
   for (const auto& o : overridden_) {
-    if (is_prefix_path(o, path)) {
-      locations_[path] = "--set:1:" + std::to_string(o.size() + 2);
+    if (is_prefix_path(o.path, path)) {
+      locations_[path] = o.location;
       return;
     }
   }
@@ -140,7 +142,7 @@ std::string YamlDocument::locate(const std::string& path) const {
     p.erase(dot);
   }
   for (const auto& o : overridden_) {
-    if (is_prefix_path(o, path) || is_prefix_path(path, o)) return "--set:1:1";
+    if (is_prefix_path(o.path, path) || is_prefix_path(path, o.path)) return o.location;
   }
   return file_ + ":1:1";
 }

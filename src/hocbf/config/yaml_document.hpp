@@ -23,7 +23,10 @@ class YamlDocument {
   /// Applies one `key.path=value` override; VALUE is read as YAML. Missing
   /// maps along the path are created; an index past a list's end or a path
   /// through a scalar is an error in DIAGNOSTICS (the reader reports unknown keys).
-  void apply_override(const std::string& assignment, Diagnostics& diagnostics);
+  /// LOCATION is where problems with the override's keys are reported
+  /// (default "--set:1:COL", COL the column of VALUE in the assignment).
+  void apply_override(const std::string& assignment, Diagnostics& diagnostics,
+                      const std::string& location = {});
 
   const YAML::Node& root() const { return root_; }
   const std::string& file() const { return file_; }
@@ -41,7 +44,11 @@ class YamlDocument {
   YAML::Node root_;
   std::string file_;
   std::map<std::string, std::string> locations_;
-  std::vector<std::string> overridden_;  // paths set on the command line
+  struct OverrideSource {
+    std::string path;      // dotted key path the override set
+    std::string location;  // where its problems are reported
+  };
+  std::vector<OverrideSource> overridden_;
 };
 
 /// Joins the formatted errors of DIAGNOSTICS, one a line.

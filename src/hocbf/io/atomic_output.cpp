@@ -19,7 +19,7 @@ std::string temporary_name(const fs::path& target) {
       .string();
 }
 
-void create_directories(const fs::path& dir) {
+void make_directories(const fs::path& dir) {
   if (dir.empty()) return;
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -45,10 +45,11 @@ void AtomicOutput::add(const std::string& name, std::string contents) {
 }
 
 void AtomicOutput::commit() {
-  create_directories(directory_);
+  make_directories(directory_);
   std::vector<std::string> targets;
   for (const auto& [name, contents] : files_) {
     const fs::path target = fs::path(directory_) / name;
+    make_directories(target.parent_path());
     const std::string temporary = temporary_name(target);
     temporaries_.push_back(temporary);
     write_whole(temporary, contents);

@@ -15,7 +15,7 @@ class AtomicOutput {
   AtomicOutput(const AtomicOutput&) = delete;
   AtomicOutput& operator=(const AtomicOutput&) = delete;
 
-  /// Queues NAME (a file name inside the directory) with CONTENTS.
+  /// Queues NAME (a path relative to the directory; parents are created) with CONTENTS.
   void add(const std::string& name, std::string contents);
   /// Writes every file to a temporary name, then renames them all. Throws
   /// RuntimeFailure (and removes what it wrote) on any I/O error.

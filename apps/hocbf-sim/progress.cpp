@@ -1,0 +1,56 @@
+#include "progress.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace hocbf::app {
+namespace {
+std::string clock_text(double seconds) {
+  char buf[32];
+  const long s = static_cast<long>(seconds + 0.5);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  return buf;
+}
+}  // namespace
+
+Progress::Progress(std::string what, int total)
+    : what_(std::move(what)),
+      total_(total),
+      terminal_(::isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()),
+      last_line_(start_) {}
+
+void Progress::update(int done) {
+  const auto now = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double rate = elapsed > 0 ? done / elapsed : 0.0;
+  const double left = rate > 0 ? (total_ - done) / rate : 0.0;
+  if (terminal_) {
+    const int width = 30;
+    const int filled = total_ > 0 ? width * done / total_ : width;
+    std::fprintf(stderr, "\r%s [%s%s] %d/%d  %.1f/s  left %s ", what_.c_str(),
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, total_,
+                 rate, clock_text(left).c_str());
+    std::fflush(stderr);
+    return;
+  }
+  const int decile = total_ > 0 ? 10 * done / total_ : 10;
+  const bool slow = std::chrono::duration<double>(now - last_line_).count() >= 30.0;
+  if (decile != last_decile_ || slow || done == total_) {
+    last_decile_ = decile;
+    last_line_ = now;
+    std::fprintf(stderr, "%s: %d/%d done, %.1f/s, about %s left\n", what_.c_str(), done, total_,
+                 rate, clock_text(left).c_str());
+  }
+}
+
+void Progress::finish() {
+  if (terminal_) std::fprintf(stderr, "\n");
+}
+
+}  // namespace hocbf::app

@@ -5,7 +5,7 @@ PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev libsundials-dev libnlopt-dev libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libbenchmark-dev
-  python3 python3-matplotlib python3-numpy parallel
+  python3 python3-matplotlib python3-numpy python3-yaml parallel
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -41,7 +41,7 @@ void register_run(CLI::App& app, Action& action) {
           args->output.empty() ? default_output_dir(args->scenario) : args->output;
       io::AtomicOutput out(dir);
       out.add("trajectory.csv", io::trajectory_csv(result));
-      out.add("summary.yaml", io::summary_yaml(result.summary));
+      out.add("summary.yaml", io::summary_yaml(result.summary, loaded.scenario));
       out.commit();
       if (!args->quiet) {
         const auto& s = result.summary;

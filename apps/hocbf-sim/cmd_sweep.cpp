@@ -101,7 +101,7 @@ void register_sweep(CLI::App& app, Action& action) {
         if (!o.ok) ++failed;
         if (o.ok && file.keep_trajectories) {
           out.add(std::string(run_dir(o.index)) + "trajectory.csv", o.trajectory_csv);
-          out.add(std::string(run_dir(o.index)) + "summary.yaml", io::summary_yaml(o.summary));
+          out.add(std::string(run_dir(o.index)) + "summary.yaml", io::summary_yaml(o.summary, plan.runs[static_cast<std::size_t>(o.index)].scenario));
         }
       }
       out.add("sweep.csv", csv);

@@ -1,5 +1,6 @@
 #include "hocbf/io/run_output.hpp"
 
+#include "hocbf/config/scenario_reader.hpp"
 #include "hocbf/io/number_format.hpp"
 
 namespace hocbf::io {
@@ -29,7 +30,7 @@ std::string trajectory_csv(const sim::RunResult& result) {
   return out;
 }
 
-std::string summary_yaml(const sim::RunSummary& s) {
+std::string summary_yaml(const sim::RunSummary& s, const config::Scenario& scenario) {
   std::string out;
   const auto number = [&](const char* key, double v, const char* indent = "") {
     out += std::string(indent) + key + ": " + format_yaml_number(v) + "\n";
@@ -62,6 +63,18 @@ std::string summary_yaml(const sim::RunSummary& s) {
   number("mpc_us_median", s.timing.mpc_us_median, "  ");
   number("mpc_us_p99", s.timing.mpc_us_p99, "  ");
   number("wall_s", s.timing.wall_s, "  ");
+  out += "scenario:\n";
+  out += std::string("  filter: ") + config::to_string(scenario.filter.type) + "\n";
+  number("epsilon", scenario.filter.epsilon, "  ");
+  out += "  goal: [" + format_number(scenario.controller.goal.x()) + ", " +
+         format_number(scenario.controller.goal.y()) + "]\n";
+  out += "  obstacles: [";
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
+    const auto& o = scenario.obstacles[i];
+    out += std::string(i ? ", " : "") + "[" + format_number(o.center.x()) + ", " +
+           format_number(o.center.y()) + ", " + format_number(o.radius) + "]";
+  }
+  out += "]\n";
   return out;
 }
 

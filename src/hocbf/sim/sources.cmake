@@ -1,1 +1,2 @@
 # Sources of the sim concern (explicit list).
+list(APPEND HOCBF_CORE_SOURCES ${HOCBF_SRC}/sim/cvode_integrator.cpp)

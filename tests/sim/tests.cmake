@@ -1,2 +1,4 @@
 # Tests of the sim concern.
 hocbf_add_test(test_sim sim/test_cvode_integrator.cpp sim/test_cvode_roots.cpp)
+# Own executable: it interposes malloc to count heap allocations.
+hocbf_add_test(test_sim_no_allocation sim/test_no_allocation.cpp)

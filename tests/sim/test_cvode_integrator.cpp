@@ -100,7 +100,15 @@ TEST(CvodeIntegrator, TooFewInternalStepsIsARuntimeFailure) {
     const std::string what = e.what();
     EXPECT_NE(what.find("CVode"), std::string::npos) << what;
     EXPECT_NE(what.find("CV_TOO_MUCH_WORK"), std::string::npos) << what;
+    EXPECT_NE(what.find("simulation.max_internal_steps"), std::string::npos) << what;
   }
+}
+
+TEST(CvodeIntegrator, NonPositiveStepBudgetIsRejected) {
+  // CVODE itself would quietly use 500 steps instead.
+  config::SimulationConfig sim;
+  sim.max_internal_steps = 0;
+  EXPECT_THROW(CvodeIntegrator(sim, {}), RuntimeFailure);
 }
 
 TEST(CvodeIntegrator, StepBudgetCountsTheWholePeriodAcrossRootReturns) {

@@ -11,8 +11,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <limits>
+#include <memory>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "hocbf/errors.hpp"
 #include "hocbf/model/unicycle.hpp"
@@ -152,6 +155,10 @@ struct CvodeIntegrator::Impl {
     std::string what = std::string("CVODE ") + function + " failed with " + flag_name(flag);
     if (std::isfinite(t)) what += " at t = " + format_time(t);
     if (cvode_message[0] != '\0') what += std::string(": ") + cvode_message.data();
+    if (flag == CV_TOO_MUCH_WORK) {
+      what += " (simulation.max_internal_steps = " + std::to_string(sim.max_internal_steps) +
+              " per control period)";
+    }
     throw RuntimeFailure(what);
   }
 
@@ -186,6 +193,11 @@ CvodeIntegrator::CvodeIntegrator(const config::SimulationConfig& sim,
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.sim = sim;
+  // CVODE would silently replace a non-positive mxstep by its default of 500.
+  if (sim.max_internal_steps <= 0) {
+    throw RuntimeFailure("CvodeIntegrator: simulation.max_internal_steps must be positive, got " +
+                         std::to_string(sim.max_internal_steps));
+  }
   m.circles.reserve(obstacles.size());
   for (const config::Obstacle& o : obstacles) {
     m.circles.push_back({o.center.x(), o.center.y(), o.radius, o.radius * o.radius});

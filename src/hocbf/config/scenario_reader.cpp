@@ -493,6 +493,10 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   sub_map(root, "bound_map", [&](MapReader& m) { read_bound_map(m, s.bound_map); });
 
   // Cross-key checks.
+  if (s.sensing.type == SensingErrorType::kWorstCase && s.obstacles.empty()) {
+    diagnostics.error("sensing.error.type", "worst_case needs at least one obstacle",
+                      "an obstacles list that is not empty, or another error type");
+  }
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const auto& o = s.obstacles[i];
     const double distance = (s.initial_state.head<2>() - o.center).norm() - o.radius;

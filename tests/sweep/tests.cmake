@@ -1,0 +1,1 @@
+hocbf_add_test(test_sweep sweep/test_sweep_plan.cpp)

@@ -1,0 +1,118 @@
+// Sweeps through the command line: sweep.csv is the same whatever -j, whatever
+// the shard split, and through GNU parallel; failed runs are recorded.
+#include <gtest/gtest.h>
+
+#include "cli_runner.hpp"
+#include "hocbf/io/csv_table.hpp"
+
+namespace hocbf::testing {
+namespace {
+
+const char* kBase = R"(initial_state: {x: 0, y: 10, v: 2, theta: 0}
+simulation: {duration: 2, control_period: 0.05}
+obstacles:
+  - {center: [10, 12], radius: 2}
+sensing: {error: {type: random_bias, magnitude: 1}}
+controller: {type: go_to_goal, goal: [20, 10]}
+filter: {type: hocbf, class_k: {penalty: 1.5}}
+)";
+
+const char* kSweep = R"(base: base.yaml
+grid:
+  filter.type: [hocbf, ho-mr-cbf]
+  filter.epsilon: [0.5, 1]
+seeds: 3
+seed: 11
+)";
+
+class CliSweep : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fresh_dir(std::string("sweep-") +
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    write_text(dir_ / "base.yaml", kBase);
+    write_text(dir_ / "sweep.yaml", kSweep);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(CliSweep, SameCsvWhateverTheThreadCount) {
+  CliResult r = run_cli("sweep sweep.yaml -o j1 -j 1 -q", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_cli("sweep sweep.yaml -o j2 -j 2 -q", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string j1 = read_text(dir_ / "j1/sweep.csv");
+  EXPECT_EQ(j1, read_text(dir_ / "j2/sweep.csv"));
+  const io::CsvTable t = io::parse_csv(j1, "sweep.csv", true);
+  ASSERT_EQ(t.rows.size(), 12u);
+  EXPECT_EQ(t.header[0], "run");
+  EXPECT_EQ(t.header[1], "filter.type");
+  EXPECT_EQ(t.header[2], "filter.epsilon");
+  EXPECT_EQ(t.header[3], "seed");
+  EXPECT_GE(t.column("min_distance"), 0);
+  EXPECT_GE(t.column("collided"), 0);
+}
+
+TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
+  ASSERT_EQ(run_cli("sweep sweep.yaml -o whole -q", dir_).exit_code, 0);
+  for (int i = 0; i < 3; ++i) {
+    const CliResult r = run_cli("sweep sweep.yaml -q --shard " + std::to_string(i) +
+                                    "/3 -o shard" + std::to_string(i),
+                                dir_);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  CliResult r = run_cli("merge shard2 shard0 shard1 -o merged", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(dir_ / "whole/sweep.csv"), read_text(dir_ / "merged/sweep.csv"));
+  // An incomplete set of shards is refused.
+  r = run_cli("merge shard0 shard2 -o partial", dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "partial"));
+}
+
+TEST_F(CliSweep, GnuParallelShardsMergeIntoTheWholeSweep) {
+  ASSERT_EQ(std::system("command -v parallel >/dev/null 2>&1"), 0)
+      << "GNU parallel is missing: scripts/setup.sh installs Debian's package 'parallel'";
+  ASSERT_EQ(run_cli("sweep sweep.yaml -o whole -q -j 1", dir_).exit_code, 0);
+  const std::string command = "cd '" + dir_.string() + "' && parallel --will-cite -j 2 '" +
+                              std::string(HOCBF_CLI) +
+                              "' sweep sweep.yaml -q -j 1 --shard {}/4 -o part{} ::: 0 1 2 3 && '" +
+                              std::string(HOCBF_CLI) + "' merge part0 part1 part2 part3 -o merged";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_EQ(read_text(dir_ / "whole/sweep.csv"), read_text(dir_ / "merged/sweep.csv"));
+}
+
+TEST_F(CliSweep, FailedRunIsRecordedAndTheSweepGoesOn) {
+  write_text(dir_ / "fail.yaml",
+             "base: base.yaml\ngrid:\n  simulation.max_internal_steps: [1, 10000]\n");
+  const CliResult r = run_cli("sweep fail.yaml -o out -q", dir_);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("1 of 2 runs failed"), std::string::npos) << r.err;
+  const io::CsvTable t = io::read_csv((dir_ / "out/sweep.csv").string(), true);
+  ASSERT_EQ(t.rows.size(), 2u);
+  const std::string csv = read_text(dir_ / "out/sweep.csv");
+  EXPECT_NE(csv.find("CV_TOO_MUCH_WORK"), std::string::npos) << csv;
+}
+
+TEST_F(CliSweep, KeepsTrajectoriesOnRequest) {
+  write_text(dir_ / "keep.yaml", "base: base.yaml\nseeds: 2\nkeep_trajectories: true\n");
+  ASSERT_EQ(run_cli("sweep keep.yaml -o out -q", dir_).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out/runs/run-000000/trajectory.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out/runs/run-000001/summary.yaml"));
+}
+
+TEST_F(CliSweep, BadValueFailsTheWholeSweepUpFront) {
+  write_text(dir_ / "bad.yaml", "base: base.yaml\ngrid:\n  obstacles.0.radius: [2, 0]\n");
+  const CliResult r = run_cli("sweep bad.yaml -o out", dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.yaml:3:3: obstacles.0.radius: out of range"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out"));
+  const CliResult s = run_cli("sweep sweep.yaml --shard 3/3 -o out", dir_);
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_NE(s.err.find("--shard"), std::string::npos) << s.err;
+}
+
+}  // namespace
+}  // namespace hocbf::testing

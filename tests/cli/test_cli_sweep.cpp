@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.hpp"
-#include "hocbf/io/csv_table.hpp"
+#include <algorithm>
 
 namespace hocbf::testing {
 namespace {
@@ -44,14 +44,11 @@ TEST_F(CliSweep, SameCsvWhateverTheThreadCount) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string j1 = read_text(dir_ / "j1/sweep.csv");
   EXPECT_EQ(j1, read_text(dir_ / "j2/sweep.csv"));
-  const io::CsvTable t = io::parse_csv(j1, "sweep.csv", true);
-  ASSERT_EQ(t.rows.size(), 12u);
-  EXPECT_EQ(t.header[0], "run");
-  EXPECT_EQ(t.header[1], "filter.type");
-  EXPECT_EQ(t.header[2], "filter.epsilon");
-  EXPECT_EQ(t.header[3], "seed");
-  EXPECT_GE(t.column("min_distance"), 0);
-  EXPECT_GE(t.column("collided"), 0);
+  EXPECT_EQ(std::count(j1.begin(), j1.end(), '\n'), 13) << j1;  // header + 12 runs
+  EXPECT_EQ(j1.rfind("run,filter.type,filter.epsilon,seed,steps,min_h,", 0), 0u) << j1;
+  EXPECT_NE(j1.find("min_distance,"), std::string::npos);
+  EXPECT_NE(j1.find(",collided,"), std::string::npos);
+  EXPECT_NE(j1.find("\n11,ho-mr-cbf,1,"), std::string::npos) << j1;
 }
 
 TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
@@ -90,9 +87,8 @@ TEST_F(CliSweep, FailedRunIsRecordedAndTheSweepGoesOn) {
   const CliResult r = run_cli("sweep fail.yaml -o out -q", dir_);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("1 of 2 runs failed"), std::string::npos) << r.err;
-  const io::CsvTable t = io::read_csv((dir_ / "out/sweep.csv").string(), true);
-  ASSERT_EQ(t.rows.size(), 2u);
   const std::string csv = read_text(dir_ / "out/sweep.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;
   EXPECT_NE(csv.find("CV_TOO_MUCH_WORK"), std::string::npos) << csv;
 }
 

@@ -1,1 +1,9 @@
 # Tests of the control concern.
+hocbf_add_test(test_control
+  control/test_rk4.cpp
+  control/test_mpc_problem.cpp
+  control/test_mpc_controller.cpp
+  control/test_mpc_closed_loop.cpp
+  control/test_performance_controller.cpp)
+# Its own program: it replaces the global operator new.
+hocbf_add_test(test_control_alloc control/test_mpc_alloc.cpp)

@@ -1,0 +1,25 @@
+#pragma once
+// A simple feedback performance controller (controller.type: go_to_goal):
+// speed toward the tapered reference speed, heading toward the goal. A cheap
+// baseline beside the MPC, and a controller with no solver to fail.
+#include <Eigen/Core>
+
+#include "hocbf/config/scenario.hpp"
+#include "hocbf/control/performance_controller.hpp"
+
+namespace hocbf::control {
+
+class GoToGoalController final : public PerformanceController {
+ public:
+  GoToGoalController(const config::ControllerConfig& config, const config::InputBounds& bounds,
+                     double approach_distance);
+  ControllerOutput compute(double t, const Eigen::Ref<const State>& x_hat) override;
+  void reset() override {}
+
+ private:
+  config::ControllerConfig config_;
+  config::InputBounds bounds_;
+  double approach_distance_;
+};
+
+}  // namespace hocbf::control

@@ -1,0 +1,84 @@
+#include "hocbf/control/mpc_algorithm.hpp"
+
+#include <nlopt.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <utility>
+
+namespace hocbf::control {
+
+bool is_supported_mpc_algorithm(const std::string& name) {
+  // nlopt_algorithm_from_string returns -1 for an unknown name.
+  const int code = static_cast<int>(nlopt_algorithm_from_string(name.c_str()));
+  if (code < 0) return false;
+  switch (static_cast<nlopt_algorithm>(code)) {
+    case NLOPT_LD_SLSQP:
+    case NLOPT_LD_MMA:
+    case NLOPT_LD_CCSAQ:
+    case NLOPT_LD_LBFGS:
+    case NLOPT_LD_TNEWTON:
+    case NLOPT_LD_TNEWTON_RESTART:
+    case NLOPT_LD_TNEWTON_PRECOND:
+    case NLOPT_LD_TNEWTON_PRECOND_RESTART:
+    case NLOPT_LD_VAR1:
+    case NLOPT_LD_VAR2:
+      return true;
+    default:
+      return false;
+  }
+}
+
+namespace {
+std::string str(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+void require(bool ok, config::Diagnostics& diagnostics, const std::string& path, double value,
+             const std::string& expected) {
+  if (!ok) diagnostics.error(path, "value " + str(value) + " is out of range", expected);
+}
+}  // namespace
+
+void validate_controller(const config::Scenario& scenario, config::Diagnostics& diagnostics) {
+  const config::ControllerConfig& c = scenario.controller;
+  const auto finite_nonneg = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  require(finite_nonneg(c.speed_ref), diagnostics, "controller.speed_ref", c.speed_ref,
+          "a finite number >= 0");
+  require(finite_nonneg(c.k_speed), diagnostics, "controller.k_speed", c.k_speed,
+          "a finite number >= 0");
+  require(finite_nonneg(c.k_heading), diagnostics, "controller.k_heading", c.k_heading,
+          "a finite number >= 0");
+  if (c.type != config::ControllerType::kMpc) return;
+  if (!is_supported_mpc_algorithm(c.algorithm)) {
+    diagnostics.error("controller.algorithm",
+                      "'" + c.algorithm + "' is not a supported NLopt algorithm",
+                      "a local gradient-based NLopt algorithm with bound constraints: LD_SLSQP, "
+                      "LD_MMA, LD_CCSAQ, LD_LBFGS, LD_TNEWTON, LD_TNEWTON_RESTART, "
+                      "LD_TNEWTON_PRECOND, LD_TNEWTON_PRECOND_RESTART, LD_VAR1 or LD_VAR2");
+  }
+  require(c.horizon >= 1, diagnostics, "controller.horizon", c.horizon, "an integer >= 1");
+  require(std::isfinite(c.step) && c.step > 0.0, diagnostics, "controller.step", c.step,
+          "a finite number > 0");
+  require(c.max_iterations >= 1, diagnostics, "controller.max_iterations", c.max_iterations,
+          "an integer >= 1");
+  require(std::isfinite(c.max_time) && c.max_time > 0.0, diagnostics, "controller.max_time",
+          c.max_time, "a finite number > 0 (seconds)");
+  require(finite_nonneg(c.tolerance), diagnostics, "controller.tolerance", c.tolerance,
+          "a finite number >= 0");
+  const config::MpcWeights& w = c.weights;
+  const std::pair<const char*, double> weights[] = {
+      {"goal", w.goal},         {"speed", w.speed},
+      {"effort_a", w.effort_a}, {"effort_omega", w.effort_omega},
+      {"rate_a", w.rate_a},     {"rate_omega", w.rate_omega},
+      {"terminal", w.terminal}};
+  for (const auto& [name, value] : weights) {
+    require(finite_nonneg(value), diagnostics, std::string("controller.weights.") + name, value,
+            "a finite number >= 0");
+  }
+}
+
+}  // namespace hocbf::control

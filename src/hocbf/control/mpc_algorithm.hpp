@@ -1,0 +1,23 @@
+#pragma once
+// Which NLopt algorithms the MPC accepts (controller.algorithm), and the
+// controller's config checks that need this knowledge. Config validation calls these.
+#include <string>
+
+#include "hocbf/config/diagnostics.hpp"
+#include "hocbf/config/scenario.hpp"
+
+namespace hocbf::control {
+
+/// True for the NLopt names of local, gradient-based algorithms that accept
+/// bound constraints and need no subsidiary optimizer: LD_SLSQP, LD_MMA,
+/// LD_CCSAQ, LD_LBFGS, LD_TNEWTON, LD_TNEWTON_RESTART, LD_TNEWTON_PRECOND,
+/// LD_TNEWTON_PRECOND_RESTART, LD_VAR1, LD_VAR2. Derivative-free (LN_*, GN_*),
+/// global (GD_*) and wrapper algorithms (LD_AUGLAG*, G_MLSL*, AUGLAG*) are not.
+bool is_supported_mpc_algorithm(const std::string& name);
+
+/// The controller.* checks the performance controllers rely on: algorithm
+/// name, horizon >= 1, step > 0, finite non-negative weights, max_iterations >= 1,
+/// max_time > 0, tolerance >= 0, speed_ref >= 0, gains >= 0.
+void validate_controller(const config::Scenario& scenario, config::Diagnostics& diagnostics);
+
+}  // namespace hocbf::control

@@ -1,0 +1,175 @@
+#include "hocbf/control/mpc_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "hocbf/control/mpc_algorithm.hpp"
+#include "hocbf/control/nlopt_handle.hpp"
+#include "hocbf/errors.hpp"
+
+namespace hocbf::control {
+
+struct MpcController::Solver {
+  NloptHandle opt;
+  MpcProblem* problem = nullptr;
+  bool bad_value = false;  // the cost came out NaN/inf (e.g. a NaN estimate)
+
+  // The C callback. MpcProblem::evaluate is noexcept, so no exception can
+  // cross into NLopt; a non-finite cost stops the solve instead.
+  static double objective(unsigned /*n*/, const double* u, double* gradient, void* data) {
+    auto* self = static_cast<Solver*>(data);
+    const double cost = self->problem->evaluate(u, gradient);
+    if (!std::isfinite(cost)) {
+      self->bad_value = true;
+      nlopt_force_stop(self->opt.get());
+    }
+    return cost;
+  }
+};
+
+namespace {
+Input clip(const Input& u, const config::InputBounds& bounds) {
+  return u.cwiseMax(bounds.lo).cwiseMin(bounds.hi);
+}
+
+MpcCostParameters cost_parameters(const config::ControllerConfig& c, double approach_distance) {
+  MpcCostParameters p;
+  p.goal = c.goal;
+  p.speed_ref = c.speed_ref;
+  p.approach_distance = approach_distance;
+  p.weights = c.weights;
+  return p;
+}
+
+// Results after which the returned plan is a converged solution. A limit
+// (MAXEVAL, MAXTIME) or any error means it is not.
+bool converged(nlopt_result r) {
+  return r == NLOPT_SUCCESS || r == NLOPT_FTOL_REACHED || r == NLOPT_XTOL_REACHED ||
+         r == NLOPT_STOPVAL_REACHED;
+}
+}  // namespace
+
+MpcController::MpcController(const config::ControllerConfig& config,
+                             const config::InputBounds& bounds, double approach_distance)
+    : bounds_(bounds),
+      problem_(config.horizon, config.step, cost_parameters(config, approach_distance)),
+      solver_(std::make_unique<Solver>()),
+      plan_(static_cast<std::size_t>(problem_.num_variables()), 0.0),
+      guess_(plan_.size(), 0.0) {
+  if (!is_supported_mpc_algorithm(config.algorithm)) {
+    throw InputError("controller.algorithm: '" + config.algorithm +
+                     "' is not a supported gradient-based NLopt algorithm");
+  }
+  const unsigned n = static_cast<unsigned>(problem_.num_variables());
+  solver_->opt.reset(nlopt_create(nlopt_algorithm_from_string(config.algorithm.c_str()), n));
+  if (!solver_->opt) throw RuntimeFailure("nlopt_create failed for the MPC");
+  solver_->problem = &problem_;
+  nlopt_opt opt = solver_->opt.get();
+  std::vector<double> lo(n), hi(n);
+  for (unsigned k = 0; k < n; k += kInputDim) {
+    for (int j = 0; j < kInputDim; ++j) {
+      lo[k + j] = bounds.lo(j);
+      hi[k + j] = bounds.hi(j);
+    }
+  }
+  const bool ok =
+      nlopt_set_lower_bounds(opt, lo.data()) == NLOPT_SUCCESS &&
+      nlopt_set_upper_bounds(opt, hi.data()) == NLOPT_SUCCESS &&
+      nlopt_set_min_objective(opt, &Solver::objective, solver_.get()) == NLOPT_SUCCESS &&
+      nlopt_set_maxeval(opt, config.max_iterations) == NLOPT_SUCCESS &&
+      nlopt_set_maxtime(opt, config.max_time) == NLOPT_SUCCESS &&
+      nlopt_set_ftol_rel(opt, config.tolerance) == NLOPT_SUCCESS;
+  if (!ok) throw RuntimeFailure("configuring NLopt for the MPC failed");
+}
+
+MpcController::~MpcController() = default;
+
+void MpcController::reset() {
+  has_plan_ = false;
+  plan_start_ = 0.0;
+  u_prev_.setZero();
+  summary_ = MpcSolveSummary{};
+}
+
+Input MpcController::plan_input_at(double elapsed) const {
+  // The plan holds each input for one step (zero-order hold); past its end the
+  // last input is held.
+  const int n = problem_.horizon();
+  const int k =
+      std::clamp(static_cast<int>(std::floor(elapsed / problem_.step() + 1e-9)), 0, n - 1);
+  return Input(plan_[2 * k], plan_[2 * k + 1]);
+}
+
+void MpcController::shift_plan_into_guess(double elapsed) {
+  // New knot k sits at elapsed + k * step on the old plan's time axis. When the
+  // control period equals the step this is exactly the plan shifted one step;
+  // otherwise the neighbouring knots are blended linearly.
+  const int n = problem_.horizon();
+  for (int k = 0; k < n; ++k) {
+    const double s = elapsed / problem_.step() + k;
+    const int j = static_cast<int>(std::floor(s + 1e-9));
+    Input u;
+    if (j >= n - 1) {
+      u = Input(plan_[2 * (n - 1)], plan_[2 * (n - 1) + 1]);
+    } else {
+      const double f = std::max(0.0, s - j);
+      u = (1.0 - f) * Input(plan_[2 * j], plan_[2 * j + 1]) +
+          f * Input(plan_[2 * (j + 1)], plan_[2 * (j + 1) + 1]);
+    }
+    u = clip(u, bounds_);
+    guess_[2 * k] = u(0);
+    guess_[2 * k + 1] = u(1);
+  }
+}
+
+ControllerOutput MpcController::compute(double t, const Eigen::Ref<const State>& x_hat) {
+  summary_ = MpcSolveSummary{};
+  const double elapsed = has_plan_ ? std::max(0.0, t - plan_start_) : 0.0;
+  bool solved = false;
+  if (x_hat.allFinite() && std::isfinite(t)) {
+    if (has_plan_) {
+      shift_plan_into_guess(elapsed);
+      summary_.warm_started = true;
+    } else {
+      const Input zero = clip(Input::Zero(), bounds_);
+      for (int k = 0; k < problem_.horizon(); ++k) {
+        guess_[2 * k] = zero(0);
+        guess_[2 * k + 1] = zero(1);
+      }
+    }
+    problem_.set_initial_state(x_hat);
+    problem_.set_previous_input(u_prev_);
+    solver_->bad_value = false;
+    double cost = 0.0;
+    const nlopt_result r = nlopt_optimize(solver_->opt.get(), guess_.data(), &cost);
+    summary_.nlopt_result = static_cast<int>(r);
+    summary_.evaluations = nlopt_get_numevals(solver_->opt.get());
+    solved = converged(r) && !solver_->bad_value && std::isfinite(cost) &&
+             std::all_of(guess_.begin(), guess_.end(), [](double v) { return std::isfinite(v); });
+    if (solved) {
+      std::copy(guess_.begin(), guess_.end(), plan_.begin());
+      plan_start_ = t;
+      has_plan_ = true;
+      summary_.cost = cost;
+    }
+  }
+
+  ControllerOutput out;
+  out.iterations = summary_.evaluations;
+  if (solved) {
+    out.u = Input(plan_[0], plan_[1]);
+    out.status = ControllerStatus::kSolved;
+  } else {
+    // The previous plan, shifted to now; with none, the box point nearest zero.
+    out.u = has_plan_ ? plan_input_at(elapsed) : Input::Zero();
+    out.status = ControllerStatus::kFallback;
+    summary_.fallback = true;
+  }
+  out.u = clip(out.u, bounds_);
+  if (!out.u.allFinite()) out.u = clip(Input::Zero(), bounds_);
+  u_prev_ = out.u;
+  return out;
+}
+
+}  // namespace hocbf::control

@@ -1,0 +1,88 @@
+// The factory, the go-to-goal law and the controller config checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "closed_loop.hpp"
+#include "hocbf/config/scenario.hpp"
+#include "hocbf/control/go_to_goal_controller.hpp"
+#include "hocbf/control/mpc_algorithm.hpp"
+#include "hocbf/control/mpc_controller.hpp"
+#include "hocbf/control/performance_controller.hpp"
+
+namespace hocbf::control {
+namespace {
+
+TEST(MakePerformanceController, SelectsByType) {
+  config::Scenario scenario;
+  auto mpc = make_performance_controller(scenario);
+  EXPECT_NE(dynamic_cast<MpcController*>(mpc.get()), nullptr);
+  scenario.controller.type = config::ControllerType::kGoToGoal;
+  auto simple = make_performance_controller(scenario);
+  EXPECT_NE(dynamic_cast<GoToGoalController*>(simple.get()), nullptr);
+}
+
+TEST(GoToGoal, ReachesTheGoalWithInputsInTheBox) {
+  config::Scenario scenario;
+  scenario.controller.type = config::ControllerType::kGoToGoal;
+  for (const State& start :
+       {State(0.0, 0.0, 2.0, M_PI / 4), State(0.0, 0.0, 0.0, -2.0), State(30.0, 0.0, 3.0, 7.0)}) {
+    auto controller = make_performance_controller(scenario);
+    const auto samples = testing::run_closed_loop(*controller, start, 40.0);
+    for (const auto& s : samples) {
+      EXPECT_TRUE((s.u.array() >= scenario.input_bounds.lo.array()).all());
+      EXPECT_TRUE((s.u.array() <= scenario.input_bounds.hi.array()).all());
+    }
+    EXPECT_LT((samples.back().x.head<2>() - scenario.controller.goal).norm(), 0.5)
+        << "start " << start.transpose();
+    EXPECT_LT(std::abs(samples.back().x(2)), 0.1);
+  }
+}
+
+TEST(GoToGoal, HeadingErrorIsWrapped) {
+  config::Scenario scenario;
+  scenario.controller.type = config::ControllerType::kGoToGoal;
+  auto controller = make_performance_controller(scenario);
+  // Goal straight ahead at theta = pi/4 and at pi/4 + 10 pi: no turn either way.
+  const Input a = controller->compute(0.0, State(0.0, 0.0, 1.0, M_PI / 4)).u;
+  const Input b = controller->compute(0.0, State(0.0, 0.0, 1.0, M_PI / 4 + 10 * M_PI)).u;
+  EXPECT_NEAR(a(1), 0.0, 1e-9);
+  EXPECT_NEAR(b(1), 0.0, 1e-9);
+  // Goal slightly to the left just across the +-pi seam: turn left, not the long way.
+  scenario.controller.goal = Vec2(-20.0, 0.1);
+  auto seam = make_performance_controller(scenario);
+  EXPECT_GT(seam->compute(0.0, State(0.0, 0.0, 1.0, -M_PI + 0.01)).u(1), 0.0);
+}
+
+TEST(MpcAlgorithmNames, OnlyLocalGradientAlgorithmsWithBounds) {
+  for (const char* ok :
+       {"LD_SLSQP", "LD_MMA", "LD_CCSAQ", "LD_LBFGS", "LD_TNEWTON_PRECOND_RESTART", "LD_VAR2"}) {
+    EXPECT_TRUE(is_supported_mpc_algorithm(ok)) << ok;
+  }
+  for (const char* bad : {"LN_COBYLA", "LN_BOBYQA", "GN_DIRECT", "GD_STOGO", "LD_AUGLAG",
+                          "G_MLSL_LDS", "ld_slsqp", "", "SLSQP"}) {
+    EXPECT_FALSE(is_supported_mpc_algorithm(bad)) << bad;
+  }
+}
+
+TEST(ValidateController, NamesTheOffendingKeys) {
+  config::Scenario scenario;
+  config::Diagnostics ok;
+  validate_controller(scenario, ok);
+  EXPECT_TRUE(ok.ok());
+
+  scenario.controller.algorithm = "LN_NELDERMEAD";
+  scenario.controller.horizon = 0;
+  scenario.controller.weights.rate_a = -1.0;
+  scenario.controller.max_time = 0.0;
+  config::Diagnostics d;
+  validate_controller(scenario, d);
+  std::vector<std::string> paths;
+  for (const auto& e : d.errors()) paths.push_back(e.path);
+  EXPECT_EQ(paths, (std::vector<std::string>{"controller.algorithm", "controller.horizon",
+                                             "controller.max_time", "controller.weights.rate_a"}));
+}
+
+}  // namespace
+}  // namespace hocbf::control

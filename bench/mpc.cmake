@@ -1,1 +1,2 @@
 # Benchmarks: mpc.
+hocbf_add_bench(bench_mpc bench_mpc.cpp)

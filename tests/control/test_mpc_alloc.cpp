@@ -12,6 +12,7 @@
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/control/goal_approach.hpp"
 #include "hocbf/control/mpc_controller.hpp"
+#include "recommended_weights.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -29,7 +30,7 @@ namespace hocbf::control {
 namespace {
 
 TEST(MpcAllocation, ComputeDoesNotAllocate) {
-  const config::Scenario scenario;
+  const config::Scenario scenario = testing::paper_scenario();
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
   State x(0.0, 0.0, 2.0, M_PI / 4);
   const long before = g_allocations.load();

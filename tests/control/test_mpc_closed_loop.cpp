@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
+#include <string>
 
 #include "closed_loop.hpp"
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/control/goal_approach.hpp"
 #include "hocbf/control/mpc_controller.hpp"
+#include "recommended_weights.hpp"
 
 namespace hocbf::control {
 namespace {
@@ -16,11 +19,13 @@ struct Case {
   const char* name;
   State start;
 };
+// Names the case in test output instead of dumping its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class MpcClosedLoop : public ::testing::TestWithParam<Case> {};
 
 TEST_P(MpcClosedLoop, ReachesAndSettlesAtTheGoal) {
-  const config::Scenario scenario;  // the paper's defaults
+  const config::Scenario scenario = testing::paper_scenario();
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
   const auto samples = testing::run_closed_loop(mpc, GetParam().start, 40.0);
   const Vec2 goal = scenario.controller.goal;
@@ -80,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 TEST(MpcClosedLoop, CruisesNearTheReferenceSpeed) {
-  const config::Scenario scenario;
+  const config::Scenario scenario = testing::paper_scenario();
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
   const auto samples = testing::run_closed_loop(mpc, State(0.0, 0.0, 2.0, M_PI / 4), 6.0);
   // Far from the goal (more than 10 m away) the speed stays near speed_ref.

@@ -10,6 +10,7 @@
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/control/goal_approach.hpp"
 #include "hocbf/control/mpc_controller.hpp"
+#include "recommended_weights.hpp"
 
 namespace hocbf::control {
 namespace {
@@ -19,7 +20,7 @@ bool in_box(const Input& u, const config::InputBounds& b) {
 }
 
 TEST(MpcController, InputsStayInAnAsymmetricBox) {
-  config::Scenario scenario;
+  config::Scenario scenario = testing::paper_scenario();
   scenario.input_bounds.lo = Input(-1.0, -0.2);
   scenario.input_bounds.hi = Input(0.5, 0.3);
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
@@ -41,7 +42,7 @@ TEST(MpcController, InputsStayInAnAsymmetricBox) {
 }
 
 TEST(MpcController, SolvesAndWarmStarts) {
-  const config::Scenario scenario;
+  const config::Scenario scenario = testing::paper_scenario();
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
   State x(0.0, 0.0, 2.0, M_PI / 4);
   ControllerOutput first = mpc.compute(0.0, x);
@@ -61,7 +62,7 @@ TEST(MpcController, SolvesAndWarmStarts) {
 }
 
 TEST(MpcController, FallsBackToThePreviousPlanShifted) {
-  const config::Scenario scenario;
+  const config::Scenario scenario = testing::paper_scenario();
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
   // Start turning hard so the plan's inputs differ from step to step.
   ASSERT_EQ(mpc.compute(1.0, State(0.0, 0.0, 1.0, -M_PI / 2)).status, ControllerStatus::kSolved);
@@ -88,7 +89,7 @@ TEST(MpcController, FallsBackToThePreviousPlanShifted) {
 }
 
 TEST(MpcController, IterationLimitGivesFallbackInsideTheBox) {
-  config::Scenario scenario;
+  config::Scenario scenario = testing::paper_scenario();
   scenario.controller.max_iterations = 1;      // every solve hits the limit
   scenario.input_bounds.lo = Input(0.5, 0.1);  // zero is outside the box
   scenario.input_bounds.hi = Input(2.0, 0.4);
@@ -103,7 +104,7 @@ TEST(MpcController, IterationLimitGivesFallbackInsideTheBox) {
 }
 
 TEST(MpcController, TimeLimitGivesFallback) {
-  config::Scenario scenario;
+  config::Scenario scenario = testing::paper_scenario();
   scenario.controller.max_time = 1e-9;
   scenario.controller.horizon = 80;
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
@@ -114,7 +115,7 @@ TEST(MpcController, TimeLimitGivesFallback) {
 }
 
 TEST(MpcController, HeadingWrapDoesNotChangeTheInput) {
-  const config::Scenario scenario;
+  const config::Scenario scenario = testing::paper_scenario();
   MpcController a(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
   MpcController b(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
   for (const double theta : {0.0, 2.0, -2.5, 3.1}) {
@@ -129,7 +130,7 @@ TEST(MpcController, HeadingWrapDoesNotChangeTheInput) {
 class MpcAlgorithms : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MpcAlgorithms, ReachTheGoal) {
-  config::Scenario scenario;
+  config::Scenario scenario = testing::paper_scenario();
   scenario.controller.algorithm = GetParam();
   scenario.controller.max_iterations = 500;
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
@@ -142,7 +143,7 @@ INSTANTIATE_TEST_SUITE_P(Gradient, MpcAlgorithms,
                          ::testing::Values("LD_SLSQP", "LD_MMA", "LD_CCSAQ", "LD_LBFGS"));
 
 TEST(MpcController, RejectsAnUnsupportedAlgorithm) {
-  config::Scenario scenario;
+  config::Scenario scenario = testing::paper_scenario();
   scenario.controller.algorithm = "LN_COBYLA";
   EXPECT_ANY_THROW(
       MpcController(scenario.controller, scenario.input_bounds, kDefaultApproachDistance));

@@ -10,12 +10,13 @@
 #include "hocbf/control/mpc_algorithm.hpp"
 #include "hocbf/control/mpc_controller.hpp"
 #include "hocbf/control/performance_controller.hpp"
+#include "recommended_weights.hpp"
 
 namespace hocbf::control {
 namespace {
 
 TEST(MakePerformanceController, SelectsByType) {
-  config::Scenario scenario;
+  config::Scenario scenario = testing::paper_scenario();
   auto mpc = make_performance_controller(scenario);
   EXPECT_NE(dynamic_cast<MpcController*>(mpc.get()), nullptr);
   scenario.controller.type = config::ControllerType::kGoToGoal;
@@ -24,7 +25,7 @@ TEST(MakePerformanceController, SelectsByType) {
 }
 
 TEST(GoToGoal, ReachesTheGoalWithInputsInTheBox) {
-  config::Scenario scenario;
+  config::Scenario scenario = testing::paper_scenario();
   scenario.controller.type = config::ControllerType::kGoToGoal;
   for (const State& start :
        {State(0.0, 0.0, 2.0, M_PI / 4), State(0.0, 0.0, 0.0, -2.0), State(30.0, 0.0, 3.0, 7.0)}) {
@@ -41,7 +42,7 @@ TEST(GoToGoal, ReachesTheGoalWithInputsInTheBox) {
 }
 
 TEST(GoToGoal, HeadingErrorIsWrapped) {
-  config::Scenario scenario;
+  config::Scenario scenario = testing::paper_scenario();
   scenario.controller.type = config::ControllerType::kGoToGoal;
   auto controller = make_performance_controller(scenario);
   // Goal straight ahead at theta = pi/4 and at pi/4 + 10 pi: no turn either way.
@@ -49,10 +50,13 @@ TEST(GoToGoal, HeadingErrorIsWrapped) {
   const Input b = controller->compute(0.0, State(0.0, 0.0, 1.0, M_PI / 4 + 10 * M_PI)).u;
   EXPECT_NEAR(a(1), 0.0, 1e-9);
   EXPECT_NEAR(b(1), 0.0, 1e-9);
-  // Goal slightly to the left just across the +-pi seam: turn left, not the long way.
+  // Heading just below -pi, goal just above +pi: 0.015 rad clockwise, not the
+  // 2 pi - 0.015 rad long way round (which would saturate omega at +1).
   scenario.controller.goal = Vec2(-20.0, 0.1);
   auto seam = make_performance_controller(scenario);
-  EXPECT_GT(seam->compute(0.0, State(0.0, 0.0, 1.0, -M_PI + 0.01)).u(1), 0.0);
+  const double omega = seam->compute(0.0, State(0.0, 0.0, 1.0, -M_PI + 0.01)).u(1);
+  EXPECT_LT(omega, 0.0);
+  EXPECT_GT(omega, -0.05);
 }
 
 TEST(MpcAlgorithmNames, OnlyLocalGradientAlgorithmsWithBounds) {
@@ -67,7 +71,7 @@ TEST(MpcAlgorithmNames, OnlyLocalGradientAlgorithmsWithBounds) {
 }
 
 TEST(ValidateController, NamesTheOffendingKeys) {
-  config::Scenario scenario;
+  config::Scenario scenario = testing::paper_scenario();
   config::Diagnostics ok;
   validate_controller(scenario, ok);
   EXPECT_TRUE(ok.ok());

@@ -9,6 +9,11 @@
 
 namespace hocbf::control {
 
+/// The go-to-goal feedback law at x, clipped to the box. Also the MPC's cold
+/// start: its rollout over the horizon is a sensible first plan.
+Input go_to_goal_input(const config::ControllerConfig& config, const config::InputBounds& bounds,
+                       double approach_distance, const Eigen::Ref<const State>& x);
+
 class GoToGoalController final : public PerformanceController {
  public:
   GoToGoalController(const config::ControllerConfig& config, const config::InputBounds& bounds,

@@ -4,12 +4,14 @@
 #include <cmath>
 #include <string>
 
+#include "hocbf/control/go_to_goal_controller.hpp"
 #include "hocbf/control/mpc_algorithm.hpp"
 #include "hocbf/control/nlopt_handle.hpp"
 #include "hocbf/errors.hpp"
 
 namespace hocbf::control {
 
+// The NLopt side.
 struct MpcController::Solver {
   NloptHandle opt;
   MpcProblem* problem = nullptr;
@@ -17,7 +19,7 @@ struct MpcController::Solver {
 
   // The C callback. MpcProblem::evaluate is noexcept, so no exception can
   // cross into NLopt; a non-finite cost stops the solve instead.
-  static double objective(unsigned /*n*/, const double* u, double* gradient, void* data) {
+  static double objective(unsigned /*n*/, const double* u, double* gradient, void* data) noexcept {
     auto* self = static_cast<Solver*>(data);
     const double cost = self->problem->evaluate(u, gradient);
     if (!std::isfinite(cost)) {
@@ -48,14 +50,23 @@ bool converged(nlopt_result r) {
   return r == NLOPT_SUCCESS || r == NLOPT_FTOL_REACHED || r == NLOPT_XTOL_REACHED ||
          r == NLOPT_STOPVAL_REACHED;
 }
+
+bool limited(nlopt_result r) { return r == NLOPT_MAXEVAL_REACHED || r == NLOPT_MAXTIME_REACHED; }
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
 }  // namespace
 
 MpcController::MpcController(const config::ControllerConfig& config,
                              const config::InputBounds& bounds, double approach_distance)
-    : bounds_(bounds),
+    : config_(config),
+      bounds_(bounds),
+      approach_distance_(approach_distance),
       problem_(config.horizon, config.step, cost_parameters(config, approach_distance)),
       solver_(std::make_unique<Solver>()),
       plan_(static_cast<std::size_t>(problem_.num_variables()), 0.0),
+      iterate_(plan_.size(), 0.0),
       guess_(plan_.size(), 0.0) {
   if (!is_supported_mpc_algorithm(config.algorithm)) {
     throw InputError("controller.algorithm: '" + config.algorithm +
@@ -65,14 +76,12 @@ MpcController::MpcController(const config::ControllerConfig& config,
   solver_->opt.reset(nlopt_create(nlopt_algorithm_from_string(config.algorithm.c_str()), n));
   if (!solver_->opt) throw RuntimeFailure("nlopt_create failed for the MPC");
   solver_->problem = &problem_;
-  nlopt_opt opt = solver_->opt.get();
   std::vector<double> lo(n), hi(n);
-  for (unsigned k = 0; k < n; k += kInputDim) {
-    for (int j = 0; j < kInputDim; ++j) {
-      lo[k + j] = bounds.lo(j);
-      hi[k + j] = bounds.hi(j);
-    }
+  for (unsigned i = 0; i < n; ++i) {
+    lo[i] = bounds.lo(static_cast<int>(i % kInputDim));
+    hi[i] = bounds.hi(static_cast<int>(i % kInputDim));
   }
+  nlopt_opt opt = solver_->opt.get();
   const bool ok =
       nlopt_set_lower_bounds(opt, lo.data()) == NLOPT_SUCCESS &&
       nlopt_set_upper_bounds(opt, hi.data()) == NLOPT_SUCCESS &&
@@ -87,7 +96,9 @@ MpcController::~MpcController() = default;
 
 void MpcController::reset() {
   has_plan_ = false;
+  has_iterate_ = false;
   plan_start_ = 0.0;
+  iterate_start_ = 0.0;
   u_prev_.setZero();
   summary_ = MpcSolveSummary{};
 }
@@ -101,21 +112,28 @@ Input MpcController::plan_input_at(double elapsed) const {
   return Input(plan_[2 * k], plan_[2 * k + 1]);
 }
 
-void MpcController::shift_plan_into_guess(double elapsed) {
-  // New knot k sits at elapsed + k * step on the old plan's time axis. When the
-  // control period equals the step this is exactly the plan shifted one step;
-  // otherwise the neighbouring knots are blended linearly.
+void MpcController::warm_start(double t, const State& x_hat) {
   const int n = problem_.horizon();
+  const double elapsed = std::max(0.0, t - iterate_start_);
+  State x = x_hat;  // cold start: roll the go-to-goal law out over the horizon
   for (int k = 0; k < n; ++k) {
-    const double s = elapsed / problem_.step() + k;
-    const int j = static_cast<int>(std::floor(s + 1e-9));
     Input u;
-    if (j >= n - 1) {
-      u = Input(plan_[2 * (n - 1)], plan_[2 * (n - 1) + 1]);
+    if (!has_iterate_) {
+      u = go_to_goal_input(config_, bounds_, approach_distance_, x);
+      x = rk4_step<double>(x, u, problem_.step());
     } else {
-      const double f = std::max(0.0, s - j);
-      u = (1.0 - f) * Input(plan_[2 * j], plan_[2 * j + 1]) +
-          f * Input(plan_[2 * (j + 1)], plan_[2 * (j + 1) + 1]);
+      // New knot k sits at elapsed + k * step on the iterate's time axis. When
+      // the control period equals the step this is exactly the plan shifted
+      // one step; otherwise the neighbouring knots are blended linearly.
+      const double s = elapsed / problem_.step() + k;
+      const int j = static_cast<int>(std::floor(s + 1e-9));
+      if (j >= n - 1) {
+        u = Input(iterate_[2 * (n - 1)], iterate_[2 * (n - 1) + 1]);
+      } else {
+        const double f = std::max(0.0, s - j);
+        u = (1.0 - f) * Input(iterate_[2 * j], iterate_[2 * j + 1]) +
+            f * Input(iterate_[2 * (j + 1)], iterate_[2 * (j + 1) + 1]);
+      }
     }
     u = clip(u, bounds_);
     guess_[2 * k] = u(0);
@@ -125,19 +143,10 @@ void MpcController::shift_plan_into_guess(double elapsed) {
 
 ControllerOutput MpcController::compute(double t, const Eigen::Ref<const State>& x_hat) {
   summary_ = MpcSolveSummary{};
-  const double elapsed = has_plan_ ? std::max(0.0, t - plan_start_) : 0.0;
   bool solved = false;
   if (x_hat.allFinite() && std::isfinite(t)) {
-    if (has_plan_) {
-      shift_plan_into_guess(elapsed);
-      summary_.warm_started = true;
-    } else {
-      const Input zero = clip(Input::Zero(), bounds_);
-      for (int k = 0; k < problem_.horizon(); ++k) {
-        guess_[2 * k] = zero(0);
-        guess_[2 * k + 1] = zero(1);
-      }
-    }
+    summary_.warm_started = has_iterate_;
+    warm_start(t, x_hat);
     problem_.set_initial_state(x_hat);
     problem_.set_previous_input(u_prev_);
     solver_->bad_value = false;
@@ -145,10 +154,15 @@ ControllerOutput MpcController::compute(double t, const Eigen::Ref<const State>&
     const nlopt_result r = nlopt_optimize(solver_->opt.get(), guess_.data(), &cost);
     summary_.nlopt_result = static_cast<int>(r);
     summary_.evaluations = nlopt_get_numevals(solver_->opt.get());
-    solved = converged(r) && !solver_->bad_value && std::isfinite(cost) &&
-             std::all_of(guess_.begin(), guess_.end(), [](double v) { return std::isfinite(v); });
+    const bool usable = !solver_->bad_value && std::isfinite(cost) && all_finite(guess_);
+    if (usable && (converged(r) || limited(r))) {
+      iterate_ = guess_;  // same size: no allocation
+      iterate_start_ = t;
+      has_iterate_ = true;
+    }
+    solved = usable && converged(r);
     if (solved) {
-      std::copy(guess_.begin(), guess_.end(), plan_.begin());
+      plan_ = iterate_;  // same size: no allocation
       plan_start_ = t;
       has_plan_ = true;
       summary_.cost = cost;
@@ -162,7 +176,7 @@ ControllerOutput MpcController::compute(double t, const Eigen::Ref<const State>&
     out.status = ControllerStatus::kSolved;
   } else {
     // The previous plan, shifted to now; with none, the box point nearest zero.
-    out.u = has_plan_ ? plan_input_at(elapsed) : Input::Zero();
+    out.u = has_plan_ ? plan_input_at(std::max(0.0, t - plan_start_)) : Input::Zero();
     out.status = ControllerStatus::kFallback;
     summary_.fallback = true;
   }

@@ -50,15 +50,23 @@ class MpcController final : public PerformanceController {
  private:
   struct Solver;  // the NLopt side, kept out of this header
   Input plan_input_at(double elapsed) const;
-  void shift_plan_into_guess(double elapsed);
+  void warm_start(double t, const State& x_hat);
 
+  config::ControllerConfig config_;
   config::InputBounds bounds_;
+  double approach_distance_;
   MpcProblem problem_;
   std::unique_ptr<Solver> solver_;
   std::vector<double> plan_;  // accepted plan, sized once
   bool has_plan_ = false;
-  std::vector<double> guess_;  // initial guess, overwritten by the solution
   double plan_start_ = 0.0;
+  // The latest iterate: the plan, or the partial result of a solve that hit a
+  // limit. The next solve starts from it, so a hard cold start that needs more
+  // than max_iterations converges over a few periods instead of never.
+  std::vector<double> iterate_;
+  bool has_iterate_ = false;
+  double iterate_start_ = 0.0;
+  std::vector<double> guess_;  // initial guess, overwritten by the result
   Input u_prev_ = Input::Zero();
   MpcSolveSummary summary_;
 };

@@ -1,0 +1,91 @@
+// One warm-started MPC solve in a realistic closed loop: the paper's start,
+// goal and defaults, no obstacle term. Each benchmark iteration is the next
+// control period of a closed-loop run: the state advanced one period (exact
+// flow of the held input) and the solve warm-started from the previous one.
+// The run restarts (reset, untimed cold solve) when it has been through
+// kRunSteps periods. Per-solve times give median and p99 as counters.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "hocbf/config/scenario.hpp"
+#include "hocbf/control/goal_approach.hpp"
+#include "hocbf/control/mpc_controller.hpp"
+#include "hocbf/control/rk4.hpp"
+
+namespace {
+
+using hocbf::Input;
+using hocbf::State;
+
+constexpr int kRunSteps = 400;  // 20 s of 0.05 s periods: cruise, approach, settle
+
+// The plant: the held input over one period, by many fine RK4 steps (accurate
+// far beyond what the benchmark needs; it is not timed).
+State advance(State x, const Input& u, double period) {
+  constexpr int kSub = 20;
+  for (int i = 0; i < kSub; ++i) x = hocbf::control::rk4_step<double>(x, u, period / kSub);
+  return x;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+void BM_MpcWarmSolve(benchmark::State& state) {
+  hocbf::config::Scenario scenario;  // the paper's defaults
+  scenario.controller.horizon = static_cast<int>(state.range(0));
+  const double period = scenario.simulation.control_period;
+  hocbf::control::MpcController mpc(scenario.controller, scenario.input_bounds,
+                                    hocbf::control::kDefaultApproachDistance);
+  State x = scenario.initial_state;
+  int step = 0;
+  Input u = mpc.compute(0.0, x).u;  // cold start, untimed
+  std::vector<double> solve_us;
+  solve_us.reserve(1 << 16);
+  long evaluations = 0, fallbacks = 0;
+  for (auto _ : state) {
+    x = advance(x, u, period);
+    ++step;
+    const auto start = std::chrono::steady_clock::now();
+    const hocbf::control::ControllerOutput out = mpc.compute(step * period, x);
+    const auto stop = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(stop - start).count();
+    state.SetIterationTime(seconds);
+    solve_us.push_back(1e6 * seconds);
+    evaluations += out.iterations;
+    fallbacks += out.status == hocbf::control::ControllerStatus::kFallback;
+    u = out.u;
+    if (step == kRunSteps) {  // start the run again (untimed)
+      mpc.reset();
+      x = scenario.initial_state;
+      step = 0;
+      u = mpc.compute(0.0, x).u;
+    }
+  }
+  state.counters["median_us"] = percentile(solve_us, 0.5);
+  state.counters["p99_us"] = percentile(solve_us, 0.99);
+  state.counters["max_us"] = *std::max_element(solve_us.begin(), solve_us.end());
+  state.counters["evals_per_solve"] =
+      static_cast<double>(evaluations) / static_cast<double>(solve_us.size());
+  state.counters["fallback_fraction"] =
+      static_cast<double>(fallbacks) / static_cast<double>(solve_us.size());
+}
+
+// Horizon 20 is the default and the 1 ms target; 10..80 show the growth.
+BENCHMARK(BM_MpcWarmSolve)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->Arg(80)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(4 * kRunSteps);
+
+}  // namespace

@@ -3,12 +3,14 @@
 // control period of a closed-loop run: the state advanced one period (exact
 // flow of the held input) and the solve warm-started from the previous one.
 // The run restarts (reset, untimed cold solve) when it has been through
-// kRunSteps periods. Per-solve times give median and p99 as counters.
+// kRunSteps periods. Per-solve wall and thread-CPU times give median and p99
+// as counters (median_us, p99_us, median_cpu_us, p99_cpu_us).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <vector>
 
 #include "hocbf/config/scenario.hpp"
@@ -31,6 +33,14 @@ State advance(State x, const Input& u, double period) {
   return x;
 }
 
+// CPU time of this thread: unlike wall time it does not count the periods
+// the scheduler gives the core to another process (this machine is shared).
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
@@ -38,8 +48,24 @@ double percentile(std::vector<double> v, double q) {
   return v[k];
 }
 
-void BM_MpcWarmSolve(benchmark::State& state) {
-  hocbf::config::Scenario scenario;  // the paper's defaults
+// The MPC weights tuned for the paper's scenario (docs/mpc.md), requested as
+// the defaults of config::MpcWeights; until scenario.hpp has them, set here.
+hocbf::config::Scenario paper_scenario() {
+  hocbf::config::Scenario scenario;
+  hocbf::config::MpcWeights& w = scenario.controller.weights;
+  w.goal = 0.2;
+  w.speed = 10.0;
+  w.effort_a = 0.05;
+  w.effort_omega = 0.1;
+  w.rate_a = 0.1;
+  w.rate_omega = 0.5;
+  w.terminal = 1.0;
+  return scenario;
+}
+
+void BM_MpcWarmSolve(benchmark::State& state, const char* algorithm) {
+  hocbf::config::Scenario scenario = paper_scenario();
+  scenario.controller.algorithm = algorithm;
   scenario.controller.horizon = static_cast<int>(state.range(0));
   const double period = scenario.simulation.control_period;
   hocbf::control::MpcController mpc(scenario.controller, scenario.input_bounds,
@@ -47,15 +73,18 @@ void BM_MpcWarmSolve(benchmark::State& state) {
   State x = scenario.initial_state;
   int step = 0;
   Input u = mpc.compute(0.0, x).u;  // cold start, untimed
-  std::vector<double> solve_us;
+  std::vector<double> solve_us, solve_cpu_us;
   solve_us.reserve(1 << 16);
+  solve_cpu_us.reserve(1 << 16);
   long evaluations = 0, fallbacks = 0;
   for (auto _ : state) {
     x = advance(x, u, period);
     ++step;
+    const double cpu_start = thread_cpu_seconds();
     const auto start = std::chrono::steady_clock::now();
     const hocbf::control::ControllerOutput out = mpc.compute(step * period, x);
     const auto stop = std::chrono::steady_clock::now();
+    solve_cpu_us.push_back(1e6 * (thread_cpu_seconds() - cpu_start));
     const double seconds = std::chrono::duration<double>(stop - start).count();
     state.SetIterationTime(seconds);
     solve_us.push_back(1e6 * seconds);
@@ -71,6 +100,8 @@ void BM_MpcWarmSolve(benchmark::State& state) {
   }
   state.counters["median_us"] = percentile(solve_us, 0.5);
   state.counters["p99_us"] = percentile(solve_us, 0.99);
+  state.counters["median_cpu_us"] = percentile(solve_cpu_us, 0.5);
+  state.counters["p99_cpu_us"] = percentile(solve_cpu_us, 0.99);
   state.counters["max_us"] = *std::max_element(solve_us.begin(), solve_us.end());
   state.counters["evals_per_solve"] =
       static_cast<double>(evaluations) / static_cast<double>(solve_us.size());
@@ -79,7 +110,16 @@ void BM_MpcWarmSolve(benchmark::State& state) {
 }
 
 // Horizon 20 is the default and the 1 ms target; 10..80 show the growth.
-BENCHMARK(BM_MpcWarmSolve)
+// LD_SLSQP is the default algorithm; LD_LBFGS is shown for comparison.
+BENCHMARK_CAPTURE(BM_MpcWarmSolve, slsqp, "LD_SLSQP")
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->Arg(80)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(4 * kRunSteps);
+BENCHMARK_CAPTURE(BM_MpcWarmSolve, lbfgs, "LD_LBFGS")
     ->Arg(10)
     ->Arg(20)
     ->Arg(40)

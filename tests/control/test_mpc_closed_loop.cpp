@@ -2,6 +2,7 @@
 // the goal and settles there without oscillating, inputs always in the box.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -82,7 +83,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"facing_away", State(2.0, 0.0, 0.0, -3.0 * M_PI / 4)},
                       Case{"wrapped_heading", State(0.0, 5.0, 1.0, 4.0 * M_PI)},
                       Case{"fast_side_on", State(25.0, 5.0, 4.0, M_PI)}),
-    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<Case>& param_info) {
+      return std::string(param_info.param.name);
+    });
 
 TEST(MpcClosedLoop, CruisesNearTheReferenceSpeed) {
   const config::Scenario scenario = testing::paper_scenario();
@@ -94,6 +97,20 @@ TEST(MpcClosedLoop, CruisesNearTheReferenceSpeed) {
       EXPECT_NEAR(s.x(2), scenario.controller.speed_ref, 0.5) << "t = " << s.t;
     }
   }
+}
+
+TEST(MpcClosedLoop, IgnoresTheObstacle) {
+  // Safety-agnostic on purpose: from the paper's start the MPC drives straight
+  // through the paper's obstacle (centre 1.41 m off the straight line to the goal).
+  const config::Scenario scenario = testing::paper_scenario();
+  ASSERT_EQ(scenario.obstacles.size(), 1u);
+  const config::Obstacle& obstacle = scenario.obstacles.front();
+  MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
+  const auto samples = testing::run_closed_loop(mpc, scenario.initial_state, 15.0);
+  double closest = 1e9;
+  for (const auto& s : samples)
+    closest = std::min(closest, (s.x.head<2>() - obstacle.center).norm());
+  EXPECT_LT(closest, obstacle.radius - 0.5);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/control/goal_approach.hpp"
 #include "hocbf/control/mpc_controller.hpp"
+#include "hocbf/errors.hpp"
 #include "recommended_weights.hpp"
 
 namespace hocbf::control {
@@ -145,8 +146,12 @@ INSTANTIATE_TEST_SUITE_P(Gradient, MpcAlgorithms,
 TEST(MpcController, RejectsAnUnsupportedAlgorithm) {
   config::Scenario scenario = testing::paper_scenario();
   scenario.controller.algorithm = "LN_COBYLA";
-  EXPECT_ANY_THROW(
-      MpcController(scenario.controller, scenario.input_bounds, kDefaultApproachDistance));
+  EXPECT_THROW(MpcController(scenario.controller, scenario.input_bounds, kDefaultApproachDistance),
+               InputError);
+  scenario.controller.algorithm = "LD_SLSQP";
+  scenario.controller.horizon = -3;
+  EXPECT_THROW(MpcController(scenario.controller, scenario.input_bounds, kDefaultApproachDistance),
+               InputError);
 }
 
 }  // namespace

@@ -53,6 +53,18 @@ bool converged(nlopt_result r) {
 
 bool limited(nlopt_result r) { return r == NLOPT_MAXEVAL_REACHED || r == NLOPT_MAXTIME_REACHED; }
 
+// The constructor's preconditions (validate_controller reports them with key
+// paths before a run; this guards direct construction).
+const config::ControllerConfig& checked(const config::ControllerConfig& c) {
+  if (c.horizon < 1) throw InputError("controller.horizon: must be >= 1");
+  if (!(c.step > 0.0) || !std::isfinite(c.step)) throw InputError("controller.step: must be > 0");
+  if (!is_supported_mpc_algorithm(c.algorithm)) {
+    throw InputError("controller.algorithm: '" + c.algorithm +
+                     "' is not a supported gradient-based NLopt algorithm");
+  }
+  return c;
+}
+
 bool all_finite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
@@ -60,7 +72,7 @@ bool all_finite(const std::vector<double>& v) {
 
 MpcController::MpcController(const config::ControllerConfig& config,
                              const config::InputBounds& bounds, double approach_distance)
-    : config_(config),
+    : config_(checked(config)),
       bounds_(bounds),
       approach_distance_(approach_distance),
       problem_(config.horizon, config.step, cost_parameters(config, approach_distance)),
@@ -68,10 +80,6 @@ MpcController::MpcController(const config::ControllerConfig& config,
       plan_(static_cast<std::size_t>(problem_.num_variables()), 0.0),
       iterate_(plan_.size(), 0.0),
       guess_(plan_.size(), 0.0) {
-  if (!is_supported_mpc_algorithm(config.algorithm)) {
-    throw InputError("controller.algorithm: '" + config.algorithm +
-                     "' is not a supported gradient-based NLopt algorithm");
-  }
   const unsigned n = static_cast<unsigned>(problem_.num_variables());
   solver_->opt.reset(nlopt_create(nlopt_algorithm_from_string(config.algorithm.c_str()), n));
   if (!solver_->opt) throw RuntimeFailure("nlopt_create failed for the MPC");

@@ -2,8 +2,11 @@
 // The paper's performance controller: nonlinear MPC of the unicycle on the
 // estimate, safety-agnostic on purpose (no obstacle term; the filter corrects
 // it). Each compute() warm-starts NLopt from the previous plan shifted by the
-// time elapsed, and falls back to that shifted plan when the solve fails or
-// hits a limit; it never throws for a solver failure. docs/mpc.md.
+// time elapsed (a cold start from a rollout of the go-to-goal law), and falls
+// back to the previous plan, shifted, when the solve fails or hits a limit
+// (controller.max_iterations caps NLopt's cost+gradient evaluations,
+// controller.max_time its wall time); it never throws for a solver failure.
+// docs/mpc.md.
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -20,13 +23,14 @@ struct MpcSolveSummary {
   int nlopt_result = 0;       ///< the nlopt_result code of nlopt_optimize
   int evaluations = 0;        ///< cost/gradient evaluations
   double cost = 0.0;          ///< cost of the solution (when not a fallback)
-  bool warm_started = false;  ///< the initial guess came from a previous plan
+  bool warm_started = false;  ///< the initial guess came from a previous solve
   bool fallback = false;      ///< the previous plan, shifted, was used
 };
 
 class MpcController final : public PerformanceController {
  public:
-  /// config must have passed validate_controller; bounds lo <= hi.
+  /// config should have passed validate_controller; bounds lo <= hi. Throws
+  /// InputError for a horizon < 1, a step <= 0 or an unsupported algorithm.
   /// approach_distance: see goal_approach.hpp (a scenario key is requested).
   MpcController(const config::ControllerConfig& config, const config::InputBounds& bounds,
                 double approach_distance);

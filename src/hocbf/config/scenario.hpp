@@ -39,14 +39,17 @@ struct SensingConfig {
 
 enum class ControllerType { kMpc, kGoToGoal };
 
+// MPC cost weights (docs/mpc.md). Stage terms are integrals over the horizon
+// (dt * w * term); the goal and terminal terms are pseudo-Huber in the
+// distance d to the goal: d^2 within about approach_distance, linear beyond.
 struct MpcWeights {
-  double goal = 1.0;          ///< stage weight on squared distance to the goal (1/m^2)
-  double speed = 0.5;         ///< stage weight on (v - speed_ref)^2
+  double goal = 0.2;          ///< stage weight on the goal penalty (1/(m^2 s))
+  double speed = 10.0;        ///< stage weight on (v - v_ref(d))^2, v_ref tapering to 0 at the goal
   double effort_a = 0.05;     ///< stage weight on a^2
   double effort_omega = 0.1;  ///< stage weight on omega^2
-  double rate_a = 0.1;        ///< weight on (a_k - a_{k-1})^2
-  double rate_omega = 0.5;    ///< weight on (omega_k - omega_{k-1})^2
-  double terminal = 10.0;     ///< weight on the squared terminal distance to the goal
+  double rate_a = 0.1;        ///< stage weight on (da/dt)^2, i.e. (w/dt) (a_k - a_{k-1})^2
+  double rate_omega = 0.5;    ///< stage weight on (domega/dt)^2
+  double terminal = 1.0;      ///< weight on the goal penalty at the end of the horizon
 };
 
 struct ControllerConfig {
@@ -54,6 +57,9 @@ struct ControllerConfig {
   Vec2 goal{20.0, 20.0};       ///< m
   double goal_tolerance = 0.5;  ///< m, reached_goal when the true position is this close
   double speed_ref = 2.0;       ///< m/s, cruise speed the MPC tracks far from the goal
+  /// m, distance over which the reference speed tapers to 0 and the goal cost
+  /// turns from quadratic to linear (go_to_goal slows down over it too)
+  double approach_distance = 2.0;
   // go_to_goal feedback gains
   double k_speed = 1.0;    ///< 1/s
   double k_heading = 2.0;  ///< 1/s
@@ -62,8 +68,11 @@ struct ControllerConfig {
   double step = 0.1;    ///< s per horizon step
   MpcWeights weights;
   std::string algorithm = "LD_SLSQP";  ///< any gradient-based NLopt algorithm name
-  int max_iterations = 100;
-  double max_time = 0.05;     ///< s per solve
+  int max_iterations = 100;  ///< cap on NLopt cost/gradient evaluations per solve
+  /// s per solve. A safety net only: a solve stopped by the clock depends on
+  /// the machine's load, so runs are reproducible only while the evaluation
+  /// cap binds first (it does, by far, at the defaults).
+  double max_time = 1.0;
   double tolerance = 1e-6;    ///< relative tolerance on the cost
 };
 

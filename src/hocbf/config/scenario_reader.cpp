@@ -333,6 +333,7 @@ void read_controller(MapReader& r, ControllerConfig& c) {
   if (r.numbers("goal", goal, 2, "[x, y] in m")) c.goal = Vec2(goal[0], goal[1]);
   r.number("goal_tolerance", c.goal_tolerance, kPositive);
   r.number("speed_ref", c.speed_ref, kNonNegative);
+  r.number("approach_distance", c.approach_distance, kPositive);
   r.number("k_speed", c.k_speed, kPositive);
   r.number("k_heading", c.k_heading, kPositive);
   r.integer("horizon", c.horizon, 1, 1000);

@@ -13,11 +13,11 @@ std::unique_ptr<PerformanceController> make_performance_controller(
   switch (c.type) {
     case config::ControllerType::kGoToGoal:
       return std::make_unique<GoToGoalController>(c, scenario.input_bounds,
-                                                  kDefaultApproachDistance);
+                                                  c.approach_distance);
     case config::ControllerType::kMpc:
       break;
   }
-  return std::make_unique<MpcController>(c, scenario.input_bounds, kDefaultApproachDistance);
+  return std::make_unique<MpcController>(c, scenario.input_bounds, c.approach_distance);
 }
 
 }  // namespace hocbf::control

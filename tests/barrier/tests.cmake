@@ -1,1 +1,2 @@
 # Tests of the barrier concern.
+hocbf_add_test(test_barrier barrier/test_derivative_chain.cpp)

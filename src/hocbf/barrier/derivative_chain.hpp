@@ -1,0 +1,317 @@
+#pragma once
+// The HOCBF derivative chain of a barrier h along a control-affine model
+// x' = f(x) + g(x) u (DESIGN.md section 1, eq. 9 and 11):
+//   psi_0 = h,   psi_i = Lf psi_{i-1} + alpha_i(psi_{i-1})   (i < m, Lg psi_{i-1} = 0)
+//   c(x, u) = Lf psi_{m-1} + Lg psi_{m-1} u + alpha_m(psi_{m-1}) = F(x) + G(x) u
+// with F = Lf^m h + O(h) + alpha_m(psi_{m-1}) and G = Lg Lf^{m-1} h, because the
+// lower terms of psi_{m-1} have relative degree > 1 and add nothing to Lg.
+//
+// Every derivative comes from nested forward-mode dual numbers through the
+// templated model and barrier: a Lie derivative along f (or a column of g) is
+// the directional derivative seeded with that vector, so psi_i costs one more
+// nesting level than psi_{i-1}. The relative degree m is a runtime value
+// (found from the model and barrier) dispatched to compile-time depths 1..4.
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+#include "hocbf/barrier/class_k.hpp"
+#include "hocbf/barrier/dual.hpp"
+
+namespace hocbf::barrier {
+
+namespace detail {
+
+/// fn evaluated at x + dir e (e^2 = 0): the value and the directional derivative.
+template <class S, int N, class Fn>
+auto seeded(const Fn& fn, const Eigen::Matrix<S, N, 1>& x, const Eigen::Matrix<S, N, 1>& dir) {
+  Eigen::Matrix<Dual<S>, N, 1> xd;
+  for (int j = 0; j < N; ++j) xd(j) = Dual<S>(x(j), dir(j));
+  return fn(xd);
+}
+
+template <class Barrier>
+struct BarrierValue {
+  const Barrier* barrier;
+  template <class X>
+  typename X::Scalar operator()(const X& x) const {
+    return barrier->template value<typename X::Scalar>(x);
+  }
+};
+
+/// psi_I of the chain, for any scalar.
+template <class Model, class Barrier, int I>
+struct Psi {
+  const Barrier* barrier;
+  const ClassK* class_k;
+  template <class X>
+  typename X::Scalar operator()(const X& x) const {
+    using S = typename X::Scalar;
+    if constexpr (I == 0) {
+      return barrier->template value<S>(x);
+    } else {
+      const auto r =
+          seeded(Psi<Model, Barrier, I - 1>{barrier, class_k}, x, Model::template drift<S>(x));
+      return r.d + class_k->apply(I, r.v);  // Lf psi_{I-1} + alpha_I(psi_{I-1})
+    }
+  }
+};
+
+/// The N-fold Lie derivative Lf^N fn, for any scalar.
+template <class Model, int N, class Fn>
+struct LieF {
+  Fn fn;
+  template <class X>
+  typename X::Scalar operator()(const X& x) const {
+    using S = typename X::Scalar;
+    if constexpr (N == 0) {
+      return fn(x);
+    } else {
+      return seeded(LieF<Model, N - 1, Fn>{fn}, x, Model::template drift<S>(x)).d;
+    }
+  }
+};
+
+/// alpha_order o fn.
+template <class Fn>
+struct AlphaOf {
+  Fn fn;
+  const ClassK* class_k;
+  int order;
+  template <class X>
+  typename X::Scalar operator()(const X& x) const {
+    return class_k->apply(order, fn(x));
+  }
+};
+
+}  // namespace detail
+
+template <class Model, class Barrier>
+class DerivativeChain {
+ public:
+  static constexpr int kN = Model::kStateDim;
+  static constexpr int kU = Model::kInputDim;
+  template <class S>
+  using StateT = Eigen::Matrix<S, kN, 1>;
+  template <class S>
+  using InputT = Eigen::Matrix<S, kU, 1>;
+  using StateVec = StateT<double>;
+  using InputVec = InputT<double>;
+
+  /// Every piece of the chain at one state, on scalar S.
+  template <class S>
+  struct TermsT {
+    int relative_degree = 0;
+    std::array<S, kMaxRelativeDegree> psi{};  ///< psi_0..psi_{m-1} (the rest 0)
+    S lf_m_h{};                               ///< Lf^m h
+    InputT<S> lg_lf_m1_h;                     ///< Lg Lf^{m-1} h, the G of the condition
+    S o_h{};                                  ///< O(h) = Lf psi_{m-1} - Lf^m h
+    S alpha_m_psi{};                          ///< alpha_m(psi_{m-1})
+    S F{};                                    ///< Lf^m h + O(h) + alpha_m(psi_{m-1})
+    /// The functions whose Lipschitz constants add up to L_sum, in the order
+    /// [Lf^m h, Lf^1(alpha_{m-1} o psi_{m-2}), ..., Lf^{m-1}(alpha_1 o psi_0),
+    /// alpha_m o psi_{m-1}]: m + 1 entries. Their sum is F.
+    std::array<S, kMaxRelativeDegree + 1> sum_terms{};
+  };
+  using Terms = TermsT<double>;
+
+  /// The condition c(x, u) = F + G u.
+  struct Condition {
+    double F = 0.0;
+    InputVec G = InputVec::Zero();
+  };
+
+  /// How fast each term changes with the components the error touches, at x:
+  /// Euclidean norms of the gradients restricted to those components, and the
+  /// spectral norm of the Jacobian of G (what multiplies ||u|| in the bound).
+  struct Sensitivity {
+    std::array<double, kMaxRelativeDegree> psi_gradient{};
+    std::array<double, kMaxRelativeDegree + 1> sum_term_gradient{};
+    double g_jacobian = 0.0;
+  };
+
+  DerivativeChain(const Barrier& barrier, const ClassK& class_k, int relative_degree)
+      : barrier_(barrier), class_k_(class_k), m_(relative_degree) {
+    if (m_ < 1 || m_ > kMaxRelativeDegree) {
+      throw std::logic_error("DerivativeChain: relative degree out of range");
+    }
+  }
+
+  int relative_degree() const { return m_; }
+  const Barrier& barrier() const { return barrier_; }
+  const ClassK& class_k() const { return class_k_; }
+
+  /// The relative degree: the smallest m with Lg Lf^{m-1} h not identically 0,
+  /// judged at the probe states (|Lg psi_{m-1}| above tol at one of them).
+  /// Returns 0 when Lg psi_i vanishes at every probe for every i < 4.
+  static int find_relative_degree(const Barrier& barrier, const ClassK& class_k,
+                                  const std::vector<StateVec>& probes, double tol = 1e-10) {
+    return find_from<0>(barrier, class_k, probes, tol);
+  }
+
+  /// x0 and deterministic states around it (a Halton set in x0 +- 5 per
+  /// component): generic points at which "identically zero" is judged.
+  static std::vector<StateVec> default_probes(const StateVec& x0) {
+    std::vector<StateVec> probes{x0};
+    constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29};
+    for (int k = 1; k <= 16; ++k) {
+      StateVec x = x0;
+      for (int j = 0; j < kN; ++j) x(j) += 10.0 * (halton(k, kPrimes[j % 10]) - 0.5);
+      probes.push_back(x);
+    }
+    return probes;
+  }
+
+  /// F and G at x: what the filter needs each step (1 + kU evaluations of psi_{m-1}).
+  Condition condition(const StateVec& x) const {
+    return dispatch([&](auto mc) { return condition_at<decltype(mc)::value>(x); });
+  }
+
+  /// Every term at x.
+  Terms terms(const StateVec& x) const {
+    return dispatch([&](auto mc) { return terms_at<decltype(mc)::value, double>(x); });
+  }
+
+  /// psi_i(x), i < m.
+  double psi(int i, const StateVec& x) const { return terms(x).psi[static_cast<size_t>(i)]; }
+
+  /// Gradient norms over the state components listed (indices into x).
+  Sensitivity sensitivity(const StateVec& x, const std::vector<int>& components) const {
+    return dispatch([&](auto mc) { return sensitivity_at<decltype(mc)::value>(x, components); });
+  }
+
+ private:
+  template <class Fn>
+  auto dispatch(Fn&& fn) const {
+    switch (m_) {
+      case 1:
+        return fn(std::integral_constant<int, 1>{});
+      case 2:
+        return fn(std::integral_constant<int, 2>{});
+      case 3:
+        return fn(std::integral_constant<int, 3>{});
+      default:
+        return fn(std::integral_constant<int, 4>{});
+    }
+  }
+
+  static double halton(int index, int base) {
+    double f = 1.0, r = 0.0;
+    for (int i = index; i > 0; i /= base) {
+      f /= base;
+      r += f * (i % base);
+    }
+    return r;
+  }
+
+  template <int I>
+  static int find_from(const Barrier& barrier, const ClassK& class_k,
+                       const std::vector<StateVec>& probes, double tol) {
+    if constexpr (I >= kMaxRelativeDegree) {
+      return 0;
+    } else {
+      const detail::Psi<Model, Barrier, I> psi{&barrier, &class_k};
+      for (const StateVec& x : probes) {
+        const auto g = Model::template input_matrix<double>(x);
+        for (int k = 0; k < kU; ++k) {
+          const StateVec dir = g.col(k);
+          const auto r = detail::seeded(psi, x, dir);
+          if (!(std::abs(r.d) <= tol * (1.0 + std::abs(r.v)))) return I + 1;
+        }
+      }
+      return find_from<I + 1>(barrier, class_k, probes, tol);
+    }
+  }
+
+  template <int M>
+  Condition condition_at(const StateVec& x) const {
+    const detail::Psi<Model, Barrier, M - 1> top{&barrier_, &class_k_};
+    const auto along_f = detail::seeded(top, x, Model::template drift<double>(x));
+    Condition c;
+    c.F = along_f.d + class_k_.apply(M, along_f.v);
+    const auto g = Model::template input_matrix<double>(x);
+    for (int k = 0; k < kU; ++k) {
+      const StateVec dir = g.col(k);
+      c.G(k) = detail::seeded(top, x, dir).d;
+    }
+    return c;
+  }
+
+  template <int I, int M, class S>
+  void fill_levels(TermsT<S>& t, const StateT<S>& x) const {
+    if constexpr (I < M) {
+      const detail::Psi<Model, Barrier, I> psi{&barrier_, &class_k_};
+      t.psi[I] = psi(x);
+      if constexpr (I >= 1) {
+        // sum term i = M - I: Lf^{M-I}(alpha_I o psi_{I-1})
+        using Lower = detail::Psi<Model, Barrier, I - 1>;
+        const detail::AlphaOf<Lower> alpha_of{Lower{&barrier_, &class_k_}, &class_k_, I};
+        t.sum_terms[M - I] = detail::LieF<Model, M - I, detail::AlphaOf<Lower>>{alpha_of}(x);
+      }
+      fill_levels<I + 1, M>(t, x);
+    }
+  }
+
+  template <int M, class S>
+  TermsT<S> terms_at(const StateT<S>& x) const {
+    TermsT<S> t;
+    t.relative_degree = M;
+    fill_levels<0, M>(t, x);
+    const detail::Psi<Model, Barrier, M - 1> top{&barrier_, &class_k_};
+    const auto along_f = detail::seeded(top, x, Model::template drift<S>(x));
+    const auto g = Model::template input_matrix<S>(x);
+    for (int k = 0; k < kU; ++k) {
+      const StateT<S> dir = g.col(k);
+      t.lg_lf_m1_h(k) = detail::seeded(top, x, dir).d;
+    }
+    using H = detail::BarrierValue<Barrier>;
+    t.lf_m_h = detail::LieF<Model, M, H>{H{&barrier_}}(x);
+    t.o_h = along_f.d - t.lf_m_h;
+    t.alpha_m_psi = class_k_.apply(M, along_f.v);
+    t.F = along_f.d + t.alpha_m_psi;
+    t.sum_terms[0] = t.lf_m_h;
+    t.sum_terms[M] = t.alpha_m_psi;
+    return t;
+  }
+
+  template <int M>
+  Sensitivity sensitivity_at(const StateVec& x, const std::vector<int>& components) const {
+    using D = Dual<double>;
+    const int nc = static_cast<int>(components.size());
+    std::array<std::array<double, kN>, kMaxRelativeDegree + 1> sum_grad{};
+    std::array<std::array<double, kN>, kMaxRelativeDegree> psi_grad{};
+    Eigen::Matrix<double, kU, kN> jg = Eigen::Matrix<double, kU, kN>::Zero();
+    for (int c = 0; c < nc; ++c) {
+      StateT<D> xd;
+      for (int j = 0; j < kN; ++j) xd(j) = D(x(j), j == components[c] ? 1.0 : 0.0);
+      const TermsT<D> t = terms_at<M, D>(xd);
+      for (int i = 0; i < M; ++i) psi_grad[i][c] = t.psi[i].d;
+      for (int i = 0; i <= M; ++i) sum_grad[i][c] = t.sum_terms[i].d;
+      for (int k = 0; k < kU; ++k) jg(k, c) = t.lg_lf_m1_h(k).d;
+    }
+    auto norm = [nc](const std::array<double, kN>& g) {
+      double s = 0.0;
+      for (int c = 0; c < nc; ++c) s += g[c] * g[c];
+      return std::sqrt(s);
+    };
+    Sensitivity out;
+    for (int i = 0; i < M; ++i) out.psi_gradient[i] = norm(psi_grad[i]);
+    for (int i = 0; i <= M; ++i) out.sum_term_gradient[i] = norm(sum_grad[i]);
+    // spectral norm: sqrt of the largest eigenvalue of J J^T (kU x kU)
+    const Eigen::Matrix<double, kU, kU> jjt = jg * jg.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kU, kU>> es(jjt, Eigen::EigenvaluesOnly);
+    out.g_jacobian = std::sqrt(std::max(0.0, es.eigenvalues().maxCoeff()));
+    return out;
+  }
+
+  Barrier barrier_;
+  ClassK class_k_;
+  int m_;
+};
+
+}  // namespace hocbf::barrier

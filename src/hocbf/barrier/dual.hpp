@@ -1,0 +1,131 @@
+#pragma once
+// A forward-mode dual number a + b e (e^2 = 0), nestable: Dual<Dual<double>>
+// carries mixed second derivatives. The barrier chain uses one tangent per
+// level (a directional derivative along f, or along a column of g), so the
+// nesting depth equals the number of Lie derivatives taken.
+//
+// Operators are hidden friends so that a plain double (or any lower-level
+// scalar) converts implicitly on either side, and so that ADL finds sin/cos/...
+// for every nesting level.
+#include <Eigen/Core>
+#include <cmath>
+#include <type_traits>
+
+namespace hocbf::barrier {
+
+template <class T>
+struct Dual {
+  T v{};  ///< value
+  T d{};  ///< derivative along the seeded direction
+
+  Dual() = default;
+  Dual(const T& value, const T& derivative) : v(value), d(derivative) {}
+  /// A constant: any scalar convertible to T (double, int, a lower-level Dual).
+  template <class U, class = std::enable_if_t<std::is_convertible_v<U, T>>>
+  Dual(const U& c) : v(static_cast<T>(c)), d(T(0)) {}  // NOLINT: implicit by design
+
+  Dual& operator+=(const Dual& b) { return *this = *this + b; }
+  Dual& operator-=(const Dual& b) { return *this = *this - b; }
+  Dual& operator*=(const Dual& b) { return *this = *this * b; }
+  Dual& operator/=(const Dual& b) { return *this = *this / b; }
+
+  friend Dual operator+(const Dual& a, const Dual& b) { return {a.v + b.v, a.d + b.d}; }
+  friend Dual operator-(const Dual& a, const Dual& b) { return {a.v - b.v, a.d - b.d}; }
+  friend Dual operator-(const Dual& a) { return {-a.v, -a.d}; }
+  friend Dual operator+(const Dual& a) { return a; }
+  friend Dual operator*(const Dual& a, const Dual& b) { return {a.v * b.v, a.d * b.v + a.v * b.d}; }
+  friend Dual operator/(const Dual& a, const Dual& b) {
+    const T inv = T(1) / b.v;
+    return {a.v * inv, (a.d - a.v * inv * b.d) * inv};
+  }
+  // Comparisons look at the value only (branches in h or alpha pick a piece).
+  friend bool operator<(const Dual& a, const Dual& b) { return a.v < b.v; }
+  friend bool operator>(const Dual& a, const Dual& b) { return a.v > b.v; }
+  friend bool operator<=(const Dual& a, const Dual& b) { return a.v <= b.v; }
+  friend bool operator>=(const Dual& a, const Dual& b) { return a.v >= b.v; }
+  friend bool operator==(const Dual& a, const Dual& b) { return a.v == b.v; }
+  friend bool operator!=(const Dual& a, const Dual& b) { return a.v != b.v; }
+
+  friend Dual sin(const Dual& a) {
+    using std::cos;
+    using std::sin;
+    return {sin(a.v), cos(a.v) * a.d};
+  }
+  friend Dual cos(const Dual& a) {
+    using std::cos;
+    using std::sin;
+    return {cos(a.v), -sin(a.v) * a.d};
+  }
+  friend Dual exp(const Dual& a) {
+    using std::exp;
+    const T e = exp(a.v);
+    return {e, e * a.d};
+  }
+  friend Dual sqrt(const Dual& a) {
+    using std::sqrt;
+    const T s = sqrt(a.v);
+    return {s, a.d / (T(2) * s)};
+  }
+  /// |a|, with the derivative sign(a) a' (0 at a = 0: a valid subgradient).
+  friend Dual abs(const Dual& a) {
+    if (a.v > T(0)) return a;
+    if (a.v < T(0)) return -a;
+    return {a.v, T(0)};
+  }
+};
+
+/// The value at the bottom of any nesting (for printing and tests).
+inline double value_of(double x) { return x; }
+template <class T>
+double value_of(const Dual<T>& x) {
+  return value_of(x.v);
+}
+
+/// sign(s) |s|^k, the power class-K function without the penalty. Defined as 0
+/// at s = 0 for every k so that no 0 * inf appears in nested derivatives.
+inline double signed_power(double s, double k) {
+  if (s == 0.0) return 0.0;
+  return std::copysign(std::pow(std::abs(s), k), s);
+}
+/// |s|^k (k >= 0).
+inline double abs_power(double s, double k) { return k == 0.0 ? 1.0 : std::pow(std::abs(s), k); }
+
+template <class T>
+Dual<T> abs_power(const Dual<T>& s, double k);
+
+template <class T>
+Dual<T> signed_power(const Dual<T>& s, double k) {
+  // d/ds sign(s)|s|^k = k |s|^(k-1)
+  return {signed_power(s.v, k), T(k) * abs_power(s.v, k - 1.0) * s.d};
+}
+template <class T>
+Dual<T> abs_power(const Dual<T>& s, double k) {
+  if (k == 0.0) return Dual<T>(T(1));
+  // d/ds |s|^k = k sign(s)|s|^(k-1)
+  return {abs_power(s.v, k), T(k) * signed_power(s.v, k - 1.0) * s.d};
+}
+
+}  // namespace hocbf::barrier
+
+namespace Eigen {
+// Lets Eigen's fixed-size matrices hold dual numbers (products, sums).
+template <class T>
+struct NumTraits<hocbf::barrier::Dual<T>> : NumTraits<T> {
+  using Real = hocbf::barrier::Dual<T>;
+  using NonInteger = hocbf::barrier::Dual<T>;
+  using Nested = hocbf::barrier::Dual<T>;
+  using Literal = hocbf::barrier::Dual<T>;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 2 * NumTraits<T>::ReadCost,
+    AddCost = 2 * NumTraits<T>::AddCost,
+    MulCost = 3 * NumTraits<T>::MulCost + NumTraits<T>::AddCost
+  };
+  static inline Real epsilon() { return Real(NumTraits<T>::epsilon()); }
+  static inline Real dummy_precision() { return Real(NumTraits<T>::dummy_precision()); }
+  static inline int digits10() { return NumTraits<T>::digits10(); }
+};
+}  // namespace Eigen

@@ -1,0 +1,35 @@
+#include "hocbf/robust/lipschitz.hpp"
+
+#include <cmath>
+
+namespace hocbf::robust {
+
+LipschitzBounds analytic_unicycle_circle(const State& x_hat, const Vec2& center, double p1,
+                                         double p2, double eps) {
+  const double v = x_hat(2);
+  const Vec2 n(std::cos(x_hat(3)), std::sin(x_hat(3)));
+  const Vec2 d_hat = x_hat.head<2>() - center;
+  LipschitzBounds out;
+  // Lf^2 h = 2 v^2 does not depend on position.
+  const double l_lf2h = 0.0;
+  // Lf(alpha_1 o h) = 2 p1 v d.n: gradient 2 p1 v n in position.
+  const double l_lf_alpha1_h = 2.0 * p1 * std::abs(v);
+  // alpha_2 o psi_1 = p2 (2 v d.n + p1 (|d|^2 - D^2)): gradient p2 (2 v n + 2 p1 d),
+  // whose norm over |d - d_hat| <= eps is at most p2 ||2 v n + 2 p1 d_hat|| + 2 p1 p2 eps.
+  const double l_alpha2_psi1 = p2 * (2.0 * v * n + 2.0 * p1 * d_hat).norm() + 2.0 * p1 * p2 * eps;
+  out.l_sum = l_lf2h + l_lf_alpha1_h + l_alpha2_psi1;
+  // Lg Lf h = [2 d.n, 2 v d.n_perp] is linear in d with Jacobian rows 2 n and
+  // 2 v n_perp (orthogonal): spectral norm 2 max(1, |v|).
+  out.l_g = 2.0 * std::max(1.0, std::abs(v));
+  return out;
+}
+
+std::array<double, 2> analytic_unicycle_circle_psi(const State& x_hat, const Vec2& center,
+                                                   double p1, double eps) {
+  const double v = x_hat(2);
+  const Vec2 n(std::cos(x_hat(3)), std::sin(x_hat(3)));
+  const Vec2 d_hat = x_hat.head<2>() - center;
+  return {2.0 * (d_hat.norm() + eps), (2.0 * v * n + 2.0 * p1 * d_hat).norm() + 2.0 * p1 * eps};
+}
+
+}  // namespace hocbf::robust

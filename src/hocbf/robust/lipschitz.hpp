@@ -1,0 +1,85 @@
+#pragma once
+// Lipschitz constants of the HO-MR-CBF condition's terms with respect to the
+// state components the measurement error touches, valid over the eps-ball
+// around the estimate (DESIGN.md section 1; docs/math.md derives the analytic
+// ones):
+//   L_sum = L[Lf^m h] + sum_{i=1}^{m-1} L[Lf^i(alpha_{m-i} o psi_{m-i-1})] + L[alpha_m o psi_{m-1}]
+//   L_g   = L[Lg Lf^{m-1} h]   (spectral norm: it multiplies ||u||)
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "hocbf/barrier/class_k.hpp"
+#include "hocbf/robust/ball_samples.hpp"
+#include "hocbf/types.hpp"
+
+namespace hocbf::robust {
+
+struct LipschitzBounds {
+  double l_sum = 0.0;
+  double l_g = 0.0;
+};
+
+/// Exact local bounds for the unicycle, one circle and linear class-K
+/// (alpha_i(s) = p_i s), position-only error, over the eps-ball around x_hat:
+///   L[Lf^2 h] = 0, L[Lf(alpha_1 o h)] = 2 p1 |v|,
+///   L[alpha_2 o psi_1] = p2 ||2 v n + 2 p1 d_hat|| + 2 p1 p2 eps,
+///   L[Lg Lf h] = 2 max(1, |v|).
+LipschitzBounds analytic_unicycle_circle(const State& x_hat, const Vec2& center, double p1,
+                                         double p2, double eps);
+
+/// Lipschitz constants of psi_0 = h and psi_1 over the same ball (for the
+/// start check): L[h] = 2 (||d_hat|| + eps), L[psi_1] = ||2 v n + 2 p1 d_hat|| + 2 p1 eps.
+std::array<double, 2> analytic_unicycle_circle_psi(const State& x_hat, const Vec2& center,
+                                                   double p1, double eps);
+
+/// x_hat + eps e for a unit-ball point e laid over the listed components.
+template <class StateVec>
+StateVec ball_point(const StateVec& x_hat, double eps, const std::vector<int>& components,
+                    const Eigen::Vector4d& unit) {
+  StateVec x = x_hat;
+  for (std::size_t k = 0; k < components.size(); ++k) {
+    x(components[k]) += eps * unit(static_cast<int>(k));
+  }
+  return x;
+}
+
+/// An ESTIMATE, not a bound: the largest gradient norm of each term over the
+/// samples of the eps-ball, times safety_factor. Chain is a DerivativeChain.
+template <class Chain>
+LipschitzBounds sampled_lipschitz(const Chain& chain, const typename Chain::StateVec& x_hat,
+                                  double eps, const std::vector<int>& components,
+                                  const BallSamples& samples, double safety_factor) {
+  const int m = chain.relative_degree();
+  std::array<double, barrier::kMaxRelativeDegree + 1> worst{};
+  double worst_g = 0.0;
+  for (const Eigen::Vector4d& e : samples.points()) {
+    const auto s = chain.sensitivity(ball_point(x_hat, eps, components, e), components);
+    for (int i = 0; i <= m; ++i) worst[i] = std::max(worst[i], s.sum_term_gradient[i]);
+    worst_g = std::max(worst_g, s.g_jacobian);
+  }
+  LipschitzBounds out;
+  for (int i = 0; i <= m; ++i) out.l_sum += worst[i];
+  out.l_sum *= safety_factor;
+  out.l_g = safety_factor * worst_g;
+  return out;
+}
+
+/// The same estimate for psi_0..psi_{m-1} (the start check with sampled or
+/// manual constants).
+template <class Chain>
+std::array<double, barrier::kMaxRelativeDegree> sampled_psi_lipschitz(
+    const Chain& chain, const typename Chain::StateVec& x_hat, double eps,
+    const std::vector<int>& components, const BallSamples& samples, double safety_factor) {
+  std::array<double, barrier::kMaxRelativeDegree> worst{};
+  for (const Eigen::Vector4d& e : samples.points()) {
+    const auto s = chain.sensitivity(ball_point(x_hat, eps, components, e), components);
+    for (int i = 0; i < chain.relative_degree(); ++i) {
+      worst[i] = std::max(worst[i], s.psi_gradient[i]);
+    }
+  }
+  for (double& w : worst) w *= safety_factor;
+  return worst;
+}
+
+}  // namespace hocbf::robust

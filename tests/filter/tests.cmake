@@ -1,1 +1,3 @@
 # Tests of the filter concern.
+hocbf_add_test(test_filter
+  filter/test_filter_correctness.cpp)

@@ -1,0 +1,216 @@
+// validate_filter: the checks that need the math (safety_filter.hpp).
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "hocbf/filter/filter_problem.hpp"
+#include "hocbf/filter/safety_filter.hpp"
+
+namespace hocbf::filter {
+namespace {
+
+const char* type_name(config::FilterType t) {
+  switch (t) {
+    case config::FilterType::kNone:
+      return "none";
+    case config::FilterType::kCbf:
+      return "cbf";
+    case config::FilterType::kHocbf:
+      return "hocbf";
+    case config::FilterType::kMrCbf:
+      return "mr-cbf";
+    case config::FilterType::kHoMrCbf:
+      return "ho-mr-cbf";
+  }
+  return "?";
+}
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+
+bool check_class_k(const config::ClassKConfig& k, config::Diagnostics& d) {
+  bool ok = true;
+  if (k.penalty.empty()) {
+    d.error("filter.class_k.penalty", "no penalty given",
+            "a positive number, or a list with one per order");
+    ok = false;
+  }
+  for (size_t j = 0; j < k.penalty.size(); ++j) {
+    if (!(std::isfinite(k.penalty[j]) && k.penalty[j] > 0.0)) {
+      const std::string path = k.penalty.size() == 1
+                                   ? std::string("filter.class_k.penalty")
+                                   : "filter.class_k.penalty." + std::to_string(j);
+      d.error(path, "penalty " + num(k.penalty[j]) + " does not make a class-K function",
+              "a finite number > 0");
+      ok = false;
+    }
+  }
+  if (k.type == config::ClassKType::kPower && !(std::isfinite(k.exponent) && k.exponent >= 1.0)) {
+    d.error("filter.class_k.exponent",
+            "exponent " + num(k.exponent) +
+                ": below 1 the chain's derivatives of alpha are unbounded at psi = 0",
+            "a finite number >= 1");
+    ok = false;
+  }
+  return ok;
+}
+
+bool check_robust_settings(const config::FilterConfig& f, config::Diagnostics& d) {
+  bool ok = true;
+  const auto& c = f.error_components;
+  std::set<int> seen;
+  bool components_ok = !c.empty() && c.size() <= 4;
+  for (int i : c) components_ok = components_ok && i >= 0 && i < kStateDim && seen.insert(i).second;
+  if (!components_ok) {
+    d.error("filter.error_components", "not a list of distinct state indices",
+            "1 to 4 distinct indices in 0..3 of [x, y, v, theta]");
+    ok = false;
+  }
+  const bool position_only = c.size() == 2 && seen.count(0) == 1 && seen.count(1) == 1;
+  const auto& l = f.lipschitz;
+  switch (l.mode) {
+    case config::LipschitzMode::kAnalytic:
+      if (f.class_k.type != config::ClassKType::kLinear) {
+        d.error("filter.lipschitz.mode",
+                "analytic Lipschitz constants are derived for linear class-K functions only, "
+                "and filter.class_k.type is power",
+                "lipschitz.mode sampled or manual, or class_k.type linear");
+        ok = false;
+      }
+      if (components_ok && !position_only) {
+        d.error("filter.lipschitz.mode",
+                "analytic Lipschitz constants are derived for a position-only error, "
+                "and filter.error_components is not [0, 1]",
+                "lipschitz.mode sampled or manual, or error_components [0, 1]");
+        ok = false;
+      }
+      break;
+    case config::LipschitzMode::kManual:
+      if (!(std::isfinite(l.l_sum) && l.l_sum >= 0.0)) {
+        d.error("filter.lipschitz.l_sum", "L_sum " + num(l.l_sum) + " is not a Lipschitz constant",
+                "a finite number >= 0");
+        ok = false;
+      }
+      if (!(std::isfinite(l.l_g) && l.l_g >= 0.0)) {
+        d.error("filter.lipschitz.l_g", "L_g " + num(l.l_g) + " is not a Lipschitz constant",
+                "a finite number >= 0");
+        ok = false;
+      }
+      break;
+    case config::LipschitzMode::kSampled:
+      break;
+  }
+  // The samples also serve the start check in manual mode.
+  if (l.samples < 1) {
+    d.error("filter.lipschitz.samples", "need at least one sample of the eps-ball",
+            "an integer >= 1");
+    ok = false;
+  }
+  if (!(std::isfinite(l.safety_factor) && l.safety_factor >= 1.0)) {
+    d.error("filter.lipschitz.safety_factor",
+            "safety factor " + num(l.safety_factor) + " would shrink the sampled estimate",
+            "a finite number >= 1");
+    ok = false;
+  }
+  return ok;
+}
+
+}  // namespace
+
+void validate_filter(const config::Scenario& scenario, config::Diagnostics& d) {
+  const config::FilterConfig& f = scenario.filter;
+  if (f.type == config::FilterType::kNone) return;
+  const std::string type = type_name(f.type);
+  const bool robust =
+      f.type == config::FilterType::kMrCbf || f.type == config::FilterType::kHoMrCbf;
+  const bool first_order =
+      f.type == config::FilterType::kCbf || f.type == config::FilterType::kMrCbf;
+
+  if (scenario.model != "unicycle") {
+    d.error("model.type", "filter `" + type + "` has barriers for the unicycle only", "unicycle");
+    return;
+  }
+  bool ok = check_class_k(f.class_k, d);
+  if (!(std::isfinite(f.epsilon) && f.epsilon >= 0.0)) {
+    d.error("filter.epsilon", "error bound " + num(f.epsilon) + " is not a distance",
+            "a finite number >= 0 (m)");
+    ok = false;
+  } else if (!robust && f.epsilon > 0.0) {
+    d.warning("filter.epsilon", "ignored by `" + type + "`: only mr-cbf and ho-mr-cbf use it");
+  }
+  if (!(std::isfinite(f.tolerance) && f.tolerance > 0.0)) {
+    d.error("filter.tolerance", "SLSQP tolerance " + num(f.tolerance) + " cannot be met",
+            "a finite number > 0");
+    ok = false;
+  }
+  if (f.max_iterations < 1) {
+    d.error("filter.max_iterations", "SLSQP needs at least one evaluation", "an integer >= 1");
+    ok = false;
+  }
+  if (robust) ok = check_robust_settings(f, d) && ok;
+  if (!ok) return;  // the chain needs valid class-K functions
+
+  int m_all = 0;
+  for (int i = 0; i < static_cast<int>(scenario.obstacles.size()); ++i) {
+    const int m = barrier_relative_degree(scenario, i);
+    const std::string obstacle = "obstacles." + std::to_string(i);
+    if (m == 0) {
+      d.error(obstacle, "the input never reaches this barrier (Lg Lf^k h = 0 for every k < 4)",
+              "a barrier of relative degree 1 to 4");
+      return;
+    }
+    if (first_order && m != 1) {
+      d.error("filter.type",
+              "`" + type + "` needs relative degree 1, but the circle barrier of " + obstacle +
+                  " has relative degree " + std::to_string(m) +
+                  " with the unicycle: Lg h is identically 0 (a and omega do not move the "
+                  "position directly)",
+              robust ? "ho-mr-cbf" : "hocbf");
+      return;
+    }
+    m_all = std::max(m_all, m);
+    const size_t n_pen = f.class_k.penalty.size();
+    if (n_pen != 1 && n_pen != static_cast<size_t>(m)) {
+      d.error("filter.class_k.penalty",
+              std::to_string(n_pen) + " penalties for relative degree " + std::to_string(m),
+              "1 (every order) or " + std::to_string(m) + " (one per order)");
+      return;
+    }
+  }
+
+  // The guarantee needs the start inside every S_k = {psi_k >= 0}, k < m; for
+  // the robust filters, for every state the true one can be: psi_k(x0) -
+  // eps L[psi_k] >= 0 with L[psi_k] the local Lipschitz constant over the
+  // eps-ball (analytic mode: exact bounds; otherwise the sampled estimate).
+  const FilterProblem problem(scenario);
+  const State& x0 = scenario.initial_state;
+  const double eps = problem.filter_epsilon();
+  for (int i = 0; i < problem.barrier_count(); ++i) {
+    const auto t = problem.terms(i, x0, 0.0);
+    const auto lpsi = problem.psi_lipschitz(i, x0, eps);
+    for (int k = 0; k < t.relative_degree; ++k) {
+      const double worst = t.psi[k] - eps * lpsi[k];
+      if (worst >= 0.0) continue;
+      std::string what = "the start is outside S_" + std::to_string(k) + " of obstacle " +
+                         std::to_string(i) + ": psi_" + std::to_string(k) +
+                         "(x0) = " + num(t.psi[k]);
+      if (robust && eps > 0.0) {
+        what += ", and psi_" + std::to_string(k) + "(x0) - eps L[psi_" + std::to_string(k) +
+                "] = " + num(worst) + " (a state within eps = " + num(eps) + " of x0 may be)";
+      }
+      if (f.allow_unsafe_start) {
+        d.warning("initial_state", what + "; the safety guarantee does not hold");
+      } else {
+        d.error("initial_state", what,
+                "psi_k(x0) >= 0 for every k < m (or filter.allow_unsafe_start: true)");
+      }
+    }
+  }
+}
+
+}  // namespace hocbf::filter

@@ -1,3 +1,5 @@
 # Tests of the filter concern.
 hocbf_add_test(test_filter
-  filter/test_filter_correctness.cpp)
+  filter/test_filter_correctness.cpp
+  filter/test_safety_filter.cpp
+  filter/test_validate_filter.cpp)

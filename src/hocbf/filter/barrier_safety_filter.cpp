@@ -65,6 +65,13 @@ const FilterResult& BarrierSafetyFilter::filter(const Eigen::Ref<const State>& x
   if (solver_.min_margin(c, eps_, u_box) >= 0.0) {
     r.status = FilterStatus::kSolved;  // the clipped u_perf is the optimum
     r.u = u_box;
+  } else if (solver_.certainly_infeasible(c, eps_)) {
+    // Some barrier cannot be satisfied anywhere in the box (exact per barrier):
+    // no SLSQP run can succeed, go straight to the fallback.
+    const SolverRun least = solver_.maximize_min_margin(c, eps_, u_box);
+    r.iterations = least.evaluations;
+    r.status = least.solver_error ? FilterStatus::kFailed : FilterStatus::kInfeasible;
+    r.u = fallback(x_hat, u_box, least.u);
   } else {
     // SLSQP from the previous solution; if that does not end at a certified
     // minimiser (SLSQP can stop early from a warm start), from the clipped
@@ -100,8 +107,11 @@ const FilterResult& BarrierSafetyFilter::filter(const Eigen::Ref<const State>& x
       }
       offer(run.u);
     };
-    consider(solver_.project(c, eps_, u_perf, has_previous_ ? previous_ : u_box));
-    if (!certified && has_previous_) consider(solver_.project(c, eps_, u_perf, u_box));
+    const SolverRun warm = solver_.project(c, eps_, u_perf, has_previous_ ? previous_ : u_box);
+    consider(warm);
+    // A cold restart helps when the warm run stopped early at a feasible point;
+    // when it ended infeasible the least-violation problem decides first.
+    if (!certified && has_previous_ && found) consider(solver_.project(c, eps_, u_perf, u_box));
     if (!certified) {
       const SolverRun least = solver_.maximize_min_margin(c, eps_, found ? r.u : u_box);
       r.iterations += least.evaluations;

@@ -340,13 +340,72 @@ SolverRun ConditionSolver::project(const BarrierCondition* conditions, double ep
   return run;
 }
 
+namespace {
+
+/// argmax over the box of one margin, exactly: G u - k ||u|| is concave and
+/// positively homogeneous, so the maximum is at 0 (if 0 is in the box and
+/// ||G|| <= k), or on the box boundary, where each edge is a 1-D concave
+/// problem with a closed-form stationary point.
+Input maximize_single_margin(const BarrierCondition& c, double eps, const Input& lo,
+                             const Input& hi) {
+  const double k = eps * c.l_g;
+  Input best = Input(lo(0), lo(1));
+  double best_m = condition_margin(c, eps, best);
+  auto offer = [&](const Input& u) {
+    const double m = condition_margin(c, eps, u);
+    if (m > best_m) {
+      best_m = m;
+      best = u;
+    }
+  };
+  offer(Input(hi(0), hi(1)));
+  offer(Input(lo(0), hi(1)));
+  offer(Input(hi(0), lo(1)));
+  offer(Input::Zero().cwiseMax(lo).cwiseMin(hi));
+  for (int a = 0; a < 2; ++a) {  // edges where coordinate b is fixed, a varies
+    const int b = 1 - a;
+    for (const double fixed : {lo(b), hi(b)}) {
+      double t;
+      if (k == 0.0) {
+        t = c.G(a) > 0.0 ? hi(a) : lo(a);
+      } else {
+        // d/dt [G_a t - k sqrt(t^2 + f^2)] = 0  =>  t / sqrt(t^2 + f^2) = G_a / k
+        const double r = c.G(a) / k;
+        if (r >= 1.0) {
+          t = hi(a);
+        } else if (r <= -1.0) {
+          t = lo(a);
+        } else {
+          t = std::abs(fixed) * r / std::sqrt(1.0 - r * r);
+        }
+      }
+      Input u;
+      u(a) = std::min(hi(a), std::max(lo(a), t));
+      u(b) = fixed;
+      offer(u);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+bool ConditionSolver::certainly_infeasible(const BarrierCondition* conditions, double eps) const {
+  const Impl& s = *impl_;
+  for (int i = 0; i < s.n_barriers; ++i) {
+    const Input u = maximize_single_margin(conditions[i], eps, s.lo, s.hi);
+    if (condition_margin(conditions[i], eps, u) < -kFeasibilityTolerance) return true;
+  }
+  return false;
+}
+
 SolverRun ConditionSolver::maximize_min_margin(const BarrierCondition* conditions, double eps,
                                                const Input& start) {
   Impl& s = *impl_;
   // Candidates: the start, 0 (where the norm has its kink), the corners, and
-  // for each barrier the point where the ray along G leaves the box (a margin
-  // grows fastest along G). SLSQP on the epigraph can stop early, so it runs
-  // from the best few candidates and the best end wins.
+  // each barrier's own exact maximiser. With several barriers SLSQP on the
+  // epigraph refines them; it can stop early, so it runs from the best few
+  // candidates and the best end wins.
   constexpr int kMaxCandidates = 6 + 8;
   std::array<Input, kMaxCandidates> cand;
   int n_cand = 0;
@@ -357,13 +416,7 @@ SolverRun ConditionSolver::maximize_min_margin(const BarrierCondition* condition
   cand[n_cand++] = Input(s.lo(0), s.hi(1));
   cand[n_cand++] = Input(s.hi(0), s.lo(1));
   for (int i = 0; i < s.n_barriers && n_cand < kMaxCandidates; ++i) {
-    const Input& g = conditions[i].G;
-    double t = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < 2; ++a) {
-      if (g(a) > 0.0) t = std::min(t, s.hi(a) / g(a));
-      if (g(a) < 0.0) t = std::min(t, s.lo(a) / g(a));
-    }
-    if (std::isfinite(t) && t >= 0.0) cand[n_cand++] = s.clip(t * g);
+    cand[n_cand++] = maximize_single_margin(conditions[i], eps, s.lo, s.hi);
   }
   std::array<double, kMaxCandidates> margin;
   for (int k = 0; k < n_cand; ++k) {
@@ -377,7 +430,8 @@ SolverRun ConditionSolver::maximize_min_margin(const BarrierCondition* condition
     run.u = cand[best];
     run.min_margin = margin[best];
   }
-  if (s.n_barriers == 0) return run;
+  // One barrier: the closed form above is the exact answer.
+  if (s.n_barriers <= 1) return run;
 
   s.conditions = conditions;
   s.eps = eps;

@@ -51,8 +51,9 @@ class ConditionSolver {
                     const Input& start);
 
   /// argmax over the box of the smallest margin (the least-violation input): the
-  /// epigraph problem max s s.t. margin_i(u) >= s, started from the best three
-  /// of `start`, 0, the box corners and the box points along each G.
+  /// epigraph problem max s s.t. margin_i(u) >= s. Exact (closed form) for
+  /// one barrier; for several, SLSQP from the best three of `start`, 0, the
+  /// box corners and each barrier's own maximiser.
   /// Newton refinement of an SLSQP end on the active set it suggests (margins
   /// within 1e-6 of 0, bounds within 1e-9): the stationary point of the
   /// Lagrangian with one active margin, or the intersection of an active
@@ -60,6 +61,11 @@ class ConditionSolver {
   /// refinement is feasible and certified (satisfies_kkt).
   Input polish(const BarrierCondition* conditions, double eps, const Input& u_perf,
                const Input& u) const;
+
+  /// True when some barrier's margin is below -kFeasibilityTolerance on the
+  /// whole box (each barrier's maximum is exact, in closed form): then no input
+  /// satisfies every condition. With one barrier, false means feasible.
+  bool certainly_infeasible(const BarrierCondition* conditions, double eps) const;
 
   /// Moves a nearly feasible u (smallest margin slightly below 0) towards a
   /// strictly feasible `inside` just far enough that every margin is >= 0:

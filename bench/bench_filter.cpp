@@ -1,0 +1,114 @@
+// One safety-filter solve, one obstacle (the paper's: centre (10, 12), D = 2),
+// over a fixed set of realistic estimates: outside the obstacle within 8 m of
+// its centre, 0.5..10 m/s, heading roughly at it, so that many solves have an
+// active constraint. Each solve is timed on its own; the counters report the
+// median and the 99th percentile in microseconds, and the share of solves
+// that needed SLSQP (slsqp_frac) or were infeasible. The *Active variants keep
+// only the estimates where SLSQP must run and a solution exists.
+//
+//   build/bin/bench_filter --benchmark_min_time=2
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "hocbf/filter/safety_filter.hpp"
+
+namespace cfg = hocbf::config;
+namespace hf = hocbf::filter;
+
+namespace {
+
+struct Case {
+  hocbf::State x;
+  hocbf::Input u_perf;
+};
+
+std::vector<Case> make_cases(int n) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> r(2.3, 8.0), ang(-M_PI, M_PI), v(0.5, 10.0),
+      off(-1.0, 1.0), a(-2.0, 4.0), w(-0.5, 0.5);
+  std::vector<Case> cases;
+  const hocbf::Vec2 c(10.0, 12.0);
+  while (static_cast<int>(cases.size()) < n) {
+    const double phi = ang(rng), rho = r(rng);
+    const hocbf::Vec2 p = c + rho * hocbf::Vec2(std::cos(phi), std::sin(phi));
+    const double heading = phi + M_PI + off(rng);  // towards the centre, +-57 degrees
+    cases.push_back({hocbf::State(p.x(), p.y(), v(rng), heading), hocbf::Input(a(rng), w(rng))});
+  }
+  return cases;
+}
+
+enum class Subset { kAll, kActiveFeasible };
+
+void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subset) {
+  cfg::Scenario s;
+  s.filter.type = type;
+  s.filter.epsilon = eps;
+  auto filter = hf::make_safety_filter(s);
+  std::vector<Case> cases = make_cases(4096);
+  if (subset == Subset::kActiveFeasible) {
+    // keep the solves where SLSQP has to run and a solution exists
+    std::vector<Case> kept;
+    for (const Case& c : cases) {
+      filter->reset();
+      const auto& r = filter->filter(c.x, c.u_perf);
+      if (r.status == hf::FilterStatus::kSolved && r.iterations > 0) kept.push_back(c);
+    }
+    cases.swap(kept);
+    filter->reset();
+  }
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  long slsqp = 0, infeasible = 0, solves = 0;
+  size_t k = 0;
+  for (auto _ : state) {
+    const Case& c = cases[k++ % cases.size()];
+    if (k % cases.size() == 0) filter->reset();
+    const auto t0 = std::chrono::steady_clock::now();
+    const hf::FilterResult& r = filter->filter(c.x, c.u_perf);
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(r.u.data());
+    if (us.size() < us.capacity()) {
+      us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+    slsqp += r.status == hf::FilterStatus::kSolved && r.iterations > 0;
+    infeasible += r.status != hf::FilterStatus::kSolved;
+    ++solves;
+  }
+  if (us.empty()) return;
+  std::sort(us.begin(), us.end());
+  auto pct = [&](double q) { return us[static_cast<size_t>(q * (us.size() - 1))]; };
+  state.counters["median_us"] = pct(0.5);
+  state.counters["p99_us"] = pct(0.99);
+  state.counters["max_us"] = us.back();
+  state.counters["slsqp_frac"] = static_cast<double>(slsqp) / solves;
+  state.counters["infeasible_frac"] = static_cast<double>(infeasible) / solves;
+}
+
+void BM_FilterHocbf(benchmark::State& state) {
+  run(state, cfg::FilterType::kHocbf, 0.0, Subset::kAll);
+}
+void BM_FilterHocbfActive(benchmark::State& state) {
+  run(state, cfg::FilterType::kHocbf, 0.0, Subset::kActiveFeasible);
+}
+void BM_FilterHoMrCbf(benchmark::State& state) {
+  run(state, cfg::FilterType::kHoMrCbf, 1.0, Subset::kAll);
+}
+void BM_FilterHoMrCbfActive(benchmark::State& state) {
+  run(state, cfg::FilterType::kHoMrCbf, 1.0, Subset::kActiveFeasible);
+}
+void BM_FilterHoMrCbfSmallEps(benchmark::State& state) {
+  run(state, cfg::FilterType::kHoMrCbf, 0.2, Subset::kAll);
+}
+
+}  // namespace
+
+BENCHMARK(BM_FilterHocbf);
+BENCHMARK(BM_FilterHocbfActive);
+BENCHMARK(BM_FilterHoMrCbf);
+BENCHMARK(BM_FilterHoMrCbfActive);
+BENCHMARK(BM_FilterHoMrCbfSmallEps);

@@ -2,5 +2,4 @@
 list(APPEND HOCBF_CORE_SOURCES
   ${HOCBF_SRC}/io/atomic_output.cpp
   ${HOCBF_SRC}/io/run_output.cpp
-  ${HOCBF_SRC}/io/csv_table.cpp
-  ${HOCBF_SRC}/io/pending_components.cpp)  # TEMPORARY until the component branches merge
+  ${HOCBF_SRC}/io/csv_table.cpp)

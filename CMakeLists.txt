@@ -23,6 +23,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps/hocbf-sim)
+add_subdirectory(tools/csv_compare)
 if(HOCBF_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -1,1 +1,8 @@
 # Tests of the regression concern.
+
+# The golden-file comparison tool: its library directly, and the binary.
+hocbf_add_test(test_csv_compare regression/test_csv_compare.cpp)
+target_link_libraries(test_csv_compare PRIVATE hocbf_csv_compare)
+target_compile_definitions(test_csv_compare PRIVATE
+  HOCBF_CSV_COMPARE="$<TARGET_FILE:hocbf-csv-compare>")
+add_dependencies(test_csv_compare hocbf-csv-compare)

@@ -6,3 +6,6 @@ target_link_libraries(test_csv_compare PRIVATE hocbf_csv_compare)
 target_compile_definitions(test_csv_compare PRIVATE
   HOCBF_CSV_COMPARE="$<TARGET_FILE:hocbf-csv-compare>")
 add_dependencies(test_csv_compare hocbf-csv-compare)
+
+# The plot scripts on tiny fixtures (skipped without a matplotlib interpreter).
+hocbf_add_test(test_plot_scripts regression/test_plot_scripts.cpp)

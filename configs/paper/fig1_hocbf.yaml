@@ -11,8 +11,7 @@ obstacles:
 sensing:
   seed: 1
   error: {type: constant_bias, bias: {x: 0.0, y: -1.0}}
-controller: {type: mpc, goal: [20.0, 11.0], speed_ref: 2.5}
+controller: {type: mpc, goal: [20.0, 13.0], speed_ref: 2.5}
 filter:
   type: hocbf
-  epsilon: 1.0
   class_k: {type: linear, penalty: 1.5}

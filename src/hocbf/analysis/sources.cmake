@@ -1,1 +1,3 @@
 # Sources of the analysis concern (explicit list).
+list(APPEND HOCBF_CORE_SOURCES
+  ${HOCBF_SRC}/analysis/error_bounds.cpp)

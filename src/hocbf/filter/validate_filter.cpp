@@ -1,4 +1,5 @@
 // validate_filter: the checks that need the math (safety_filter.hpp).
+#include <array>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -155,7 +156,6 @@ void validate_filter(const config::Scenario& scenario, config::Diagnostics& d) {
   if (robust) ok = check_robust_settings(f, d) && ok;
   if (!ok) return;  // the chain needs valid class-K functions
 
-  int m_all = 0;
   for (int i = 0; i < static_cast<int>(scenario.obstacles.size()); ++i) {
     const int m = barrier_relative_degree(scenario, i);
     const std::string obstacle = "obstacles." + std::to_string(i);
@@ -173,7 +173,6 @@ void validate_filter(const config::Scenario& scenario, config::Diagnostics& d) {
               robust ? "ho-mr-cbf" : "hocbf");
       return;
     }
-    m_all = std::max(m_all, m);
     const size_t n_pen = f.class_k.penalty.size();
     if (n_pen != 1 && n_pen != static_cast<size_t>(m)) {
       d.error("filter.class_k.penalty",
@@ -192,7 +191,9 @@ void validate_filter(const config::Scenario& scenario, config::Diagnostics& d) {
   const double eps = problem.filter_epsilon();
   for (int i = 0; i < problem.barrier_count(); ++i) {
     const auto t = problem.terms(i, x0, 0.0);
-    const auto lpsi = problem.psi_lipschitz(i, x0, eps);
+    // (error_components were validated only for the robust types)
+    const auto lpsi = robust && eps > 0.0 ? problem.psi_lipschitz(i, x0, eps)
+                                          : std::array<double, barrier::kMaxRelativeDegree>{};
     for (int k = 0; k < t.relative_degree; ++k) {
       const double worst = t.psi[k] - eps * lpsi[k];
       if (worst >= 0.0) continue;

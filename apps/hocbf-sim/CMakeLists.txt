@@ -4,6 +4,7 @@ add_executable(hocbf-sim
   cmd_run.cpp
   cmd_validate.cpp
   cmd_filter.cpp
+  cmd_bound_map.cpp
   cmd_sweep.cpp
   progress.cpp)
 target_link_libraries(hocbf-sim PRIVATE hocbf::core CLI11::CLI11)

@@ -13,6 +13,7 @@ using Action = std::function<int()>;
 void register_run(CLI::App& app, Action& action);
 void register_validate(CLI::App& app, Action& action);
 void register_filter(CLI::App& app, Action& action);
+void register_bound_map(CLI::App& app, Action& action);
 void register_sweep(CLI::App& app, Action& action);
 void register_merge(CLI::App& app, Action& action);
 

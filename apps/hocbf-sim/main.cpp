@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   hocbf::app::register_run(app, action);
   hocbf::app::register_validate(app, action);
   hocbf::app::register_filter(app, action);
+  hocbf::app::register_bound_map(app, action);
   hocbf::app::register_sweep(app, action);
   hocbf::app::register_merge(app, action);
   try {

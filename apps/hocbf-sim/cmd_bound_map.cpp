@@ -1,0 +1,61 @@
+// hocbf-sim bound-map SCENARIO [-o DIR] [--set ...] [-j N]: the error-bound
+// map over the scenario's bound_map grid (Figs. 4 and 5 of the paper).
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "hocbf/analysis/bound_map.hpp"
+#include "hocbf/io/atomic_output.hpp"
+#include "hocbf/sim/scenario_loading.hpp"
+
+namespace hocbf::app {
+namespace {
+struct BoundMapArgs {
+  std::string scenario;
+  std::string output;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool quiet = false;
+};
+}  // namespace
+
+void register_bound_map(CLI::App& app, Action& action) {
+  auto args = std::make_shared<BoundMapArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "bound-map",
+      "Error-bound map over the scenario's bound_map grid: DIR/bound_map.csv with "
+      "x,y,eps_prop2,eps_feasible (Proposition 2 as the paper states it, and the exact largest "
+      "eps for which the filter problem has a solution in the input box; both empty inside an "
+      "obstacle) and DIR/bound_map.yaml (setting and statistics).");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  cmd->add_option("-o,--output", args->output, "Output directory (default out/<scenario name>)");
+  cmd->add_option("--set", args->sets, "Override a scenario key, KEY.PATH=VALUE (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
+  cmd->add_option("-j,--jobs", args->threads, "Threads (default: the number of cores)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
+  cmd->callback([args, &action] {
+    action = [args] {
+      const sim::LoadedScenario loaded = sim::load_scenario(args->scenario, args->sets);
+      print_warnings(loaded.warnings);
+      int threads = args->threads > 0 ? args->threads
+                                      : static_cast<int>(std::thread::hardware_concurrency());
+      const analysis::BoundMap map = analysis::compute_bound_map(loaded.scenario, std::max(1, threads));
+      const std::string dir =
+          args->output.empty() ? default_output_dir(args->scenario) : args->output;
+      io::AtomicOutput out(dir);
+      out.add("bound_map.csv", analysis::bound_map_csv(map));
+      out.add("bound_map.yaml", analysis::bound_map_yaml(map, loaded.scenario));
+      out.commit();
+      if (!args->quiet) {
+        std::cout << "wrote " << dir << "/bound_map.csv and " << dir << "/bound_map.yaml ("
+                  << map.cells.size() << " cells in " << map.wall_s << " s)\n";
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace hocbf::app

@@ -1,0 +1,134 @@
+#include "hocbf/analysis/bound_map.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "hocbf/analysis/error_bounds.hpp"
+#include "hocbf/filter/filter_problem.hpp"
+#include "hocbf/io/number_format.hpp"
+
+namespace hocbf::analysis {
+namespace {
+
+double axis_value(const config::GridAxis& a, int i) {
+  return a.count == 1 ? a.min : a.min + (a.max - a.min) * i / (a.count - 1);
+}
+
+struct Stats {
+  int cells = 0;
+  double min = 0, max = 0, mean = 0, median = 0;
+};
+
+Stats stats(std::vector<double> v) {
+  Stats s;
+  s.cells = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.max = v.back();
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / static_cast<double>(v.size());
+  s.median = v[v.size() / 2];
+  return s;
+}
+
+}  // namespace
+
+BoundMap compute_bound_map(const config::Scenario& scenario, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  const config::BoundMapConfig& g = scenario.bound_map;
+  BoundMap map;
+  map.cells.resize(static_cast<std::size_t>(g.x.count) * static_cast<std::size_t>(g.y.count));
+  const BisectionSettings settings{g.eps_max, g.eps_tolerance};
+  // Rows are handed out one at a time: cells near an obstacle cost more.
+  std::atomic<int> next_row{0};
+  const auto worker = [&] {
+    filter::FilterProblem problem(scenario);
+    while (true) {
+      const int j = next_row.fetch_add(1);
+      if (j >= g.y.count) return;
+      for (int i = 0; i < g.x.count; ++i) {
+        BoundCell& cell = map.cells[static_cast<std::size_t>(j * g.x.count + i)];
+        cell.x = axis_value(g.x, i);
+        cell.y = axis_value(g.y, j);
+        const State x(cell.x, cell.y, g.v, g.theta);
+        cell.eps_prop2 = eps_prop2(problem, x, settings);
+        cell.eps_feasible = eps_feasible(problem, x, settings);
+      }
+    }
+  };
+  const int n = std::max(1, std::min(threads, g.y.count));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  map.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return map;
+}
+
+std::string bound_map_csv(const BoundMap& map) {
+  std::string out = "x,y,eps_prop2,eps_feasible\n";
+  for (const auto& c : map.cells) {
+    out += io::format_number(c.x) + "," + io::format_number(c.y) + ",";
+    if (c.eps_prop2) out += io::format_number(*c.eps_prop2);
+    out += ",";
+    if (c.eps_feasible) out += io::format_number(*c.eps_feasible);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string bound_map_yaml(const BoundMap& map, const config::Scenario& s) {
+  using io::format_number;
+  const config::BoundMapConfig& g = s.bound_map;
+  std::string out;
+  out += "v: " + format_number(g.v) + "\n";
+  out += "theta: " + format_number(g.theta) + "\n";
+  out += "input_bounds: {a: [" + format_number(s.input_bounds.lo(0)) + ", " +
+         format_number(s.input_bounds.hi(0)) + "], omega: [" + format_number(s.input_bounds.lo(1)) +
+         ", " + format_number(s.input_bounds.hi(1)) + "]}\n";
+  out += "obstacles: [";
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const auto& o = s.obstacles[i];
+    out += std::string(i ? ", " : "") + "[" + format_number(o.center.x()) + ", " +
+           format_number(o.center.y()) + ", " + format_number(o.radius) + "]";
+  }
+  out += "]\n";
+  out += "penalty: [";
+  for (std::size_t i = 0; i < s.filter.class_k.penalty.size(); ++i)
+    out += std::string(i ? ", " : "") + format_number(s.filter.class_k.penalty[i]);
+  out += "]\n";
+  const char* modes[] = {"analytic", "manual", "sampled"};
+  out += std::string("lipschitz_mode: ") + modes[static_cast<int>(s.filter.lipschitz.mode)] + "\n";
+  out += "grid: {x: [" + format_number(g.x.min) + ", " + format_number(g.x.max) + ", " +
+         std::to_string(g.x.count) + "], y: [" + format_number(g.y.min) + ", " +
+         format_number(g.y.max) + ", " + std::to_string(g.y.count) + "]}\n";
+  std::vector<double> prop2, feasible, difference;
+  int optimistic = 0;
+  for (const auto& c : map.cells) {
+    if (!c.eps_prop2 || !c.eps_feasible) continue;
+    prop2.push_back(*c.eps_prop2);
+    feasible.push_back(*c.eps_feasible);
+    difference.push_back(*c.eps_prop2 - *c.eps_feasible);
+    if (*c.eps_prop2 > *c.eps_feasible + g.eps_tolerance) ++optimistic;
+  }
+  const auto block = [&](const char* name, const Stats& st) {
+    out += std::string(name) + ": {cells: " + std::to_string(st.cells) +
+           ", min: " + format_number(st.min) + ", median: " + format_number(st.median) +
+           ", mean: " + format_number(st.mean) + ", max: " + format_number(st.max) + "}\n";
+  };
+  out += "statistics:\n";
+  out += "  ";
+  block("eps_prop2", stats(prop2));
+  out += "  ";
+  block("eps_feasible", stats(feasible));
+  out += "  ";
+  block("prop2_minus_feasible", stats(difference));
+  out += "  prop2_optimistic_cells: " + std::to_string(optimistic) + "\n";
+  return out;
+}
+
+}  // namespace hocbf::analysis

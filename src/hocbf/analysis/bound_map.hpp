@@ -1,0 +1,36 @@
+#pragma once
+// The error-bound map (Figs. 4 and 5 of the paper): at every cell of the
+// scenario's bound_map grid, the state (x, y, v, theta) and its two bounds,
+// eps_prop2 and eps_feasible (error_bounds.hpp). Rows run over y (outer) and
+// x (inner, fastest). Cells are split over threads, each with its own
+// FilterProblem; the result does not depend on the thread count.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hocbf/config/scenario.hpp"
+
+namespace hocbf::analysis {
+
+struct BoundCell {
+  double x = 0.0;
+  double y = 0.0;
+  std::optional<double> eps_prop2;     ///< empty inside an obstacle
+  std::optional<double> eps_feasible;  ///< empty inside an obstacle
+};
+
+struct BoundMap {
+  std::vector<BoundCell> cells;
+  double wall_s = 0.0;
+};
+
+/// Evaluates the map on THREADS threads (>= 1).
+BoundMap compute_bound_map(const config::Scenario& scenario, int threads);
+
+/// bound_map.csv: x,y,eps_prop2,eps_feasible (both empty inside an obstacle).
+std::string bound_map_csv(const BoundMap& map);
+/// bound_map.yaml: the map's setting (v, theta, limits, obstacles, class-K,
+/// Lipschitz mode, grid) and statistics of both bounds over the cells.
+std::string bound_map_yaml(const BoundMap& map, const config::Scenario& scenario);
+
+}  // namespace hocbf::analysis

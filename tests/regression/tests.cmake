@@ -9,3 +9,6 @@ add_dependencies(test_csv_compare hocbf-csv-compare)
 
 # The plot scripts on tiny fixtures (skipped without a matplotlib interpreter).
 hocbf_add_test(test_plot_scripts regression/test_plot_scripts.cpp)
+
+# The paper's claims on configs/paper/.
+hocbf_add_test(test_paper_claims regression/test_paper_claims.cpp)

@@ -155,7 +155,7 @@ def unique_obstacles(runs):
     return seen
 
 
-def draw_paths(ax, runs, labels, box_every):
+def draw_paths(ax, runs, labels, box_every, box_eps=None):
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for o in unique_obstacles(runs):
         ax.add_patch(Circle((o[0], o[1]), o[2], facecolor="0.55", edgecolor="0.2",
@@ -171,7 +171,7 @@ def draw_paths(ax, runs, labels, box_every):
         tr = run.traj
         # Boxes first so the paths stay visible on top of them.
         for k in run.box_rows(box_every):
-            e = run.epsilon
+            e = run.epsilon if box_eps is None else box_eps
             ax.add_patch(Rectangle((tr["x_hat"][k] - e, tr["y_hat"][k] - e), 2 * e, 2 * e,
                                    facecolor=c, edgecolor=c, alpha=0.12, linewidth=0.8,
                                    zorder=2))
@@ -225,6 +225,10 @@ def parse_args(argv):
     p.add_argument("--box-every", type=float, default=1.0, metavar="SECONDS",
                    help="draw an error box around the estimate every SECONDS (default 1; "
                         "0 draws none)")
+    p.add_argument("--box-eps", type=float, default=None, metavar="M",
+                   help="half-width of the error boxes for every run (default: each run's "
+                        "filter epsilon; a plain HOCBF run has none, so give the real error "
+                        "bound here to draw its boxes)")
     p.add_argument("--title")
     p.add_argument("--panels", action="store_true",
                    help="add a row below with h(t) and h_hat(t)")
@@ -253,7 +257,7 @@ def main(argv):
                                        gridspec_kw={"height_ratios": [3, 1.2]})
     else:
         fig, ax = plt.subplots(figsize=(8, 6.5))
-    handles = draw_paths(ax, runs, labels, args.box_every)
+    handles = draw_paths(ax, runs, labels, args.box_every, args.box_eps)
     ax.legend(handles=handles, loc="best", fontsize=8, framealpha=0.9)
     if args.title:
         ax.set_title(args.title)

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Golden-file regression of the paper runs (tests/regression/golden/).
+#   golden.sh check CASE       run CASE and compare it with its golden CSV
+#   golden.sh regenerate       rewrite every golden CSV on purpose (review the diff!)
+# Cases: fig1 fig2 fig3 fig4a fig5 (see run_case). Comparison: column by
+# column with hocbf-csv-compare, |actual - golden| <= ABS + REL |golden|,
+# ABS = REL = 1e-6 (integer cells such as feasible exactly). The tolerance
+# allows for last-bit differences of another libm or CPU that SLSQP and the
+# MPC may amplify; any change of behaviour is far larger.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+bin="${HOCBF_BIN:-$root/build/bin}"
+golden="$here/golden"
+ABS=1e-6
+REL=1e-6
+
+# run_case CASE DIR: writes CASE's CSV to DIR/CASE.csv
+run_case() {
+  local name="$1" dir="$2" cfg="$root/configs/paper"
+  case "$name" in
+    fig1) "$bin/hocbf-sim" run "$cfg/fig1_hocbf.yaml" -o "$dir/run" -q
+          cp "$dir/run/trajectory.csv" "$dir/$name.csv" ;;
+    fig2) "$bin/hocbf-sim" run "$cfg/fig2_homrcbf.yaml" -o "$dir/run" -q
+          cp "$dir/run/trajectory.csv" "$dir/$name.csv" ;;
+    fig3) "$bin/hocbf-sim" sweep "$cfg/fig3_penalty_sweep.yaml" -o "$dir/sweep" -q -j 2
+          cp "$dir/sweep/sweep.csv" "$dir/$name.csv" ;;
+    fig4a|fig5)
+          local file=fig4a_bound_map
+          [ "$name" = fig5 ] && file=fig5_bound_map_high_limits
+          "$bin/hocbf-sim" bound-map "$cfg/$file.yaml" -o "$dir/map" -q \
+            --set "bound_map.x=[0, 20, 21]" --set "bound_map.y=[2, 22, 21]"
+          cp "$dir/map/bound_map.csv" "$dir/$name.csv" ;;
+    *) echo "golden.sh: unknown case $name" >&2; return 2 ;;
+  esac
+}
+
+mode="${1:-}"
+case "$mode" in
+  check)
+    name="${2:?case name}"
+    tmp="$(mktemp -d)"
+    trap 'rm -rf "$tmp"' EXIT
+    run_case "$name" "$tmp"
+    "$bin/hocbf-csv-compare" "$golden/$name.csv" "$tmp/$name.csv" --abs "$ABS" --rel "$REL"
+    ;;
+  regenerate)
+    tmp="$(mktemp -d)"
+    trap 'rm -rf "$tmp"' EXIT
+    for name in fig1 fig2 fig3 fig4a fig5; do
+      run_case "$name" "$tmp"
+      cp "$tmp/$name.csv" "$golden/$name.csv"
+      echo "wrote $golden/$name.csv"
+    done
+    ;;
+  *) echo "usage: golden.sh check CASE | golden.sh regenerate" >&2; exit 2 ;;
+esac

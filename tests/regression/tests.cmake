@@ -20,3 +20,6 @@ foreach(golden_case fig1 fig2 fig3 fig4a fig5)
   set_tests_properties(golden.${golden_case} PROPERTIES
     ENVIRONMENT "HOCBF_BIN=$<TARGET_FILE_DIR:hocbf-sim>" TIMEOUT 300)
 endforeach()
+
+# The closed loop as a whole: safety with perfect sensing, MPC behaviour, input box.
+hocbf_add_test(test_closed_loop regression/test_closed_loop.cpp)

@@ -51,6 +51,26 @@ TEST_F(CliSweep, SameCsvWhateverTheThreadCount) {
   EXPECT_NE(j1.find("\n11,ho-mr-cbf,1,"), std::string::npos) << j1;
 }
 
+TEST_F(CliSweep, ProgressGoesToStderrAsPlainLinesWhenNotATerminal) {
+  const CliResult r = run_cli("sweep sweep.yaml -o out -j 2", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("sweep: 12/12 done"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << "no bar redrawing into a log";
+  EXPECT_NE(r.out.find("wrote out/sweep.csv (12 runs"), std::string::npos) << r.out;
+}
+
+TEST_F(CliSweep, ProgressIsABarRedrawnInPlaceOnATerminal) {
+  // script(1) (Debian's essential bsdutils) gives the command a pseudo-terminal.
+  const std::string command = "cd '" + dir_.string() + "' && script -qec \"'" +
+                              std::string(HOCBF_CLI) +
+                              "' sweep sweep.yaml -o out -j 2\" /dev/null > tty.txt 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string tty = read_text(dir_ / "tty.txt");
+  EXPECT_NE(tty.find("\rsweep [#"), std::string::npos) << tty;
+  EXPECT_NE(tty.find("12/12"), std::string::npos) << tty;
+  EXPECT_NE(tty.find("left"), std::string::npos) << tty;
+}
+
 TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
   ASSERT_EQ(run_cli("sweep sweep.yaml -o whole -q", dir_).exit_code, 0);
   for (int i = 0; i < 3; ++i) {

@@ -40,9 +40,10 @@ void register_bound_map(CLI::App& app, Action& action) {
     action = [args] {
       const sim::LoadedScenario loaded = sim::load_scenario(args->scenario, args->sets);
       print_warnings(loaded.warnings);
-      int threads = args->threads > 0 ? args->threads
-                                      : static_cast<int>(std::thread::hardware_concurrency());
-      const analysis::BoundMap map = analysis::compute_bound_map(loaded.scenario, std::max(1, threads));
+      int threads =
+          args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
+      const analysis::BoundMap map =
+          analysis::compute_bound_map(loaded.scenario, std::max(1, threads));
       const std::string dir =
           args->output.empty() ? default_output_dir(args->scenario) : args->output;
       io::AtomicOutput out(dir);

@@ -20,7 +20,7 @@ struct FilterArgs {
   bool sequential = false;
 };
 
-const std::vector<std::string> kInputColumns = {"x_hat",    "y_hat",    "v_hat",
+const std::vector<std::string> kInputColumns = {"x_hat",     "y_hat",    "v_hat",
                                                 "theta_hat", "u_perf_a", "u_perf_omega"};
 }  // namespace
 
@@ -48,7 +48,8 @@ void register_filter(CLI::App& app, Action& action) {
       const io::CsvTable table = io::read_csv(args->states);
       io::require_columns(table, kInputColumns, args->states);
       int index[6];
-      for (int i = 0; i < 6; ++i) index[i] = table.column(kInputColumns[static_cast<std::size_t>(i)]);
+      for (int i = 0; i < 6; ++i)
+        index[i] = table.column(kInputColumns[static_cast<std::size_t>(i)]);
 
       auto safety_filter = filter::make_safety_filter(loaded.scenario);
       std::string out;

@@ -63,7 +63,8 @@ void register_sweep(CLI::App& app, Action& action) {
       "DIR/sweep.csv (one row a run, in run order whatever -j or --shard) and DIR/shard.yaml. "
       "Every run is validated before any starts. Exits 1 if a run failed (its row holds the "
       "error).");
-  cmd->add_option("sweep", args->sweep, "Sweep YAML file (base, grid, set, seeds, seed, keep_trajectories)")
+  cmd->add_option("sweep", args->sweep,
+                  "Sweep YAML file (base, grid, set, seeds, seed, keep_trajectories)")
       ->required();
   cmd->add_option("-o,--output", args->output, "Output directory (default out/<sweep name>)");
   cmd->add_option("-j,--jobs", args->threads, "Threads (default: the number of cores)")
@@ -78,9 +79,10 @@ void register_sweep(CLI::App& app, Action& action) {
       if (!args->shard.empty()) parse_shard(args->shard, shard, shards);
       const sweep::SweepFile file = sweep::read_sweep_file(args->sweep);
       const sweep::SweepPlan plan = sweep::plan_sweep(file);
-      const auto [begin, end] = sweep::shard_range(static_cast<int>(plan.runs.size()), shard, shards);
-      int threads = args->threads > 0 ? args->threads
-                                      : static_cast<int>(std::thread::hardware_concurrency());
+      const auto [begin, end] =
+          sweep::shard_range(static_cast<int>(plan.runs.size()), shard, shards);
+      int threads =
+          args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
       if (threads < 1) threads = 1;
 
       const auto start = std::chrono::steady_clock::now();
@@ -90,7 +92,8 @@ void register_sweep(CLI::App& app, Action& action) {
           args->quiet ? sweep::ProgressCallback{}
                       : sweep::ProgressCallback([&](int done, int) { progress.update(done); }));
       if (!args->quiet) progress.finish();
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
       const std::string dir = args->output.empty() ? default_output_dir(args->sweep) : args->output;
       io::AtomicOutput out(dir);
@@ -101,7 +104,9 @@ void register_sweep(CLI::App& app, Action& action) {
         if (!o.ok) ++failed;
         if (o.ok && file.keep_trajectories) {
           out.add(std::string(run_dir(o.index)) + "trajectory.csv", o.trajectory_csv);
-          out.add(std::string(run_dir(o.index)) + "summary.yaml", io::summary_yaml(o.summary, plan.runs[static_cast<std::size_t>(o.index)].scenario));
+          out.add(
+              std::string(run_dir(o.index)) + "summary.yaml",
+              io::summary_yaml(o.summary, plan.runs[static_cast<std::size_t>(o.index)].scenario));
         }
       }
       out.add("sweep.csv", csv);
@@ -126,7 +131,8 @@ void register_sweep(CLI::App& app, Action& action) {
 void register_merge(CLI::App& app, Action& action) {
   auto args = std::make_shared<MergeArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "merge", "Combine the shard directories of one sweep into the sweep.csv the whole sweep gives.");
+      "merge",
+      "Combine the shard directories of one sweep into the sweep.csv the whole sweep gives.");
   cmd->add_option("dirs", args->dirs, "Shard output directories (each with sweep.csv, shard.yaml)")
       ->required();
   cmd->add_option("-o,--output", args->output, "Output directory")->required();

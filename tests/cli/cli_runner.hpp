@@ -36,8 +36,8 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
 inline CliResult run_cli(const std::string& args, const std::filesystem::path& workdir) {
   const auto out = workdir / "cli.stdout";
   const auto err = workdir / "cli.stderr";
-  const std::string command = "cd '" + workdir.string() + "' && '" + std::string(HOCBF_CLI) +
-                              "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const std::string command = "cd '" + workdir.string() + "' && '" + std::string(HOCBF_CLI) + "' " +
+                              args + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(command.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -74,16 +74,19 @@ TEST_F(CliErrors, DomainViolations) {
   EXPECT_NE(expect_bad_input("run good.yaml -o out --set simulation.rel_tol=0")
                 .find("simulation.rel_tol"),
             std::string::npos);
-  EXPECT_NE(expect_bad_input("run good.yaml -o out --set initial_state.y=12 --set initial_state.x=9")
-                .find("initial_state: the start lies inside obstacle 0"),
-            std::string::npos);
+  EXPECT_NE(
+      expect_bad_input("run good.yaml -o out --set initial_state.y=12 --set initial_state.x=9")
+          .find("initial_state: the start lies inside obstacle 0"),
+      std::string::npos);
 }
 
 TEST_F(CliErrors, MissingAndMalformedFiles) {
-  EXPECT_NE(expect_bad_input("run missing.yaml -o out").find("missing.yaml:1:1: (file): cannot open"),
-            std::string::npos);
+  EXPECT_NE(
+      expect_bad_input("run missing.yaml -o out").find("missing.yaml:1:1: (file): cannot open"),
+      std::string::npos);
   write_text(dir_ / "malformed.yaml", "a: [1,\n");
-  EXPECT_NE(expect_bad_input("run malformed.yaml -o out").find("malformed.yaml:2:1: (document): malformed YAML"),
+  EXPECT_NE(expect_bad_input("run malformed.yaml -o out")
+                .find("malformed.yaml:2:1: (document): malformed YAML"),
             std::string::npos);
 }
 

@@ -62,7 +62,10 @@ TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalBytes) {
     std::string line, out;
     bool in_timing = false;
     while (std::getline(in, line)) {
-      if (line == "timing:") { in_timing = true; continue; }
+      if (line == "timing:") {
+        in_timing = true;
+        continue;
+      }
       if (in_timing && line.rfind("  ", 0) == 0) continue;
       in_timing = false;
       out += line + "\n";
@@ -109,7 +112,8 @@ TEST_F(CliRun, FilterCommandRejectsBadStates) {
   CliResult r = run_cli("filter s.yaml --states in.csv -o out/f.csv", dir_);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("u_perf_omega: missing column"), std::string::npos) << r.err;
-  write_text(dir_ / "in.csv", "x_hat,y_hat,v_hat,theta_hat,u_perf_a,u_perf_omega\n0,10,abc,0,1,0\n");
+  write_text(dir_ / "in.csv",
+             "x_hat,y_hat,v_hat,theta_hat,u_perf_a,u_perf_omega\n0,10,abc,0,1,0\n");
   r = run_cli("filter s.yaml --states in.csv -o out/f.csv", dir_);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("in.csv:2:6: v_hat: 'abc' is not a number"), std::string::npos) << r.err;

@@ -2,8 +2,9 @@
 // the shard split, and through GNU parallel; failed runs are recorded.
 #include <gtest/gtest.h>
 
-#include "cli_runner.hpp"
 #include <algorithm>
+
+#include "cli_runner.hpp"
 
 namespace hocbf::testing {
 namespace {
@@ -74,9 +75,9 @@ TEST_F(CliSweep, ProgressIsABarRedrawnInPlaceOnATerminal) {
 TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
   ASSERT_EQ(run_cli("sweep sweep.yaml -o whole -q", dir_).exit_code, 0);
   for (int i = 0; i < 3; ++i) {
-    const CliResult r = run_cli("sweep sweep.yaml -q --shard " + std::to_string(i) +
-                                    "/3 -o shard" + std::to_string(i),
-                                dir_);
+    const CliResult r = run_cli(
+        "sweep sweep.yaml -q --shard " + std::to_string(i) + "/3 -o shard" + std::to_string(i),
+        dir_);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   CliResult r = run_cli("merge shard2 shard0 shard1 -o merged", dir_);
@@ -123,7 +124,8 @@ TEST_F(CliSweep, BadValueFailsTheWholeSweepUpFront) {
   write_text(dir_ / "bad.yaml", "base: base.yaml\ngrid:\n  obstacles.0.radius: [2, 0]\n");
   const CliResult r = run_cli("sweep bad.yaml -o out", dir_);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("bad.yaml:3:3: obstacles.0.radius: out of range"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.yaml:3:3: obstacles.0.radius: out of range"), std::string::npos)
+      << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out"));
   const CliResult s = run_cli("sweep sweep.yaml --shard 3/3 -o out", dir_);
   EXPECT_EQ(s.exit_code, 2);

@@ -27,7 +27,7 @@ sim::RunResult run(const std::vector<std::string>& sets) {
 // including head-on.
 const std::vector<std::vector<std::string>> kEncounters = {
     {},
-    {"controller.goal=[20, 12]", "initial_state.y=12"},           // head-on
+    {"controller.goal=[20, 12]", "initial_state.y=12"},  // head-on
     {"controller.goal=[20, 14]", "initial_state={x: 0, y: 14, v: 3, theta: 0}"},
     {"controller.goal=[10, 25]", "initial_state={x: 9, y: 0, v: 2, theta: 1.5}"},
 };
@@ -48,8 +48,8 @@ TEST(ClosedLoopSafety, HocbfAndHoMrCbfKeepHNonNegativeAtAndBetweenStepsWithPerfe
 }
 
 TEST(ClosedLoopMpc, WithoutObstacleOrFilterReachesTheGoalAndSettles) {
-  const sim::RunResult r = run({"obstacles=[]", "filter.type=none", "sensing.error={type: none}",
-                                "simulation.duration=25"});
+  const sim::RunResult r = run(
+      {"obstacles=[]", "filter.type=none", "sensing.error={type: none}", "simulation.duration=25"});
   EXPECT_TRUE(r.summary.reached_goal);
   EXPECT_LT(r.summary.final_goal_distance, 0.05);
   ASSERT_GE(r.summary.time_to_goal, 0.0);

@@ -34,7 +34,7 @@ const std::vector<std::vector<std::string>> kNeighbours = {
     {"initial_state.y=10.3"},
     {"obstacles.0.radius=1.8"},
     {"obstacles.0.radius=2.2"},
-    {"sensing.error.bias={x: 0.2588, y: -0.9659}"},  // bias direction turned by +15 deg
+    {"sensing.error.bias={x: 0.2588, y: -0.9659}"},   // bias direction turned by +15 deg
     {"sensing.error.bias={x: -0.2588, y: -0.9659}"},  // and by -15 deg
 };
 

@@ -93,7 +93,8 @@ TEST_F(SweepPlanTest, BadGridValueFailsUpFrontAtTheGridKey) {
 }
 
 TEST_F(SweepPlanTest, BadGridKeyFailsUpFront) {
-  const std::string file = write("s.yaml", "base: scenarios/base.yaml\ngrid:\n  filter.epsilno: [1]\n");
+  const std::string file =
+      write("s.yaml", "base: scenarios/base.yaml\ngrid:\n  filter.epsilno: [1]\n");
   try {
     plan_sweep(read_sweep_file(file));
     FAIL() << "no error";
@@ -120,7 +121,8 @@ TEST_F(SweepPlanTest, SweepFileErrorsNameTheKey) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(read_sweep_file(write("d.yaml", "base: scenarios/base.yaml\nseeds: 0\n")), InputError);
+  EXPECT_THROW(read_sweep_file(write("d.yaml", "base: scenarios/base.yaml\nseeds: 0\n")),
+               InputError);
   EXPECT_THROW(plan_sweep(read_sweep_file(write("e.yaml", "base: nowhere.yaml\n"))), InputError);
 }
 

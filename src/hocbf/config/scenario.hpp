@@ -16,10 +16,10 @@ struct InputBounds {
 };
 
 struct SimulationConfig {
-  double duration = 20.0;        ///< s
-  double control_period = 0.05;  ///< s, zero-order hold of the filtered input
-  double rel_tol = 1e-8;         ///< CVODE relative tolerance
-  double abs_tol = 1e-10;        ///< CVODE absolute tolerance
+  double duration = 20.0;          ///< s
+  double control_period = 0.05;    ///< s, zero-order hold of the filtered input
+  double rel_tol = 1e-8;           ///< CVODE relative tolerance
+  double abs_tol = 1e-10;          ///< CVODE absolute tolerance
   int max_internal_steps = 10000;  ///< CVODE mxstep per control period
 };
 
@@ -54,7 +54,7 @@ struct MpcWeights {
 
 struct ControllerConfig {
   ControllerType type = ControllerType::kMpc;
-  Vec2 goal{20.0, 20.0};       ///< m
+  Vec2 goal{20.0, 20.0};        ///< m
   double goal_tolerance = 0.5;  ///< m, reached_goal when the true position is this close
   double speed_ref = 2.0;       ///< m/s, cruise speed the MPC tracks far from the goal
   /// m, distance over which the reference speed tapers to 0 and the goal cost
@@ -64,16 +64,16 @@ struct ControllerConfig {
   double k_speed = 1.0;    ///< 1/s
   double k_heading = 2.0;  ///< 1/s
   // MPC
-  int horizon = 20;     ///< steps
-  double step = 0.1;    ///< s per horizon step
+  int horizon = 20;   ///< steps
+  double step = 0.1;  ///< s per horizon step
   MpcWeights weights;
   std::string algorithm = "LD_SLSQP";  ///< any gradient-based NLopt algorithm name
-  int max_iterations = 100;  ///< cap on NLopt cost/gradient evaluations per solve
+  int max_iterations = 100;            ///< cap on NLopt cost/gradient evaluations per solve
   /// s per solve. A safety net only: a solve stopped by the clock depends on
   /// the machine's load, so runs are reproducible only while the evaluation
   /// cap binds first (it does, by far, at the defaults).
   double max_time = 1.0;
-  double tolerance = 1e-6;    ///< relative tolerance on the cost
+  double tolerance = 1e-6;  ///< relative tolerance on the cost
 };
 
 enum class FilterType { kNone, kCbf, kHocbf, kMrCbf, kHoMrCbf };
@@ -91,8 +91,8 @@ enum class LipschitzMode { kAnalytic, kManual, kSampled };
 
 struct LipschitzConfig {
   LipschitzMode mode = LipschitzMode::kAnalytic;
-  double l_sum = 0.0;  ///< manual: L_sum
-  double l_g = 0.0;    ///< manual: L[Lg Lf^{m-1} h]
+  double l_sum = 0.0;          ///< manual: L_sum
+  double l_g = 0.0;            ///< manual: L[Lg Lf^{m-1} h]
   int samples = 64;            ///< sampled: samples of the eps-ball per evaluation
   double safety_factor = 1.2;  ///< sampled: multiplies the largest sampled gradient norm
 };
@@ -121,9 +121,9 @@ struct GridAxis {
 struct BoundMapConfig {
   GridAxis x{0.0, 20.0, 101};
   GridAxis y{2.0, 22.0, 101};
-  double v = 10.0;      ///< m/s
-  double theta = 0.0;   ///< rad
-  double eps_max = 10.0;  ///< m, upper end of the bisection for eps_feasible
+  double v = 10.0;              ///< m/s
+  double theta = 0.0;           ///< rad
+  double eps_max = 10.0;        ///< m, upper end of the bisection for eps_feasible
   double eps_tolerance = 1e-6;  ///< m, bisection stops when the bracket is this narrow
 };
 

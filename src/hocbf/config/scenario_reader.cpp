@@ -1,11 +1,11 @@
 #include "hocbf/config/scenario_reader.hpp"
 
-#include "hocbf/io/number_format.hpp"
-
 #include <cmath>
 #include <functional>
 #include <set>
 #include <string>
+
+#include "hocbf/io/number_format.hpp"
 
 namespace hocbf::config {
 namespace {
@@ -77,7 +77,8 @@ class MapReader {
     if (!get(key, n)) return;
     const std::string p = join(path_, key);
     try {
-      if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-') throw YAML::Exception({}, "");
+      if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-')
+        throw YAML::Exception({}, "");
       out = n.as<std::uint64_t>();
     } catch (const YAML::Exception&) {
       diag_.error(p, "expected an integer, found " + describe(n), "an integer in [0, 2^64)");
@@ -111,7 +112,8 @@ class MapReader {
     YAML::Node n;
     if (!get(key, n)) return;
     if (!n.IsScalar() || n.Scalar().empty()) {
-      diag_.error(join(path_, key), "expected a string, found " + describe(n), "a non-empty string");
+      diag_.error(join(path_, key), "expected a string, found " + describe(n),
+                  "a non-empty string");
       return;
     }
     out = n.Scalar();
@@ -125,7 +127,8 @@ class MapReader {
   bool read_numbers(const YAML::Node& n, const std::string& p, double* out, std::size_t count,
                     const std::string& what) {
     if (!n.IsSequence() || n.size() != count) {
-      diag_.error(p, "expected a list of " + std::to_string(count) + " numbers, found " + describe(n),
+      diag_.error(p,
+                  "expected a list of " + std::to_string(count) + " numbers, found " + describe(n),
                   what);
       return false;
     }
@@ -284,8 +287,8 @@ void read_obstacles(MapReader& r, std::vector<Obstacle>& obstacles) {
 void read_sensing(MapReader& r, SensingConfig& s) {
   r.seed("seed", s.seed);
   sub_map(r, "error", [&](MapReader& e) {
-    const int t = e.choice("type", {"none", "constant_bias", "random_bias", "uniform_ball",
-                                    "worst_case"});
+    const int t =
+        e.choice("type", {"none", "constant_bias", "random_bias", "uniform_ball", "worst_case"});
     if (t >= 0) s.type = static_cast<SensingErrorType>(t);
     if (t == -2) {
       e.allow("bias");
@@ -307,15 +310,15 @@ void read_sensing(MapReader& r, SensingConfig& s) {
       e.allow("bias");
       YAML::Node n;
       e.get("bias", n);
-      e.diag().error(join(e.path(), "bias"), std::string("does not apply to type ") +
-                                                 to_string(s.type),
+      e.diag().error(join(e.path(), "bias"),
+                     std::string("does not apply to type ") + to_string(s.type),
                      "bias only with type constant_bias");
     }
     if (has_magnitude) {
       e.number("magnitude", s.magnitude, kNonNegative);
       if (!e.has("magnitude"))
-        e.diag().error(join(e.path(), "magnitude"),
-                       std::string("missing for ") + to_string(s.type), "a magnitude >= 0 in m");
+        e.diag().error(join(e.path(), "magnitude"), std::string("missing for ") + to_string(s.type),
+                       "a magnitude >= 0 in m");
     } else if (e.has("magnitude")) {
       YAML::Node n;
       e.get("magnitude", n);
@@ -368,7 +371,8 @@ void read_filter(MapReader& r, FilterConfig& f) {
     YAML::Node p;
     if (k.get("penalty", p)) {
       const std::string path = join(k.path(), "penalty");
-      const Rule rule{[](double v) { return v > 0.0; }, "a number > 0, or a list of them, one per order"};
+      const Rule rule{[](double v) { return v > 0.0; },
+                      "a number > 0, or a list of them, one per order"};
       if (p.IsSequence()) {
         if (p.size() == 0) {
           k.diag().error(path, "empty list", rule.expected);
@@ -438,30 +442,42 @@ void read_bound_map(MapReader& r, BoundMapConfig& b) {
 
 const char* to_string(FilterType type) {
   switch (type) {
-    case FilterType::kNone: return "none";
-    case FilterType::kCbf: return "cbf";
-    case FilterType::kHocbf: return "hocbf";
-    case FilterType::kMrCbf: return "mr-cbf";
-    case FilterType::kHoMrCbf: return "ho-mr-cbf";
+    case FilterType::kNone:
+      return "none";
+    case FilterType::kCbf:
+      return "cbf";
+    case FilterType::kHocbf:
+      return "hocbf";
+    case FilterType::kMrCbf:
+      return "mr-cbf";
+    case FilterType::kHoMrCbf:
+      return "ho-mr-cbf";
   }
   return "?";
 }
 
 const char* to_string(SensingErrorType type) {
   switch (type) {
-    case SensingErrorType::kNone: return "none";
-    case SensingErrorType::kConstantBias: return "constant_bias";
-    case SensingErrorType::kRandomBias: return "random_bias";
-    case SensingErrorType::kUniformBall: return "uniform_ball";
-    case SensingErrorType::kWorstCase: return "worst_case";
+    case SensingErrorType::kNone:
+      return "none";
+    case SensingErrorType::kConstantBias:
+      return "constant_bias";
+    case SensingErrorType::kRandomBias:
+      return "random_bias";
+    case SensingErrorType::kUniformBall:
+      return "uniform_ball";
+    case SensingErrorType::kWorstCase:
+      return "worst_case";
   }
   return "?";
 }
 
 const char* to_string(ControllerType type) {
   switch (type) {
-    case ControllerType::kMpc: return "mpc";
-    case ControllerType::kGoToGoal: return "go_to_goal";
+    case ControllerType::kMpc:
+      return "mpc";
+    case ControllerType::kGoToGoal:
+      return "go_to_goal";
   }
   return "?";
 }

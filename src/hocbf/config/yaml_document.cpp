@@ -48,8 +48,9 @@ YamlDocument YamlDocument::from_string(const std::string& text, const std::strin
 YamlDocument YamlDocument::from_file(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) {
-    throw InputError(file + ":1:1: (file): cannot open the scenario file (an existing, readable "
-                            "YAML file)");
+    throw InputError(file +
+                     ":1:1: (file): cannot open the scenario file (an existing, readable "
+                     "YAML file)");
   }
   std::ostringstream text;
   text << in.rdbuf();

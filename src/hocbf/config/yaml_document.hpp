@@ -39,7 +39,8 @@ class YamlDocument {
   std::string format(const Diagnostic& diagnostic) const;
 
  private:
-  YamlDocument(YAML::Node root, std::string file) : root_(std::move(root)), file_(std::move(file)) {}
+  YamlDocument(YAML::Node root, std::string file)
+      : root_(std::move(root)), file_(std::move(file)) {}
 
   YAML::Node root_;
   std::string file_;

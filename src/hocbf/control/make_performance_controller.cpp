@@ -12,8 +12,7 @@ std::unique_ptr<PerformanceController> make_performance_controller(
   const config::ControllerConfig& c = scenario.controller;
   switch (c.type) {
     case config::ControllerType::kGoToGoal:
-      return std::make_unique<GoToGoalController>(c, scenario.input_bounds,
-                                                  c.approach_distance);
+      return std::make_unique<GoToGoalController>(c, scenario.input_bounds, c.approach_distance);
     case config::ControllerType::kMpc:
       break;
   }

@@ -48,8 +48,8 @@ CsvTable parse_csv(const std::string& text, const std::string& file, bool allow_
       continue;
     }
     if (cells.size() != table.header.size()) {
-      throw InputError(file + ":" + std::to_string(line_number) + ":1: (row): " +
-                       std::to_string(cells.size()) + " cells (" +
+      throw InputError(file + ":" + std::to_string(line_number) +
+                       ":1: (row): " + std::to_string(cells.size()) + " cells (" +
                        std::to_string(table.header.size()) + ", one per header column)");
     }
     std::vector<double> row(cells.size());
@@ -62,11 +62,13 @@ CsvTable parse_csv(const std::string& text, const std::string& file, bool allow_
       const bool parsed = !c.empty() && end && *end == '\0' && errno != ERANGE;
       if (!parsed && !(allow_non_finite && c.empty())) {
         throw InputError(file + ":" + std::to_string(line_number) + ":" + std::to_string(col) +
-                         ": " + table.header[i] + ": '" + c + "' is not a number (a decimal number)");
+                         ": " + table.header[i] + ": '" + c +
+                         "' is not a number (a decimal number)");
       }
       if (!allow_non_finite && !std::isfinite(v)) {
         throw InputError(file + ":" + std::to_string(line_number) + ":" + std::to_string(col) +
-                         ": " + table.header[i] + ": NaN and infinity are not allowed (a finite number)");
+                         ": " + table.header[i] +
+                         ": NaN and infinity are not allowed (a finite number)");
       }
       row[i] = v;
       col += c.size() + 1;
@@ -81,7 +83,8 @@ CsvTable parse_csv(const std::string& text, const std::string& file, bool allow_
 
 CsvTable read_csv(const std::string& file, bool allow_non_finite) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file + ":1:1: (file): cannot open the CSV file (an existing, readable file)");
+  if (!in)
+    throw InputError(file + ":1:1: (file): cannot open the CSV file (an existing, readable file)");
   std::ostringstream text;
   text << in.rdbuf();
   return parse_csv(text.str(), file, allow_non_finite);

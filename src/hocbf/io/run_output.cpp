@@ -15,9 +15,9 @@ std::string trajectory_csv(const sim::RunResult& result) {
   out += '\n';
   out.reserve(out.size() + result.trajectory.size() * 200);
   for (const auto& r : result.trajectory) {
-    const double values[] = {r.t,         r.x(0),      r.x(1),      r.x(2),      r.x(3),
-                             r.x_hat(0),  r.x_hat(1),  r.x_hat(2),  r.x_hat(3),  r.u_perf(0),
-                             r.u_perf(1), r.u(0),      r.u(1),      r.h,         r.h_hat};
+    const double values[] = {r.t,         r.x(0),     r.x(1),     r.x(2),     r.x(3),
+                             r.x_hat(0),  r.x_hat(1), r.x_hat(2), r.x_hat(3), r.u_perf(0),
+                             r.u_perf(1), r.u(0),     r.u(1),     r.h,        r.h_hat};
     for (double v : values) {
       out += format_number(v);
       out += ',';

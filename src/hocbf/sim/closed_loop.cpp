@@ -40,8 +40,7 @@ void percentiles(std::vector<double>& samples, double& median, double& p99) {
 
 void require_finite(const State& x, const char* what, double t) {
   if (!x.allFinite()) {
-    throw RuntimeFailure(std::string("non-finite ") + what + " at t = " + std::to_string(t) +
-                         " s");
+    throw RuntimeFailure(std::string("non-finite ") + what + " at t = " + std::to_string(t) + " s");
   }
 }
 
@@ -127,7 +126,8 @@ RunResult ClosedLoop::run() {
     if (filtered.status == filter::FilterStatus::kInfeasible) ++s.infeasible_steps;
     if (filtered.status == filter::FilterStatus::kFailed) ++s.filter_failed_steps;
     if (row.mpc_fallback) ++s.mpc_fallback_steps;
-    if (s.time_to_goal < 0.0 && (x.head<2>() - goal).norm() <= scenario_.controller.goal_tolerance) {
+    if (s.time_to_goal < 0.0 &&
+        (x.head<2>() - goal).norm() <= scenario_.controller.goal_tolerance) {
       s.time_to_goal = t;
     }
 

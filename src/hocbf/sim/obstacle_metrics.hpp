@@ -12,7 +12,8 @@ namespace hocbf::sim {
 /// Smallest h_i = |p - c_i|^2 - D_i^2 over the obstacles (+inf without obstacles).
 inline double min_barrier(const std::vector<config::Obstacle>& obstacles, const Vec2& p) {
   double h = std::numeric_limits<double>::infinity();
-  for (const auto& o : obstacles) h = std::min(h, (p - o.center).squaredNorm() - o.radius * o.radius);
+  for (const auto& o : obstacles)
+    h = std::min(h, (p - o.center).squaredNorm() - o.radius * o.radius);
   return h;
 }
 

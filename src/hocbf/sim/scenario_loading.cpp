@@ -7,8 +7,7 @@
 
 namespace hocbf::sim {
 
-LoadedScenario validate_document(config::YamlDocument& document,
-                                 config::Diagnostics& diagnostics) {
+LoadedScenario validate_document(config::YamlDocument& document, config::Diagnostics& diagnostics) {
   LoadedScenario loaded;
   loaded.scenario = config::read_scenario(document, diagnostics);
   // The math-dependent checks only make sense on a structurally valid scenario.

@@ -20,8 +20,7 @@ struct LoadedScenario {
 /// Validates DOCUMENT (overrides already applied; DIAGNOSTICS may already hold
 /// their problems). Throws InputError whose message holds one formatted line
 /// per problem.
-LoadedScenario validate_document(config::YamlDocument& document,
-                                 config::Diagnostics& diagnostics);
+LoadedScenario validate_document(config::YamlDocument& document, config::Diagnostics& diagnostics);
 
 /// Reads FILE, applies OVERRIDES ("key.path=value"), validates.
 LoadedScenario load_scenario(const std::string& file, const std::vector<std::string>& overrides);

@@ -72,15 +72,15 @@ SweepFile read_sweep_file(const std::string& file) {
     errors.push_back(location_of(file, at) + ": " + path + ": " + what);
   };
   if (!root.IsMap()) {
-    throw InputError(file + ":1:1: (document): expected a map (keys base, grid, set, seeds, seed, "
-                            "keep_trajectories)");
+    throw InputError(file +
+                     ":1:1: (document): expected a map (keys base, grid, set, seeds, seed, "
+                     "keep_trajectories)");
   }
   const std::set<std::string> known = {"base", "grid", "set", "seeds", "seed", "keep_trajectories"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (!known.count(key)) {
-      error(kv.first, key,
-            "unknown key (one of: base, grid, keep_trajectories, seed, seeds, set)");
+      error(kv.first, key, "unknown key (one of: base, grid, keep_trajectories, seed, seeds, set)");
     }
   }
   const std::filesystem::path folder = std::filesystem::path(file).parent_path();
@@ -126,7 +126,8 @@ SweepFile read_sweep_file(const std::string& file) {
   }
   if (const YAML::Node s = root["seed"]) {
     try {
-      if (!s.IsScalar() || s.Scalar().empty() || s.Scalar()[0] == '-') throw YAML::Exception({}, "");
+      if (!s.IsScalar() || s.Scalar().empty() || s.Scalar()[0] == '-')
+        throw YAML::Exception({}, "");
       sweep.seed = s.as<std::uint64_t>();
     } catch (const YAML::Exception&) {
       error(s, "seed", "expected an integer >= 0");
@@ -159,8 +160,8 @@ SweepPlan plan_sweep(const SweepFile& sweep) {
   plan.runs.reserve(total);
 
   // The fingerprint covers everything that decides the runs.
-  std::string identity = base_text + "\n#seed " + std::to_string(sweep.seed) + " seeds " +
-                         std::to_string(sweep.seeds);
+  std::string identity =
+      base_text + "\n#seed " + std::to_string(sweep.seed) + " seeds " + std::to_string(sweep.seeds);
   for (const auto& f : sweep.fixed) identity += "\n#set " + f;
   for (const auto& g : sweep.grid) {
     identity += "\n#grid " + g.path;
@@ -189,7 +190,8 @@ SweepPlan plan_sweep(const SweepFile& sweep) {
     }
     if (!grid_sets_seed) {
       run.seed = run_seed(sweep.seed, run.index);
-      doc.apply_override("sensing.seed=" + std::to_string(run.seed), diagnostics, sweep.file + ":1:1");
+      doc.apply_override("sensing.seed=" + std::to_string(run.seed), diagnostics,
+                         sweep.file + ":1:1");
     }
     for (std::size_t k = 0; k < sweep.grid.size(); ++k) {
       doc.apply_override(sweep.grid[k].path + "=" + run.values[k], diagnostics,

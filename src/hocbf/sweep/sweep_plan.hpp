@@ -19,13 +19,13 @@ struct GridKey {
 };
 
 struct SweepFile {
-  std::string file;        ///< the sweep file
-  std::string base;        ///< base scenario path (resolved against the sweep file's folder)
+  std::string file;  ///< the sweep file
+  std::string base;  ///< base scenario path (resolved against the sweep file's folder)
   std::vector<std::string> fixed;  ///< `set:` overrides applied to every run, KEY=VALUE
   std::vector<std::string> fixed_locations;
   std::vector<GridKey> grid;
-  int seeds = 1;               ///< replicates of each grid point
-  std::uint64_t seed = 0;      ///< master seed
+  int seeds = 1;           ///< replicates of each grid point
+  std::uint64_t seed = 0;  ///< master seed
   bool keep_trajectories = false;
 };
 

@@ -13,8 +13,8 @@ namespace hocbf::sweep {
 struct RunOutcome {
   int index = 0;
   bool ok = false;
-  std::string error;          ///< the failure's message when !ok
-  sim::RunSummary summary;    ///< when ok
+  std::string error;           ///< the failure's message when !ok
+  sim::RunSummary summary;     ///< when ok
   std::string trajectory_csv;  ///< when ok and the sweep keeps trajectories
 };
 

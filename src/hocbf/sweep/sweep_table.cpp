@@ -17,9 +17,12 @@ std::string csv_cell(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string quoted = "\"";
   for (char c : text) {
-    if (c == '"') quoted += "\"\"";
-    else if (c == '\n' || c == '\r') quoted += ' ';
-    else quoted += c;
+    if (c == '"')
+      quoted += "\"\"";
+    else if (c == '\n' || c == '\r')
+      quoted += ' ';
+    else
+      quoted += c;
   }
   return quoted + "\"";
 }
@@ -31,7 +34,8 @@ const char* kMetrics =
 
 std::string read_text(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ":1:1: (file): cannot open (an existing, readable file)");
+  if (!in)
+    throw InputError(file.string() + ":1:1: (file): cannot open (an existing, readable file)");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -124,8 +128,8 @@ std::string merge_shards(const std::vector<std::string>& dirs) {
     s.body = eol == std::string::npos ? "" : csv.substr(eol + 1);
     const long rows = static_cast<long>(std::count(s.body.begin(), s.body.end(), '\n'));
     if (rows != s.end - s.begin) {
-      throw InputError((std::filesystem::path(dir) / "sweep.csv").string() + ":1:1: (rows): " +
-                       std::to_string(rows) + " rows, but the manifest says " +
+      throw InputError((std::filesystem::path(dir) / "sweep.csv").string() +
+                       ":1:1: (rows): " + std::to_string(rows) + " rows, but the manifest says " +
                        std::to_string(s.end - s.begin) + " (a complete shard)");
     }
     shards.push_back(std::move(s));

@@ -8,6 +8,7 @@
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
 #include "hocbf/io/number_format.hpp"
+#include "hocbf/io/yaml_format.hpp"
 
 namespace hocbf::analysis {
 namespace {
@@ -87,20 +88,10 @@ std::string bound_map_yaml(const BoundMap& map, const config::Scenario& s) {
   std::string out;
   out += "v: " + format_number(g.v) + "\n";
   out += "theta: " + format_number(g.theta) + "\n";
-  out += "input_bounds: {a: [" + format_number(s.input_bounds.lo(0)) + ", " +
-         format_number(s.input_bounds.hi(0)) + "], omega: [" + format_number(s.input_bounds.lo(1)) +
-         ", " + format_number(s.input_bounds.hi(1)) + "]}\n";
-  out += "obstacles: [";
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
-    const auto& o = s.obstacles[i];
-    out += std::string(i ? ", " : "") + "[" + format_number(o.center.x()) + ", " +
-           format_number(o.center.y()) + ", " + format_number(o.radius) + "]";
-  }
-  out += "]\n";
-  out += "penalty: [";
-  for (std::size_t i = 0; i < s.filter.class_k.penalty.size(); ++i)
-    out += std::string(i ? ", " : "") + format_number(s.filter.class_k.penalty[i]);
-  out += "]\n";
+  out += "input_bounds: {a: " + io::yaml_list({s.input_bounds.lo(0), s.input_bounds.hi(0)}) +
+         ", omega: " + io::yaml_list({s.input_bounds.lo(1), s.input_bounds.hi(1)}) + "}\n";
+  out += "obstacles: " + io::yaml_obstacles(s.obstacles) + "\n";
+  out += "penalty: " + io::yaml_list(s.filter.class_k.penalty) + "\n";
   const char* modes[] = {"analytic", "manual", "sampled"};
   out += std::string("lipschitz_mode: ") + modes[static_cast<int>(s.filter.lipschitz.mode)] + "\n";
   out += "grid: {x: [" + format_number(g.x.min) + ", " + format_number(g.x.max) + ", " +

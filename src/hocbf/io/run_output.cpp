@@ -2,6 +2,7 @@
 
 #include "hocbf/config/scenario_reader.hpp"
 #include "hocbf/io/number_format.hpp"
+#include "hocbf/io/yaml_format.hpp"
 
 namespace hocbf::io {
 
@@ -68,13 +69,7 @@ std::string summary_yaml(const sim::RunSummary& s, const config::Scenario& scena
   number("epsilon", scenario.filter.epsilon, "  ");
   out += "  goal: [" + format_number(scenario.controller.goal.x()) + ", " +
          format_number(scenario.controller.goal.y()) + "]\n";
-  out += "  obstacles: [";
-  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
-    const auto& o = scenario.obstacles[i];
-    out += std::string(i ? ", " : "") + "[" + format_number(o.center.x()) + ", " +
-           format_number(o.center.y()) + ", " + format_number(o.radius) + "]";
-  }
-  out += "]\n";
+  out += "  obstacles: " + yaml_obstacles(scenario.obstacles) + "\n";
   return out;
 }
 

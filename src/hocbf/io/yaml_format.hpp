@@ -1,0 +1,29 @@
+#pragma once
+// Flow-style YAML pieces shared by the output files (summary.yaml, bound_map.yaml).
+#include <string>
+#include <vector>
+
+#include "hocbf/config/scenario.hpp"
+#include "hocbf/io/number_format.hpp"
+
+namespace hocbf::io {
+
+/// [a, b, ...]
+inline std::string yaml_list(const std::vector<double>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i)
+    out += std::string(i ? ", " : "") + format_yaml_number(values[i]);
+  return out + "]";
+}
+
+/// [[xo, yo, D], ...]
+inline std::string yaml_obstacles(const std::vector<config::Obstacle>& obstacles) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const auto& o = obstacles[i];
+    out += std::string(i ? ", " : "") + yaml_list({o.center.x(), o.center.y(), o.radius});
+  }
+  return out + "]";
+}
+
+}  // namespace hocbf::io

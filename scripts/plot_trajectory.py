@@ -11,35 +11,12 @@ Each RUN_DIR is the output of `hocbf-sim run`: trajectory.csv and summary.yaml
 Exit codes: 0 written, 2 bad input, 1 no usable Python (see find_python.sh).
 """
 import os
-import subprocess
 import sys
 
 
-def _ensure_plotting_interpreter():
-    """Re-runs this script under an interpreter that has matplotlib.
+from plot_interpreter import ensure_plotting_interpreter  # noqa: E402
 
-    The python3 first on PATH may not see Debian's python3-matplotlib, so
-    `./plot_trajectory.py` alone would fail there; find_python.sh knows where
-    to look. An environment flag stops a second hop if that still fails."""
-    try:
-        import matplotlib  # noqa: F401
-        import numpy  # noqa: F401
-        import yaml  # noqa: F401
-        return
-    except ImportError:
-        pass
-    if os.environ.get("HOCBF_PLOT_REEXEC"):
-        sys.exit("plot: the interpreter find_python.sh chose cannot import matplotlib, numpy, yaml")
-    finder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "find_python.sh")
-    found = subprocess.run([finder], stdout=subprocess.PIPE, text=True)
-    if found.returncode != 0:
-        sys.exit(1)  # find_python.sh has said what to install
-    python = found.stdout.strip()
-    os.environ["HOCBF_PLOT_REEXEC"] = "1"
-    os.execv(python, [python, os.path.abspath(__file__)] + sys.argv[1:])
-
-
-_ensure_plotting_interpreter()
+ensure_plotting_interpreter(__file__)
 
 import argparse  # noqa: E402
 import csv  # noqa: E402

@@ -2,6 +2,7 @@
 // byte-identical reruns, the filter command's row contract.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "cli_runner.hpp"
@@ -118,6 +119,43 @@ TEST_F(CliRun, FilterCommandRejectsBadStates) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("in.csv:2:6: v_hat: 'abc' is not a number"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out"));
+}
+
+}  // namespace
+}  // namespace hocbf::testing
+
+namespace hocbf::testing {
+namespace {
+
+TEST(CliBoundMap, WritesTheMapWithEmptyCellsInsideTheObstacleWhateverTheThreads) {
+  const auto dir = fresh_dir("bound-map");
+  const std::string scenario =
+      std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig4a_bound_map.yaml";
+  const std::string grid = " --set 'bound_map.x=[6, 14, 17]' --set 'bound_map.y=[8, 16, 9]'";
+  CliResult r = run_cli("bound-map '" + scenario + "' -q -j 1 -o one" + grid, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_cli("bound-map '" + scenario + "' -q -j 2 -o two" + grid, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = read_text(dir / "one/bound_map.csv");
+  EXPECT_EQ(csv, read_text(dir / "two/bound_map.csv"));
+  EXPECT_EQ(csv.rfind("x,y,eps_prop2,eps_feasible\n", 0), 0u);
+  const io::CsvTable t = io::parse_csv(csv, "bound_map.csv", true);
+  ASSERT_EQ(t.rows.size(), 17u * 9u);
+  int inside = 0;
+  for (const auto& row : t.rows) {
+    const bool in = std::hypot(row[0] - 10.0, row[1] - 12.0) < 2.0;
+    EXPECT_EQ(in, std::isnan(row[2])) << row[0] << "," << row[1];
+    EXPECT_EQ(in, std::isnan(row[3])) << row[0] << "," << row[1];
+    if (!in) {
+      EXPECT_GE(row[2], 0.0);
+      EXPECT_GE(row[3], 0.0);
+    }
+    inside += in;
+  }
+  EXPECT_GT(inside, 0);
+  EXPECT_NE(read_text(dir / "one/bound_map.yaml").find("eps_feasible: {cells: "),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,8 +1,17 @@
 // Cost of one control period of the true-robot integration: advance() over
-// 0.05 s with one obstacle (root finding on), as the closed loop calls it.
+// 0.05 s with one obstacle (root finding on), as the closed loop calls it;
+// and of one whole closed-loop step (below).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
+#include "hocbf/control/performance_controller.hpp"
+#include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/sensing/estimator.hpp"
+#include "hocbf/sensing/sensing_model.hpp"
+#include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
+#include "hocbf/sim/scenario_loading.hpp"
 
 namespace {
 
@@ -39,3 +48,73 @@ void BM_AdvanceOnePeriodWithRoot(benchmark::State& state) {
 BENCHMARK(BM_AdvanceOnePeriodWithRoot);
 
 }  // namespace
+
+// One closed-loop step on the paper's Fig. 2 scenario (configs/paper/
+// fig2_homrcbf.yaml: HO-MR-CBF, eps = 1, MPC, constant 1 m bias), warm: the
+// components live across iterations and the steps follow one another as in
+// a run (measure, estimate, MPC, filter, CVODE over one control period). At
+// the end of the run's 240 steps the loop starts again from the initial
+// state (the reset is not timed). The counters split the step into its
+// parts, in microseconds per step.
+namespace closed_loop_step {
+
+using Clock = std::chrono::steady_clock;
+
+double us(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+void BM_ClosedLoopStepFig2(benchmark::State& state) {
+  const hocbf::config::Scenario scenario =
+      hocbf::sim::load_scenario(HOCBF_SOURCE_DIR "/configs/paper/fig2_homrcbf.yaml", {}).scenario;
+  auto sensing = hocbf::sensing::make_sensing_model(scenario);
+  hocbf::sensing::PassThroughEstimator estimator;
+  auto controller = hocbf::control::make_performance_controller(scenario);
+  auto filter = hocbf::filter::make_safety_filter(scenario);
+  hocbf::sim::CvodeIntegrator integrator(scenario.simulation, scenario.obstacles);
+  const int steps = hocbf::sim::step_count(scenario.simulation);
+  const double period = scenario.simulation.control_period;
+
+  State x = scenario.initial_state;
+  int k = 0;
+  double mpc = 0, safety = 0, integ = 0, other = 0;
+  long n = 0;
+  for (auto _ : state) {
+    if (k == steps) {
+      state.PauseTiming();
+      sensing->reset();
+      estimator.reset();
+      controller->reset();
+      filter->reset();
+      x = scenario.initial_state;
+      k = 0;
+      state.ResumeTiming();
+    }
+    const double t = k * period;
+    const auto t0 = Clock::now();
+    const State x_hat = estimator.estimate(t, sensing->measure(x));
+    const auto t1 = Clock::now();
+    const auto perf = controller->compute(t, x_hat);
+    const auto t2 = Clock::now();
+    const auto& filtered = filter->filter(x_hat, perf.u);
+    const auto t3 = Clock::now();
+    const auto& segment = integrator.advance(t, t + period, x, filtered.u);
+    const auto t4 = Clock::now();
+    x = segment.x_end;
+    benchmark::DoNotOptimize(x.data());
+    ++k;
+    other += us(t0, t1);
+    mpc += us(t1, t2);
+    safety += us(t2, t3);
+    integ += us(t3, t4);
+    ++n;
+  }
+  const auto avg = [&](double total) { return n ? total / static_cast<double>(n) : 0.0; };
+  state.counters["sensing_us"] = avg(other);
+  state.counters["mpc_us"] = avg(mpc);
+  state.counters["filter_us"] = avg(safety);
+  state.counters["cvode_us"] = avg(integ);
+}
+BENCHMARK(BM_ClosedLoopStepFig2);
+
+}  // namespace closed_loop_step

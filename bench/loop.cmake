@@ -1,2 +1,2 @@
-# Benchmarks: loop.
-hocbf_add_bench(bench_integrator bench_loop.cpp)
+# Benchmarks: loop (the integrator over one control period, one closed-loop step).
+hocbf_add_bench(bench_loop bench_loop.cpp)

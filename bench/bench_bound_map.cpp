@@ -43,7 +43,8 @@ void run(benchmark::State& state, Part part) {
       hocbf::sim::load_scenario(HOCBF_SOURCE_DIR "/configs/paper/fig4a_bound_map.yaml", {})
           .scenario;
   hocbf::filter::FilterProblem problem(scenario);
-  const ha::BisectionSettings settings{scenario.bound_map.eps_max, scenario.bound_map.eps_tolerance};
+  const ha::BisectionSettings settings{scenario.bound_map.eps_max,
+                                       scenario.bound_map.eps_tolerance};
   const std::vector<hocbf::State> xs = cells(scenario, 41);
   std::vector<double> us;
   us.reserve(1 << 20);

@@ -197,6 +197,11 @@ def main():
         print(f"  infeasible steps     {sum(infeasible)} total, {sum(1 for v in infeasible if v)} runs with any")
         print(f"  MPC fallback steps   {sum(fallback)} total, {sum(1 for v in fallback if v)} runs with any")
         print(f"  reached goal         {goal} of {n}")
+        if n > 1 and len({(r["min_distance"], r["collided"], r["steps"]) for r in ok}) == 1:
+            print("  note                 every run has the same outcome (a deterministic error "
+                  "makes the seed irrelevant):\n"
+                  f"                       this is one run repeated {n} times; the interval does "
+                  "not describe a population")
 
         # Which expectation applies to this point.
         ftype = dict(zip(grid_keys, key)).get("filter.type")

@@ -1,8 +1,10 @@
-# Study (b): the Fig. 2 set-up with the adversarial error: each step the
-# position error of norm 1 m that makes the estimate look farthest from the
-# nearest obstacle. Within the eps = 1 the HO-MR-CBF assumes. The error is
-# deterministic, so the 500 replicates differ only by their (unused) seed:
-# they check determinism as much as safety.
+# Study (b): worst-case error of norm 1 m each step (within eps = 1)
+#
+# The Fig. 2 set-up with the adversarial error: each step the position error
+# of norm 1 m that makes the estimate look farthest from the nearest
+# obstacle. Within the eps = 1 the HO-MR-CBF assumes. The error does not use
+# the seed, so the 500 replicates are one run repeated (a determinism check
+# as much as a safety one). Results: docs/studies.md.
 #   scripts/study.sh worst_case
 base: ../paper/fig2_homrcbf.yaml
 set:

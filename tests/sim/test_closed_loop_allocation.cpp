@@ -1,0 +1,56 @@
+// The per-step loop of ClosedLoop::run does not allocate (Drake's LimitMalloc
+// idea): the global operator new is counted over whole runs, and a run of
+// 400 steps must make exactly as many C++ allocations as a run of 40 (its
+// output is reserved up front; the components allocate nothing per step).
+// NLopt's and CVODE's own C allocations are not C++ allocations.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "hocbf/sim/closed_loop.hpp"
+#include "hocbf/sim/scenario_loading.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace hocbf::sim {
+namespace {
+
+long allocations_of_run(const std::vector<std::string>& sets) {
+  const std::string file = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml";
+  ClosedLoop loop(load_scenario(file, sets).scenario);
+  const long before = g_allocations.load();
+  const RunResult result = loop.run();
+  const long used = g_allocations.load() - before;
+  EXPECT_GT(result.trajectory.size(), 0u);
+  return used;
+}
+
+TEST(ClosedLoopAllocation, DoesNotGrowWithTheNumberOfSteps) {
+  for (const char* filter : {"hocbf", "ho-mr-cbf"}) {
+    for (const char* sensing :
+         {"{type: constant_bias, bias: {x: 0, y: -1}}", "{type: uniform_ball, magnitude: 1}"}) {
+      const std::vector<std::string> common = {std::string("filter.type=") + filter,
+                                               std::string("sensing.error=") + sensing};
+      auto short_run = common, long_run = common;
+      short_run.push_back("simulation.duration=2");
+      long_run.push_back("simulation.duration=20");
+      EXPECT_EQ(allocations_of_run(short_run), allocations_of_run(long_run))
+          << filter << ", " << sensing;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hocbf::sim

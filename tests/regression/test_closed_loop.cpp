@@ -47,6 +47,23 @@ TEST(ClosedLoopSafety, HocbfAndHoMrCbfKeepHNonNegativeAtAndBetweenStepsWithPerfe
   }
 }
 
+TEST(ClosedLoopSafety, TwoObstaclesOneBarrierEach) {
+  const std::string file = std::string(HOCBF_SOURCE_DIR) + "/configs/examples/two_obstacles.yaml";
+  const auto summary = [&](const std::vector<std::string>& sets) {
+    sim::ClosedLoop loop(sim::load_scenario(file, sets).scenario);
+    return loop.run().summary;
+  };
+  // The bias (norm 0.5) is within the eps = 0.5 the HO-MR-CBF assumes.
+  const sim::RunSummary robust = summary({});
+  EXPECT_FALSE(robust.collided);
+  EXPECT_GE(robust.min_distance_hat, 0.5);
+  EXPECT_EQ(robust.infeasible_steps, 0);
+  EXPECT_TRUE(summary({"filter.type=hocbf"}).collided);
+  const sim::RunSummary perfect = summary({"filter.type=hocbf", "sensing.error={type: none}"});
+  EXPECT_GE(perfect.min_h, 0.0);
+  EXPECT_TRUE(summary({"filter.type=none"}).collided);
+}
+
 TEST(ClosedLoopMpc, WithoutObstacleOrFilterReachesTheGoalAndSettles) {
   const sim::RunResult r = run(
       {"obstacles=[]", "filter.type=none", "sensing.error={type: none}", "simulation.duration=25"});

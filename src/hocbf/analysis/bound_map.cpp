@@ -52,7 +52,9 @@ BoundMap compute_bound_map(const config::Scenario& scenario, int threads) {
       const int j = next_row.fetch_add(1);
       if (j >= g.y.count) return;
       for (int i = 0; i < g.x.count; ++i) {
-        BoundCell& cell = map.cells[static_cast<std::size_t>(j * g.x.count + i)];
+        BoundCell& cell =
+            map.cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.x.count) +
+                      static_cast<std::size_t>(i)];
         cell.x = axis_value(g.x, i);
         cell.y = axis_value(g.y, j);
         const State x(cell.x, cell.y, g.v, g.theta);

@@ -44,7 +44,6 @@ class MapReader {
     }
   }
   MapReader(const MapReader&) = delete;
-  ~MapReader() { finish(); }
 
   bool valid() const { return valid_; }
   const std::string& path() const { return path_; }
@@ -180,7 +179,9 @@ class MapReader {
     return true;
   }
 
- private:
+  /// Reports every key of the map that no read asked for as unknown. Called
+  /// once the map has been read (explicitly, so that no destructor does work
+  /// that can throw).
   void finish() {
     if (!valid_) return;
     for (const auto& kv : node_) {
@@ -193,6 +194,7 @@ class MapReader {
     }
   }
 
+ private:
   YamlDocument& doc_;
   Diagnostics& diag_;
   YAML::Node node_;
@@ -208,6 +210,7 @@ void sub_map(MapReader& parent, const std::string& key, Fn&& fn) {
   if (!parent.get(key, n)) return;
   MapReader child(parent.doc(), parent.diag(), n, join(parent.path(), key));
   if (child.valid()) fn(child);
+  child.finish();
 }
 
 void read_bounds_pair(MapReader& r, const std::string& key, double& lo, double& hi,
@@ -280,6 +283,7 @@ void read_obstacles(MapReader& r, std::vector<Obstacle>& obstacles) {
       o.number("radius", obstacle.radius, kPositive);
       if (!o.has("radius")) r.diag().error(p + ".radius", "missing", "a radius > 0 in m");
     }
+    o.finish();
     obstacles.push_back(obstacle);
   }
 }
@@ -508,6 +512,8 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   sub_map(root, "controller", [&](MapReader& m) { read_controller(m, s.controller); });
   sub_map(root, "filter", [&](MapReader& m) { read_filter(m, s.filter); });
   sub_map(root, "bound_map", [&](MapReader& m) { read_bound_map(m, s.bound_map); });
+
+  root.finish();
 
   // Cross-key checks.
   if (s.sensing.type == SensingErrorType::kWorstCase && s.obstacles.empty()) {

@@ -20,7 +20,8 @@ std::vector<RunOutcome> run_sweep(const SweepPlan& plan, int begin, int end, int
     while (true) {
       const int slot = next.fetch_add(1);
       if (slot >= count) return;
-      const PlannedRun& run = plan.runs[static_cast<std::size_t>(begin + slot)];
+      const PlannedRun& run =
+          plan.runs[static_cast<std::size_t>(begin) + static_cast<std::size_t>(slot)];
       RunOutcome& outcome = outcomes[static_cast<std::size_t>(slot)];
       outcome.index = run.index;
       try {

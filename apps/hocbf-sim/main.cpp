@@ -7,7 +7,9 @@
 #include "hocbf/errors.hpp"
 #include "hocbf/version.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command_line(int argc, char** argv) {
   CLI::App app{
       "hocbf-sim: closed-loop simulation of a unicycle robot whose controller sees only a biased "
       "or noisy state estimate, with HOCBF / MR-CBF / HO-MR-CBF safety filters.\n"
@@ -45,4 +47,19 @@ int main(int argc, char** argv) {
     std::cerr << "hocbf-sim: failure: " << e.what() << '\n';
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Nothing may escape main: a failure building the command line itself is a
+  // failure while running (exit 1), reported like every other.
+  try {
+    return run_command_line(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "hocbf-sim: failure: " << e.what() << '\n';
+  } catch (...) {
+    std::cerr << "hocbf-sim: failure: unknown exception\n";
+  }
+  return 1;
 }

@@ -6,8 +6,8 @@
 
 #include "hocbf/control/go_to_goal_controller.hpp"
 #include "hocbf/control/mpc_algorithm.hpp"
-#include "hocbf/control/nlopt_handle.hpp"
 #include "hocbf/errors.hpp"
+#include "hocbf/nlopt_handle.hpp"
 
 namespace hocbf::control {
 
@@ -81,8 +81,7 @@ MpcController::MpcController(const config::ControllerConfig& config,
       iterate_(plan_.size(), 0.0),
       guess_(plan_.size(), 0.0) {
   const unsigned n = static_cast<unsigned>(problem_.num_variables());
-  solver_->opt.reset(nlopt_create(nlopt_algorithm_from_string(config.algorithm.c_str()), n));
-  if (!solver_->opt) throw RuntimeFailure("nlopt_create failed for the MPC");
+  solver_->opt = make_nlopt(nlopt_algorithm_from_string(config.algorithm.c_str()), n, "MPC");
   solver_->problem = &problem_;
   std::vector<double> lo(n), hi(n);
   for (unsigned i = 0; i < n; ++i) {

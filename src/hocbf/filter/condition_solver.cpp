@@ -10,19 +10,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "hocbf/nlopt_handle.hpp"
+
 namespace hocbf::filter {
 namespace {
-
-/// Owns an nlopt_opt.
-struct NloptHandle {
-  nlopt_opt opt = nullptr;
-  NloptHandle(nlopt_algorithm algorithm, unsigned n) : opt(nlopt_create(algorithm, n)) {
-    if (opt == nullptr) throw std::runtime_error("nlopt_create failed");
-  }
-  ~NloptHandle() { nlopt_destroy(opt); }
-  NloptHandle(const NloptHandle&) = delete;
-  NloptHandle& operator=(const NloptHandle&) = delete;
-};
 
 bool is_error(nlopt_result r) {
   return r == NLOPT_FAILURE || r == NLOPT_INVALID_ARGS || r == NLOPT_OUT_OF_MEMORY ||
@@ -34,8 +25,8 @@ bool is_error(nlopt_result r) {
 struct ConditionSolver::Impl {
   int n_barriers;
   Input lo, hi;
-  NloptHandle projection{NLOPT_LD_SLSQP, 2};
-  NloptHandle epigraph{NLOPT_LD_SLSQP, 3};
+  NloptHandle projection = make_nlopt(NLOPT_LD_SLSQP, 2, "safety filter");
+  NloptHandle epigraph = make_nlopt(NLOPT_LD_SLSQP, 3, "safety filter");
 
   // What the callbacks read during one solve (set just before nlopt_optimize).
   const BarrierCondition* conditions = nullptr;
@@ -62,7 +53,7 @@ struct ConditionSolver::Impl {
   static double projection_objective(unsigned /*n*/, const double* u, double* grad, void* data) {
     auto* self = static_cast<Impl*>(data);
     double value = 0.0;
-    self->guarded(self->projection.opt, [&] {
+    self->guarded(self->projection.get(), [&] {
       ++self->evaluations;
       const double d0 = u[0] - self->u_perf(0), d1 = u[1] - self->u_perf(1);
       if (grad != nullptr) {
@@ -78,7 +69,7 @@ struct ConditionSolver::Impl {
   static void projection_constraints(unsigned m, double* result, unsigned /*n*/, const double* u,
                                      double* grad, void* data) {
     auto* self = static_cast<Impl*>(data);
-    self->guarded(self->projection.opt, [&] {
+    self->guarded(self->projection.get(), [&] {
       const Input uu(u[0], u[1]);
       for (unsigned i = 0; i < m; ++i) {
         const BarrierCondition& c = self->conditions[i];
@@ -107,7 +98,7 @@ struct ConditionSolver::Impl {
   static void epigraph_constraints(unsigned m, double* result, unsigned /*n*/, const double* z,
                                    double* grad, void* data) {
     auto* self = static_cast<Impl*>(data);
-    self->guarded(self->epigraph.opt, [&] {
+    self->guarded(self->epigraph.get(), [&] {
       const Input uu(z[0], z[1]);
       for (unsigned i = 0; i < m; ++i) {
         const BarrierCondition& c = self->conditions[i];
@@ -142,7 +133,7 @@ ConditionSolver::ConditionSolver(int barrier_count, const Input& lo, const Input
   // would not count and a warm start inside the set would be returned as is.
   const std::vector<double> constraint_tol(m, 0.1 * kFeasibilityTolerance);
   {
-    nlopt_opt o = s.projection.opt;
+    nlopt_opt o = s.projection.get();
     nlopt_set_lower_bounds(o, lo.data());
     nlopt_set_upper_bounds(o, hi.data());
     nlopt_set_min_objective(o, &Impl::projection_objective, &s);
@@ -156,7 +147,7 @@ ConditionSolver::ConditionSolver(int barrier_count, const Input& lo, const Input
     nlopt_set_maxeval(o, max_evaluations);
   }
   {
-    nlopt_opt o = s.epigraph.opt;
+    nlopt_opt o = s.epigraph.get();
     const double inf = std::numeric_limits<double>::infinity();
     const double zlo[3] = {lo(0), lo(1), -inf}, zhi[3] = {hi(0), hi(1), inf};
     nlopt_set_lower_bounds(o, zlo);
@@ -329,7 +320,7 @@ SolverRun ConditionSolver::project(const BarrierCondition* conditions, double ep
   if (!start_in_box.allFinite()) start_in_box = s.clip(Input::Zero());
   std::array<double, 2> u{start_in_box(0), start_in_box(1)};
   double f = 0.0;
-  const nlopt_result r = nlopt_optimize(s.projection.opt, u.data(), &f);
+  const nlopt_result r = nlopt_optimize(s.projection.get(), u.data(), &f);
   SolverRun run;
   run.nlopt_code = static_cast<int>(r);
   run.evaluations = s.evaluations;
@@ -446,7 +437,7 @@ SolverRun ConditionSolver::maximize_min_margin(const BarrierCondition* condition
     std::array<double, 3> z{cand[pick](0), cand[pick](1), margin[pick]};
     margin[pick] = -std::numeric_limits<double>::infinity();
     double f = 0.0;
-    const nlopt_result r = nlopt_optimize(s.epigraph.opt, z.data(), &f);
+    const nlopt_result r = nlopt_optimize(s.epigraph.get(), z.data(), &f);
     run.nlopt_code = static_cast<int>(r);
     const Input u = s.clip(Input(z[0], z[1]));
     if (!u.allFinite()) continue;

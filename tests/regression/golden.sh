@@ -2,7 +2,10 @@
 # Golden-file regression of the paper runs (tests/regression/golden/).
 #   golden.sh check CASE       run CASE and compare it with its golden CSV
 #   golden.sh regenerate       rewrite every golden CSV on purpose (review the diff!)
-# Cases: fig1 fig2 fig3 fig4a fig5 (see run_case). Comparison: column by
+# Cases: fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf (see run_case).
+# The filter cases run `hocbf-sim filter` on fixtures/filter_states.csv: 80
+# estimates outside the obstacle, headed roughly at it, with random u_perf in
+# the box (drawn once, committed as data). Comparison: column by
 # column with hocbf-csv-compare, |actual - golden| <= ABS + REL |golden|,
 # ABS = REL = 1e-6 (integer cells such as feasible exactly). The tolerance
 # allows for last-bit differences of another libm or CPU that SLSQP and the
@@ -31,6 +34,11 @@ run_case() {
           "$bin/hocbf-sim" bound-map "$cfg/$file.yaml" -o "$dir/map" -q \
             --set "bound_map.x=[0, 20, 21]" --set "bound_map.y=[2, 22, 21]"
           cp "$dir/map/bound_map.csv" "$dir/$name.csv" ;;
+    filter_hocbf|filter_homrcbf)
+          local file=fig1_hocbf
+          [ "$name" = filter_homrcbf ] && file=fig2_homrcbf
+          "$bin/hocbf-sim" filter "$cfg/$file.yaml" --states "$here/fixtures/filter_states.csv" \
+            -o "$dir/$name.csv" ;;
     *) echo "golden.sh: unknown case $name" >&2; return 2 ;;
   esac
 }
@@ -47,7 +55,7 @@ case "$mode" in
   regenerate)
     tmp="$(mktemp -d)"
     trap 'rm -rf "$tmp"' EXIT
-    for name in fig1 fig2 fig3 fig4a fig5; do
+    for name in fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf; do
       run_case "$name" "$tmp"
       cp "$tmp/$name.csv" "$golden/$name.csv"
       echo "wrote $golden/$name.csv"

@@ -14,7 +14,7 @@ hocbf_add_test(test_plot_scripts regression/test_plot_scripts.cpp)
 hocbf_add_test(test_paper_claims regression/test_paper_claims.cpp)
 
 # Golden CSVs of the paper runs; `tests/regression/golden.sh regenerate` rewrites them.
-foreach(golden_case fig1 fig2 fig3 fig4a fig5)
+foreach(golden_case fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf)
   add_test(NAME golden.${golden_case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/golden.sh check ${golden_case})
   set_tests_properties(golden.${golden_case} PROPERTIES

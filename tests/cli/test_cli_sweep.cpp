@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <sstream>
+#include <vector>
 
 #include "cli_runner.hpp"
 
@@ -88,6 +90,9 @@ TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "partial"));
+  r = run_cli("merge shard0 shard0 shard1 shard2 -o overlap", dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("runs 0..3 are in two shards"), std::string::npos) << r.err;
 }
 
 TEST_F(CliSweep, GnuParallelShardsMergeIntoTheWholeSweep) {
@@ -110,6 +115,31 @@ TEST_F(CliSweep, FailedRunIsRecordedAndTheSweepGoesOn) {
   EXPECT_NE(r.err.find("1 of 2 runs failed"), std::string::npos) << r.err;
   const std::string csv = read_text(dir_ / "out/sweep.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;
+  // Every row has as many cells as the header, the failed one included, and
+  // its message is in the last column, `error`.
+  std::istringstream lines(csv);
+  std::string line;
+  std::vector<std::size_t> cells;
+  std::string last_cell_of_failed;
+  while (std::getline(lines, line)) {
+    std::size_t n = 1;
+    bool quoted = false;
+    std::size_t last_comma = 0;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      if (line[i] == '"') quoted = !quoted;
+      if (line[i] == ',' && !quoted) {
+        ++n;
+        last_comma = i;
+      }
+    }
+    cells.push_back(n);
+    if (line.find("CV_TOO_MUCH_WORK") != std::string::npos)
+      last_cell_of_failed = line.substr(last_comma + 1);
+  }
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_EQ(cells[1], cells[0]);
+  EXPECT_EQ(cells[2], cells[0]);
+  EXPECT_NE(last_cell_of_failed.find("CV_TOO_MUCH_WORK"), std::string::npos) << csv;
   EXPECT_NE(csv.find("CV_TOO_MUCH_WORK"), std::string::npos) << csv;
 }
 
@@ -127,6 +157,11 @@ TEST_F(CliSweep, BadValueFailsTheWholeSweepUpFront) {
   EXPECT_NE(r.err.find("bad.yaml:3:3: obstacles.0.radius: out of range"), std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out"));
+  write_text(dir_ / "key.yaml", "base: base.yaml\n? [a]\n: 1\nseeds: 2\nseeds: 3\n");
+  const CliResult k = run_cli("sweep key.yaml -o out", dir_);
+  EXPECT_EQ(k.exit_code, 2) << k.err;
+  EXPECT_NE(k.err.find("key.yaml:2:3: ?: a key that is not a string"), std::string::npos) << k.err;
+  EXPECT_NE(k.err.find("key.yaml:5:1: seeds: duplicate key"), std::string::npos) << k.err;
   const CliResult s = run_cli("sweep sweep.yaml --shard 3/3 -o out", dir_);
   EXPECT_EQ(s.exit_code, 2);
   EXPECT_NE(s.err.find("--shard"), std::string::npos) << s.err;

@@ -181,7 +181,23 @@ TEST(Overrides, BadPathIsAnErrorThatNamesIt) {
   EXPECT_NE(r.errors.find("filter.epsilno: unknown key"), std::string::npos) << r.errors;
   r = read(base, {"obstacles.4.radius=1"});
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.errors.find("obstacles.4: no such list element"), std::string::npos) << r.errors;
+  // Reported at the override, not in the file.
+  EXPECT_NE(r.errors.find("--set:1:20: obstacles.4.radius: obstacles has no element '4'"),
+            std::string::npos)
+      << r.errors;
+  r = read(base, {"obstacles.0.radius.x=1"});
+  EXPECT_NE(r.errors.find("--set:1:22: obstacles.0.radius.x: obstacles.0.radius is a scalar"),
+            std::string::npos)
+      << r.errors;
+  // A list that is not in the file (the default is used) has no index to set.
+  r = read("", {"obstacles.0.center=[5,6]"});
+  EXPECT_NE(
+      r.errors.find("obstacles.0.center: obstacles is not in the file, so it has no element 0"),
+      std::string::npos)
+      << r.errors;
+  r = read(base, {"=1"});
+  EXPECT_NE(r.errors.find("--set:1:1: --set: '=1' is not an override"), std::string::npos)
+      << r.errors;
   r = read(base, {"filter.epsilon"});
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.errors.find("KEY.PATH=VALUE"), std::string::npos) << r.errors;
@@ -189,6 +205,62 @@ TEST(Overrides, BadPathIsAnErrorThatNamesIt) {
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.errors.find("filter.epsilon: the value '[1,' is not valid YAML"), std::string::npos)
       << r.errors;
+}
+
+TEST(ScenarioReader, DuplicateKeysAreErrors) {
+  ReadOutcome r = read("filter: {type: hocbf}\nfilter: {type: bogus}\n");
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.errors.find("filter: duplicate key at test.yaml:2:1"), std::string::npos) << r.errors;
+  r = read("obstacles:\n  - {center: [5, 5], radius: 1, radius: 7}\n");
+  EXPECT_NE(r.errors.find("obstacles.0.radius: duplicate key"), std::string::npos) << r.errors;
+}
+
+TEST(ScenarioReader, BadErrorComponentIsNotAlsoARepeat) {
+  const ReadOutcome r = read("filter: {error_components: [0, 7]}\n");
+  EXPECT_NE(r.errors.find("filter.error_components.1: out of range"), std::string::npos)
+      << r.errors;
+  EXPECT_EQ(r.errors.find("repeated"), std::string::npos) << r.errors;
+}
+
+TEST(ScenarioReader, SizesThatCannotBeHeldAreRefusedAtValidation) {
+  ReadOutcome r = read("simulation: {duration: 1.0e7, control_period: 1.0e-3}\n");
+  EXPECT_NE(r.errors.find("simulation.duration: more than 10^7 control steps"), std::string::npos)
+      << r.errors;
+  r = read("bound_map: {x: [0, 20, 100000], y: [0, 20, 100000]}\n");
+  EXPECT_NE(r.errors.find("bound_map.x: more than 10^7 cells"), std::string::npos) << r.errors;
+}
+
+TEST(ScenarioReader, AFilterNeedsAnObstacle) {
+  ReadOutcome r = read("obstacles: []\nfilter: {type: hocbf}\n");
+  EXPECT_NE(r.errors.find("obstacles: empty, so the safety filter has no barrier"),
+            std::string::npos)
+      << r.errors;
+  EXPECT_TRUE(read("obstacles: []\nfilter: {type: none}\n").ok);
+}
+
+TEST(Document, OneDocumentWithoutAliases) {
+  try {
+    YamlDocument::from_string("filter: {type: hocbf}\n---\nfilter: {type: bogus}\n", "two.yaml");
+    FAIL() << "a second document was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("two.yaml:2:1: (document): a second YAML document"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    YamlDocument::from_string("obstacles:\n  - &o {center: [5, 5], radius: 1}\n  - *o\n",
+                              "alias.yaml");
+    FAIL() << "an alias was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("alias.yaml:3:5: (document): YAML aliases are not supported"),
+        std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Document, ADirectoryIsNotAScenario) {
+  EXPECT_THROW(YamlDocument::from_file(HOCBF_SOURCE_DIR), InputError);
 }
 
 TEST(Document, MissingAndMalformedFilesAreInputErrors) {

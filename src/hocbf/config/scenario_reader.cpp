@@ -184,8 +184,18 @@ class MapReader {
   /// that can throw).
   void finish() {
     if (!valid_) return;
+    std::set<std::string> seen;
     for (const auto& kv : node_) {
       const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      if (!seen.insert(key).second) {
+        // yaml-cpp keeps both pairs and lookups see the first: a silent loss.
+        diag_.error(join(path_, key),
+                    "duplicate key at " + doc_.file() + ":" +
+                        std::to_string(kv.first.Mark().line + 1) + ":" +
+                        std::to_string(kv.first.Mark().column + 1),
+                    "each key once");
+        continue;
+      }
       if (known_.count(key)) continue;
       std::string all;
       for (const auto& k : known_) all += (all.empty() ? "" : ", ") + k;
@@ -256,6 +266,14 @@ void read_simulation(MapReader& r, SimulationConfig& s) {
   r.number("rel_tol", s.rel_tol, kPositive);
   r.number("abs_tol", s.abs_tol, kPositive);
   r.integer("max_internal_steps", s.max_internal_steps, 1, 100000000);
+  // The run keeps one row a step in memory: bound the count (10^7 rows, a
+  // few GB) rather than fail on allocation after validation said yes.
+  if (s.duration / s.control_period > 1e7) {
+    r.diag().error(join(r.path(), "duration"),
+                   "more than 10^7 control steps (duration / control_period = " +
+                       io::format_number(s.duration / s.control_period) + ")",
+                   "at most 10^7 steps");
+  }
   if (s.duration < s.control_period) {
     r.diag().error(join(r.path(), "duration"),
                    "shorter than control_period (" + io::format_number(s.control_period) + " s)",
@@ -407,7 +425,10 @@ void read_filter(MapReader& r, FilterConfig& f) {
       bool ok = true;
       for (std::size_t i = 0; i < comps.size(); ++i) {
         int v = 0;
-        ok = r.read_integer(comps[i], path + "." + std::to_string(i), v, 0, 3) && ok;
+        if (!r.read_integer(comps[i], path + "." + std::to_string(i), v, 0, 3)) {
+          ok = false;
+          continue;
+        }
         for (int w : values)
           if (w == v) {
             r.diag().error(path, "index " + std::to_string(v) + " repeated", expected);
@@ -438,6 +459,12 @@ void read_bound_map(MapReader& r, BoundMapConfig& b) {
   read_grid_axis(r, "y", b.y);
   r.number("v", b.v);
   r.number("theta", b.theta);
+  if (static_cast<double>(b.x.count) * b.y.count > 1e7) {
+    r.diag().error(join(r.path(), "x"),
+                   "more than 10^7 cells (" + std::to_string(b.x.count) + " x " +
+                       std::to_string(b.y.count) + ")",
+                   "x count times y count at most 10^7");
+  }
   r.number("eps_max", b.eps_max, kPositive);
   r.number("eps_tolerance", b.eps_tolerance, kPositive);
 }
@@ -516,6 +543,10 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   root.finish();
 
   // Cross-key checks.
+  if (s.filter.type != FilterType::kNone && s.obstacles.empty()) {
+    diagnostics.error("obstacles", "empty, so the safety filter has no barrier",
+                      "at least one obstacle, or filter.type: none");
+  }
   if (s.sensing.type == SensingErrorType::kWorstCase && s.obstacles.empty()) {
     diagnostics.error("sensing.error.type", "worst_case needs at least one obstacle",
                       "an obstacles list that is not empty, or another error type");

@@ -1,5 +1,9 @@
 #include "hocbf/config/yaml_document.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -32,48 +36,110 @@ bool is_prefix_path(const std::string& prefix, const std::string& path) {
 
 }  // namespace
 
-YamlDocument YamlDocument::from_string(const std::string& text, const std::string& name) {
+namespace {
+
+// Finds what the node tree cannot show: a second document, and aliases
+// (yaml-cpp shares one node between an anchor and its aliases, so an
+// override of one would silently change all of them).
+class StructureCheck : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  bool alias = false;
+  YAML::Mark alias_mark;
+  YAML::Mark second_document_mark;
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second_document_mark = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    if (!alias) alias_mark = mark;
+    alias = true;
+  }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+std::string at(const std::string& name, const YAML::Mark& mark) {
+  return name + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+}  // namespace
+
+YAML::Node load_yaml(const std::string& text, const std::string& name) {
   try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    StructureCheck check;
+    while (parser.HandleNextDocument(check)) {
+    }
+    if (check.documents > 1) {
+      throw InputError(at(name, check.second_document_mark) +
+                       ": (document): a second YAML document (one document a file)");
+    }
+    if (check.alias) {
+      throw InputError(at(name, check.alias_mark) +
+                       ": (document): YAML aliases are not supported (write the value out)");
+    }
     YAML::Node root = YAML::Load(text);
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    YamlDocument doc(root, name);
-    return doc;
+    return root;
   } catch (const YAML::ParserException& e) {
-    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": (document): malformed YAML: " + e.msg +
-                     " (a YAML mapping of scenario keys)");
+    throw InputError(at(name, e.mark) + ": (document): malformed YAML: " + e.msg +
+                     " (a YAML mapping)");
   }
 }
 
-YamlDocument YamlDocument::from_file(const std::string& file) {
+std::string read_text_file(const std::string& file, const std::string& what) {
+  std::error_code ec;
   std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw InputError(file +
-                     ":1:1: (file): cannot open the scenario file (an existing, readable "
-                     "YAML file)");
+  if (!std::filesystem::is_regular_file(file, ec) || !in) {
+    throw InputError(file + ":1:1: (file): cannot open the " + what +
+                     " (an existing, readable file)");
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return from_string(text.str(), file);
+  return text.str();
+}
+
+YamlDocument YamlDocument::from_string(const std::string& text, const std::string& name) {
+  return YamlDocument(load_yaml(text, name), name);
+}
+
+YamlDocument YamlDocument::from_file(const std::string& file) {
+  return from_string(read_text_file(file, "scenario file"), file);
 }
 
 void YamlDocument::apply_override(const std::string& assignment, Diagnostics& diagnostics,
                                   const std::string& location) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    diagnostics.error("--set " + assignment, "an override must be KEY.PATH=VALUE",
-                      "e.g. filter.epsilon=1");
+    overridden_.push_back({"--set", location.empty() ? "--set:1:1" : location});
+    diagnostics.error("--set", "'" + assignment + "' is not an override",
+                      "KEY.PATH=VALUE, e.g. filter.epsilon=1");
     return;
   }
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
+  // Every problem of this override is reported at its own location.
   overridden_.push_back(
       {path, location.empty() ? "--set:1:" + std::to_string(path.size() + 2) : location});
+  if (text.find_first_not_of(" \t") == std::string::npos) {
+    diagnostics.error(path, "empty value", "KEY.PATH=VALUE with a YAML value");
+    return;
+  }
   YAML::Node value;
   try {
-    value = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    diagnostics.error(path, "the value '" + text + "' is not valid YAML: " + e.msg,
+    value = load_yaml(text, "--set");
+  } catch (const InputError& e) {
+    diagnostics.error(path, "the value '" + text + "' is not valid YAML: " + e.what(),
                       "a YAML scalar, list or map");
     return;
   }
@@ -83,16 +149,17 @@ void YamlDocument::apply_override(const std::string& assignment, Diagnostics& di
   std::string walked;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string& key = parts[i];
-    walked += (walked.empty() ? "" : ".") + key;
     if (key.empty()) {
       diagnostics.error(path, "empty component in the key path", "dotted keys like a.b.0.c");
       return;
     }
+    const std::string parent = walked;
+    walked += (walked.empty() ? "" : ".") + key;
     const bool last = i + 1 == parts.size();
     if (current.IsSequence()) {
       std::size_t index = 0;
       if (!parse_index(key, index) || index >= current.size()) {
-        diagnostics.error(walked, "no such list element",
+        diagnostics.error(path, parent + " has no element '" + key + "'",
                           "an index below " + std::to_string(current.size()));
         return;
       }
@@ -108,12 +175,20 @@ void YamlDocument::apply_override(const std::string& assignment, Diagnostics& di
         return;
       }
       if (!current[key].IsDefined() || current[key].IsNull()) {
+        std::size_t index = 0;
+        if (parse_index(parts[i + 1], index)) {
+          // Defaults are not in the document, so there is no list to index.
+          diagnostics.error(path,
+                            walked + " is not in the file, so it has no element " + parts[i + 1],
+                            "set the whole list, e.g. " + walked + "=[...]");
+          return;
+        }
         current[key] = YAML::Node(YAML::NodeType::Map);
       }
       YAML::Node next = current[key];
       current.reset(next);
     } else {
-      diagnostics.error(walked, "is a scalar, so it has no key '" + parts[i] + "'",
+      diagnostics.error(path, parent + " is a scalar, so it has no key '" + key + "'",
                         "a path through maps and lists");
       return;
     }
@@ -134,6 +209,10 @@ void YamlDocument::record(const std::string& path, const YAML::Node& node) {
 }
 
 std::string YamlDocument::locate(const std::string& path) const {
+  // A key under an override came from it, whatever the file had there.
+  for (auto o = overridden_.rbegin(); o != overridden_.rend(); ++o) {
+    if (is_prefix_path(o->path, path)) return o->location;
+  }
   std::string p = path;
   while (true) {
     const auto it = locations_.find(p);

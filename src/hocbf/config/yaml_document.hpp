@@ -52,6 +52,13 @@ class YamlDocument {
   std::vector<OverrideSource> overridden_;
 };
 
+/// Parses TEXT (named NAME in messages) as one YAML document without
+/// aliases; InputError with FILE:LINE:COL otherwise. An empty text is an empty map.
+YAML::Node load_yaml(const std::string& text, const std::string& name);
+
+/// The whole of FILE (a regular file); InputError naming it otherwise.
+std::string read_text_file(const std::string& file, const std::string& what);
+
 /// Joins the formatted errors of DIAGNOSTICS, one a line.
 std::string format_errors(const YamlDocument& document, const Diagnostics& diagnostics);
 

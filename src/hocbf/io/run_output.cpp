@@ -1,5 +1,7 @@
 #include "hocbf/io/run_output.hpp"
 
+#include <cmath>
+
 #include "hocbf/config/scenario_reader.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/io/yaml_format.hpp"
@@ -20,7 +22,8 @@ std::string trajectory_csv(const sim::RunResult& result) {
                              r.x_hat(0),  r.x_hat(1), r.x_hat(2), r.x_hat(3), r.u_perf(0),
                              r.u_perf(1), r.u(0),     r.u(1),     r.h,        r.h_hat};
     for (double v : values) {
-      out += format_number(v);
+      // h and h_hat are +inf without obstacles: an empty cell, not "inf".
+      if (std::isfinite(v)) out += format_number(v);
       out += ',';
     }
     out += r.feasible ? '1' : '0';

@@ -27,13 +27,7 @@ std::string flow_text(const YAML::Node& node) {
   return e.c_str();
 }
 
-std::string read_text(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file + ":1:1: (file): cannot open (an existing, readable file)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const std::string& file) { return config::read_text_file(file, "file"); }
 
 // FNV-1a over the text, for the shard fingerprint.
 std::string fnv1a(const std::string& text) {
@@ -59,14 +53,7 @@ std::uint64_t run_seed(std::uint64_t master, int index) {
 SweepFile read_sweep_file(const std::string& file) {
   SweepFile sweep;
   sweep.file = file;
-  YAML::Node root;
-  try {
-    root = YAML::Load(read_text(file));
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": (document): malformed YAML: " + e.msg +
-                     " (a YAML mapping)");
-  }
+  const YAML::Node root = config::load_yaml(config::read_text_file(file, "sweep file"), file);
   std::vector<std::string> errors;
   const auto error = [&](const YAML::Node& at, const std::string& path, const std::string& what) {
     errors.push_back(location_of(file, at) + ": " + path + ": " + what);
@@ -76,11 +63,30 @@ SweepFile read_sweep_file(const std::string& file) {
                      ":1:1: (document): expected a map (keys base, grid, set, seeds, seed, "
                      "keep_trajectories)");
   }
+  // The keys of MAP (under PATH) in order; a key that is not a string, or
+  // that comes twice (yaml-cpp would keep the first silently), is an error.
+  const auto keys_of = [&](const YAML::Node& map, const std::string& path) {
+    std::vector<std::pair<std::string, YAML::Node>> keys;
+    std::set<std::string> seen;
+    for (const auto& kv : map) {
+      const std::string where = path.empty() ? "" : path + ".";
+      if (!kv.first.IsScalar()) {
+        error(kv.first, where + "?", "a key that is not a string (dotted keys are strings)");
+        continue;
+      }
+      const std::string key = kv.first.Scalar();
+      if (!seen.insert(key).second) {
+        error(kv.first, where + key, "duplicate key (each key once)");
+        continue;
+      }
+      keys.emplace_back(key, kv.first);
+    }
+    return keys;
+  };
   const std::set<std::string> known = {"base", "grid", "set", "seeds", "seed", "keep_trajectories"};
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+  for (const auto& [key, key_node] : keys_of(root, "")) {
     if (!known.count(key)) {
-      error(kv.first, key, "unknown key (one of: base, grid, keep_trajectories, seed, seeds, set)");
+      error(key_node, key, "unknown key (one of: base, grid, keep_trajectories, seed, seeds, set)");
     }
   }
   const std::filesystem::path folder = std::filesystem::path(file).parent_path();
@@ -94,14 +100,14 @@ SweepFile read_sweep_file(const std::string& file) {
     if (!g.IsMap()) {
       error(g, "grid", "expected a map from dotted key to a list of values");
     } else {
-      for (const auto& kv : g) {
-        const std::string key = kv.first.as<std::string>();
-        if (!kv.second.IsSequence() || kv.second.size() == 0) {
-          error(kv.second, "grid." + key, "expected a non-empty list of values");
+      for (const auto& [key, key_node] : keys_of(g, "grid")) {
+        const YAML::Node values = g[key];
+        if (!values.IsSequence() || values.size() == 0) {
+          error(values, "grid." + key, "expected a non-empty list of values");
           continue;
         }
-        GridKey gk{key, {}, location_of(file, kv.first)};
-        for (const auto& v : kv.second) gk.values.push_back(flow_text(v));
+        GridKey gk{key, {}, location_of(file, key_node)};
+        for (const auto& v : values) gk.values.push_back(flow_text(v));
         sweep.grid.push_back(gk);
       }
     }
@@ -110,9 +116,9 @@ SweepFile read_sweep_file(const std::string& file) {
     if (!s.IsMap()) {
       error(s, "set", "expected a map from dotted key to a value");
     } else {
-      for (const auto& kv : s) {
-        sweep.fixed.push_back(kv.first.as<std::string>() + "=" + flow_text(kv.second));
-        sweep.fixed_locations.push_back(location_of(file, kv.first));
+      for (const auto& [key, key_node] : keys_of(s, "set")) {
+        sweep.fixed.push_back(key + "=" + flow_text(s[key]));
+        sweep.fixed_locations.push_back(location_of(file, key_node));
       }
     }
   }

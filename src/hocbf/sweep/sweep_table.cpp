@@ -65,7 +65,10 @@ std::string sweep_row(const SweepPlan& plan, const RunOutcome& o) {
            std::to_string(s.mpc_fallback_steps) + "," + (s.reached_goal ? "1" : "0") +
            n(s.time_to_goal) + n(s.final_goal_distance) + ",";
   } else {
-    row += ",,,,,,,,,,,,," + csv_cell(o.error);
+    // One empty cell per metric column before `error` (the last one).
+    const std::string metrics = kMetrics;
+    const auto empty_cells = std::count(metrics.begin(), metrics.end(), ',');
+    row += std::string(static_cast<std::size_t>(empty_cells) + 1, ',') + csv_cell(o.error);
   }
   return row + "\n";
 }
@@ -144,9 +147,12 @@ std::string merge_shards(const std::vector<std::string>& dirs) {
       throw InputError(s.dir + "/sweep.csv:1:1: (header): differs from the other shards' header");
     }
     if (s.begin != expected) {
-      throw InputError(s.dir + "/shard.yaml:1:1: begin: runs " + std::to_string(expected) + ".." +
-                       std::to_string(s.begin - 1) +
-                       (s.begin > expected ? " are missing" : " are in two shards") +
+      const std::string runs =
+          s.begin > expected
+              ? std::to_string(expected) + ".." + std::to_string(s.begin - 1) + " are missing"
+              : std::to_string(s.begin) + ".." + std::to_string(expected - 1) +
+                    " are in two shards";
+      throw InputError(s.dir + "/shard.yaml:1:1: begin: runs " + runs +
                        " (every run in exactly one shard)");
     }
     out += s.body;

@@ -8,23 +8,12 @@
 #include <cstdlib>
 #include <new>
 
+#include "../support/counting_new.hpp"
 #include "exact_unicycle.hpp"
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/control/goal_approach.hpp"
 #include "hocbf/control/mpc_controller.hpp"
 #include "recommended_weights.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace hocbf::control {
 namespace {
@@ -33,12 +22,12 @@ TEST(MpcAllocation, ComputeDoesNotAllocate) {
   const config::Scenario scenario = testing::paper_scenario();
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
   State x(0.0, 0.0, 2.0, M_PI / 4);
-  const long before = g_allocations.load();
+  const long before = hocbf::testing::g_allocations.load();
   for (int k = 0; k < 100; ++k) {
     const ControllerOutput out = mpc.compute(0.05 * k, x);
     x = testing::exact_flow(x, out.u, 0.05);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(hocbf::testing::g_allocations.load() - before, 0);
 }
 
 }  // namespace

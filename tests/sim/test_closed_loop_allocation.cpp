@@ -5,24 +5,9 @@
 // NLopt's and CVODE's own C allocations are not C++ allocations.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "../support/counting_new.hpp"
 #include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace hocbf::sim {
 namespace {
@@ -30,9 +15,9 @@ namespace {
 long allocations_of_run(const std::vector<std::string>& sets) {
   const std::string file = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml";
   ClosedLoop loop(load_scenario(file, sets).scenario);
-  const long before = g_allocations.load();
+  const long before = hocbf::testing::g_allocations.load();
   const RunResult result = loop.run();
-  const long used = g_allocations.load() - before;
+  const long used = hocbf::testing::g_allocations.load() - before;
   EXPECT_GT(result.trajectory.size(), 0u);
   return used;
 }

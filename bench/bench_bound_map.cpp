@@ -13,6 +13,7 @@
 #include <chrono>
 #include <vector>
 
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
 #include "hocbf/sim/obstacle_metrics.hpp"
@@ -42,7 +43,8 @@ void run(benchmark::State& state, Part part) {
   const hocbf::config::Scenario scenario =
       hocbf::sim::load_scenario(HOCBF_SOURCE_DIR "/configs/paper/fig4a_bound_map.yaml", {})
           .scenario;
-  hocbf::filter::FilterProblem problem(scenario);
+  const auto problem_owner = hocbf::systems::make_filter_problem(scenario);
+  hocbf::filter::FilterProblem& problem = *problem_owner;
   const ha::BisectionSettings settings{scenario.bound_map.eps_max,
                                        scenario.bound_map.eps_tolerance};
   const std::vector<hocbf::State> xs = cells(scenario, 41);

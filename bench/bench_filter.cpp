@@ -15,6 +15,7 @@
 #include <random>
 #include <vector>
 
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 
 namespace cfg = hocbf::config;
@@ -48,7 +49,7 @@ void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subse
   cfg::Scenario s;
   s.filter.type = type;
   s.filter.epsilon = eps;
-  auto filter = hf::make_safety_filter(s);
+  auto filter = hocbf::systems::make_safety_filter(s);
   std::vector<Case> cases = make_cases(4096);
   if (subset == Subset::kActiveFeasible) {
     // keep the solves where SLSQP has to run and a solution exists

@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/sensing/estimator.hpp"
@@ -69,8 +70,8 @@ void BM_ClosedLoopStepFig2(benchmark::State& state) {
       hocbf::sim::load_scenario(HOCBF_SOURCE_DIR "/configs/paper/fig2_homrcbf.yaml", {}).scenario;
   auto sensing = hocbf::sensing::make_sensing_model(scenario);
   hocbf::sensing::PassThroughEstimator estimator;
-  auto controller = hocbf::control::make_performance_controller(scenario);
-  auto filter = hocbf::filter::make_safety_filter(scenario);
+  auto controller = hocbf::systems::make_performance_controller(scenario);
+  auto filter = hocbf::systems::make_safety_filter(scenario);
   hocbf::sim::CvodeIntegrator integrator(scenario.simulation, scenario.obstacles);
   const int steps = hocbf::sim::step_count(scenario.simulation);
   const double period = scenario.simulation.control_period;

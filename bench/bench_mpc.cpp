@@ -55,10 +55,10 @@ hocbf::config::Scenario paper_scenario() {
   hocbf::config::MpcWeights& w = scenario.controller.weights;
   w.goal = 0.2;
   w.speed = 10.0;
-  w.effort_a = 0.05;
-  w.effort_omega = 0.1;
-  w.rate_a = 0.1;
-  w.rate_omega = 0.5;
+  w.effort[0] = 0.05;
+  w.effort[1] = 0.1;
+  w.rate[0] = 0.1;
+  w.rate[1] = 0.5;
   w.terminal = 1.0;
   return scenario;
 }

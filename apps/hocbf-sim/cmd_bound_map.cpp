@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "hocbf/errors.hpp"
 #include "hocbf/analysis/bound_map.hpp"
 #include "hocbf/io/atomic_output.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
@@ -40,6 +41,11 @@ void register_bound_map(CLI::App& app, Action& action) {
     action = [args] {
       const sim::LoadedScenario loaded = sim::load_scenario(args->scenario, args->sets);
       print_warnings(loaded.warnings);
+      if (!loaded.scenario.bound_map.configured) {
+        throw InputError(args->scenario + ":1:1: bound_map: model " + loaded.scenario.model +
+                         " has no default axes (two state keys with [min, max, count], the "
+                         "others held at a number)");
+      }
       int threads =
           args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
       const analysis::BoundMap map =
@@ -47,7 +53,7 @@ void register_bound_map(CLI::App& app, Action& action) {
       const std::string dir =
           args->output.empty() ? default_output_dir(args->scenario) : args->output;
       io::AtomicOutput out(dir);
-      out.add("bound_map.csv", analysis::bound_map_csv(map));
+      out.add("bound_map.csv", analysis::bound_map_csv(map, loaded.scenario));
       out.add("bound_map.yaml", analysis::bound_map_yaml(map, loaded.scenario));
       out.commit();
       if (!args->quiet) {

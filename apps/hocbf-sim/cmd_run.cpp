@@ -40,7 +40,7 @@ void register_run(CLI::App& app, Action& action) {
       const std::string dir =
           args->output.empty() ? default_output_dir(args->scenario) : args->output;
       io::AtomicOutput out(dir);
-      out.add("trajectory.csv", io::trajectory_csv(result));
+      out.add("trajectory.csv", io::trajectory_csv(result, loaded.scenario.system_model()));
       out.add("summary.yaml", io::summary_yaml(result.summary, loaded.scenario));
       out.commit();
       if (!args->quiet) {

@@ -20,10 +20,10 @@ MpcCostParameters parameters() {
   // Every weight non-zero and distinct, so every term's gradient is exercised.
   p.weights.goal = 0.7;
   p.weights.speed = 1.3;
-  p.weights.effort_a = 0.11;
-  p.weights.effort_omega = 0.23;
-  p.weights.rate_a = 0.31;
-  p.weights.rate_omega = 0.47;
+  p.weights.effort[0] = 0.11;
+  p.weights.effort[1] = 0.23;
+  p.weights.rate[0] = 0.31;
+  p.weights.rate[1] = 0.47;
   p.weights.terminal = 2.9;
   return p;
 }

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "closed_loop.hpp"
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/control/go_to_goal_controller.hpp"
 #include "hocbf/control/mpc_algorithm.hpp"
@@ -17,10 +18,10 @@ namespace {
 
 TEST(MakePerformanceController, SelectsByType) {
   config::Scenario scenario = testing::paper_scenario();
-  auto mpc = make_performance_controller(scenario);
+  auto mpc = hocbf::systems::make_performance_controller(scenario);
   EXPECT_NE(dynamic_cast<MpcController*>(mpc.get()), nullptr);
   scenario.controller.type = config::ControllerType::kGoToGoal;
-  auto simple = make_performance_controller(scenario);
+  auto simple = hocbf::systems::make_performance_controller(scenario);
   EXPECT_NE(dynamic_cast<GoToGoalController*>(simple.get()), nullptr);
 }
 
@@ -29,7 +30,7 @@ TEST(GoToGoal, ReachesTheGoalWithInputsInTheBox) {
   scenario.controller.type = config::ControllerType::kGoToGoal;
   for (const State& start :
        {State(0.0, 0.0, 2.0, M_PI / 4), State(0.0, 0.0, 0.0, -2.0), State(30.0, 0.0, 3.0, 7.0)}) {
-    auto controller = make_performance_controller(scenario);
+    auto controller = hocbf::systems::make_performance_controller(scenario);
     const auto samples = testing::run_closed_loop(*controller, start, 40.0);
     for (const auto& s : samples) {
       EXPECT_TRUE((s.u.array() >= scenario.input_bounds.lo.array()).all());
@@ -44,7 +45,7 @@ TEST(GoToGoal, ReachesTheGoalWithInputsInTheBox) {
 TEST(GoToGoal, HeadingErrorIsWrapped) {
   config::Scenario scenario = testing::paper_scenario();
   scenario.controller.type = config::ControllerType::kGoToGoal;
-  auto controller = make_performance_controller(scenario);
+  auto controller = hocbf::systems::make_performance_controller(scenario);
   // Goal straight ahead at theta = pi/4 and at pi/4 + 10 pi: no turn either way.
   const Input a = controller->compute(0.0, State(0.0, 0.0, 1.0, M_PI / 4)).u;
   const Input b = controller->compute(0.0, State(0.0, 0.0, 1.0, M_PI / 4 + 10 * M_PI)).u;
@@ -53,7 +54,7 @@ TEST(GoToGoal, HeadingErrorIsWrapped) {
   // Heading just below -pi, goal just above +pi: 0.015 rad clockwise, not the
   // 2 pi - 0.015 rad long way round (which would saturate omega at +1).
   scenario.controller.goal = Vec2(-20.0, 0.1);
-  auto seam = make_performance_controller(scenario);
+  auto seam = hocbf::systems::make_performance_controller(scenario);
   const double omega = seam->compute(0.0, State(0.0, 0.0, 1.0, -M_PI + 0.01)).u(1);
   EXPECT_LT(omega, 0.0);
   EXPECT_GT(omega, -0.05);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
 
@@ -33,15 +34,16 @@ const ha::BisectionSettings kSettings{10.0, 1e-7};
 
 TEST(ErrorBounds, Prop2WithManualConstantsIsTheFormula) {
   const cfg::Scenario s = scenario(cfg::LipschitzMode::kManual);
-  const hf::FilterProblem p(s);
+  const auto p_owner = hocbf::systems::make_filter_problem(s);
+  hocbf::filter::FilterProblem& p = *p_owner;
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> px(0, 20), py(2, 22), th(-3, 3);
   int positive = 0;
   for (int k = 0; k < 300; ++k) {
     const State x(px(rng), py(rng), 10.0, th(rng));
     const auto got = ha::eps_prop2(p, x, kSettings);
-    const auto c = p.chain(0).condition(x);
-    if (p.chain(0).barrier().value<double>(x) < 0) {
+    const auto c = p.condition(0, x);
+    if (p.barrier_value(0, x) < 0) {
       EXPECT_FALSE(got.has_value());
       continue;
     }
@@ -57,7 +59,8 @@ TEST(ErrorBounds, Prop2WithManualConstantsIsTheFormula) {
 
 TEST(ErrorBounds, Prop2IsAFixedPointWithAnalyticConstants) {
   const cfg::Scenario s = scenario(cfg::LipschitzMode::kAnalytic);
-  const hf::FilterProblem p(s);
+  const auto p_owner = hocbf::systems::make_filter_problem(s);
+  hocbf::filter::FilterProblem& p = *p_owner;
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> px(0, 20), py(2, 22), th(-3, 3);
   int interior = 0;
@@ -67,7 +70,7 @@ TEST(ErrorBounds, Prop2IsAFixedPointWithAnalyticConstants) {
     if (!e || *e <= 0.0 || *e >= 10.0) continue;
     ++interior;
     auto bound = [&](double eps) {
-      const auto c = p.chain(0).condition(x);
+      const auto c = p.condition(0, x);
       const auto l = p.lipschitz(0, x, eps);
       auto A = [&](double r) { return (r * c.G.norm() + c.F) / (2 * (l.l_sum + r * l.l_g)); };
       return std::max(A(s.input_bounds.hi.norm()), A(s.input_bounds.lo.norm()));
@@ -80,7 +83,8 @@ TEST(ErrorBounds, Prop2IsAFixedPointWithAnalyticConstants) {
 
 TEST(ErrorBounds, EpsFeasibleSeparatesFeasibleFromInfeasible) {
   const cfg::Scenario s = scenario(cfg::LipschitzMode::kAnalytic);
-  hf::FilterProblem p(s);
+  const auto p_owner = hocbf::systems::make_filter_problem(s);
+  hocbf::filter::FilterProblem& p = *p_owner;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> px(0, 20), py(2, 22), th(-3, 3);
   int interior = 0, inside = 0;
@@ -89,7 +93,7 @@ TEST(ErrorBounds, EpsFeasibleSeparatesFeasibleFromInfeasible) {
     const auto e = ha::eps_feasible(p, x, kSettings);
     if (!e) {
       ++inside;
-      EXPECT_LT(p.chain(0).barrier().value<double>(x), 0.0);
+      EXPECT_LT(p.barrier_value(0, x), 0.0);
       continue;
     }
     if (*e <= 0.0 || *e >= 10.0) continue;

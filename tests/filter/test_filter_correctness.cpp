@@ -6,6 +6,8 @@
 #include <iostream>
 #include <random>
 
+#include "../support/unicycle_filter.hpp"
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/barrier_safety_filter.hpp"
 #include "hocbf/filter/filter_problem.hpp"
 #include "reference_projection.hpp"
@@ -52,8 +54,10 @@ struct Counts {
 
 Counts check_against_reference(const cfg::Scenario& s, int trials, unsigned seed) {
   Counts counts;
-  hf::BarrierSafetyFilter filter(s);
-  hf::FilterProblem problem(s);
+  const auto filter_owner = hocbf::testing::unicycle_filter(s);
+  hocbf::testing::UnicycleFilter& filter = *filter_owner;
+  const auto problem_owner = hocbf::testing::unicycle_problem(s);
+  hocbf::testing::UnicycleProblem& problem = *problem_owner;
   const double eps = problem.filter_epsilon();
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> px(4.0, 18.0), py(5.0, 19.0), v(-2.0, 12.0),

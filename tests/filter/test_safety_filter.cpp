@@ -9,6 +9,7 @@
 #include <new>
 #include <random>
 
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/barrier_safety_filter.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 
@@ -48,7 +49,7 @@ bool in_box(const cfg::Scenario& s, const Input& u) {
 
 TEST(SafetyFilter, NonePassesThroughClipped) {
   const cfg::Scenario s = scenario(cfg::FilterType::kNone);
-  auto f = hf::make_safety_filter(s);
+  auto f = hocbf::systems::make_safety_filter(s);
   const auto& r = f->filter(State(10, 8, 2, 1.57), Input(7.0, -0.3));
   EXPECT_EQ(r.status, hf::FilterStatus::kSolved);
   EXPECT_DOUBLE_EQ(r.u(0), 5.0);
@@ -57,7 +58,7 @@ TEST(SafetyFilter, NonePassesThroughClipped) {
 
 TEST(SafetyFilter, FarFromObstacleReturnsUperfWithoutIterations) {
   const cfg::Scenario s = scenario(cfg::FilterType::kHoMrCbf);
-  auto f = hf::make_safety_filter(s);
+  auto f = hocbf::systems::make_safety_filter(s);
   const auto& r = f->filter(State(0, 0, 2, 0.785), Input(1.0, 0.2));
   EXPECT_EQ(r.status, hf::FilterStatus::kSolved);
   EXPECT_EQ(r.iterations, 0);
@@ -69,7 +70,7 @@ TEST(SafetyFilter, FarFromObstacleReturnsUperfWithoutIterations) {
 TEST(SafetyFilter, ActiveConstraintEndsOnTheBoundary) {
   // Heading at the obstacle at 4 m/s, 4.5 m from its centre, MPC accelerating.
   const cfg::Scenario s = scenario(cfg::FilterType::kHocbf);
-  auto f = hf::make_safety_filter(s);
+  auto f = hocbf::systems::make_safety_filter(s);
   const auto& r = f->filter(State(10, 7.5, 4, M_PI / 2 + 0.1), Input(2.0, 0.0));
   EXPECT_EQ(r.status, hf::FilterStatus::kSolved);
   EXPECT_GT(r.iterations, 0);
@@ -80,7 +81,7 @@ TEST(SafetyFilter, ActiveConstraintEndsOnTheBoundary) {
 TEST(SafetyFilter, InfeasibleUsesLeastViolationInTheBox) {
   // 5 m/s straight at the obstacle 0.2 m from it: nothing in the box helps.
   cfg::Scenario s = scenario(cfg::FilterType::kHoMrCbf);
-  auto f = hf::make_safety_filter(s);
+  auto f = hocbf::systems::make_safety_filter(s);
   const auto& r = f->filter(State(10, 9.8, 5, M_PI / 2), Input(5.0, 0.0));
   EXPECT_EQ(r.status, hf::FilterStatus::kInfeasible);
   EXPECT_TRUE(in_box(s, r.u));
@@ -103,7 +104,7 @@ TEST(SafetyFilter, OtherFallbacksStayInTheBox) {
   for (auto mode : {cfg::OnInfeasible::kPerformance, cfg::OnInfeasible::kBrake}) {
     cfg::Scenario s = scenario(cfg::FilterType::kHoMrCbf);
     s.filter.on_infeasible = mode;
-    auto f = hf::make_safety_filter(s);
+    auto f = hocbf::systems::make_safety_filter(s);
     const auto& r = f->filter(State(10, 9.8, 5, M_PI / 2), Input(9.0, 3.0));
     EXPECT_EQ(r.status, hf::FilterStatus::kInfeasible);
     EXPECT_TRUE(in_box(s, r.u));
@@ -118,7 +119,7 @@ TEST(SafetyFilter, OtherFallbacksStayInTheBox) {
 
 TEST(SafetyFilter, NonFiniteInputsFailInsideTheBox) {
   const cfg::Scenario s = scenario(cfg::FilterType::kHoMrCbf);
-  auto f = hf::make_safety_filter(s);
+  auto f = hocbf::systems::make_safety_filter(s);
   const double nan = std::nan("");
   const auto& r1 = f->filter(State(nan, 1, 1, 1), Input(1, 0));
   EXPECT_EQ(r1.status, hf::FilterStatus::kFailed);
@@ -131,7 +132,7 @@ TEST(SafetyFilter, NonFiniteInputsFailInsideTheBox) {
 TEST(SafetyFilter, NormKinkAtZeroGivesNoNaN) {
   // u_perf = 0 with an active robust constraint: SLSQP starts at the kink.
   const cfg::Scenario s = scenario(cfg::FilterType::kHoMrCbf);
-  auto f = hf::make_safety_filter(s);
+  auto f = hocbf::systems::make_safety_filter(s);
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> px(6, 14), py(6, 10), v(0, 5), th(0, M_PI);
   int active = 0;
@@ -171,9 +172,9 @@ TEST(SafetyFilter, EveryVariantAndLipschitzModeSolves) {
     SCOPED_TRACE("variant " + std::to_string(k));
     const cfg::Scenario& s = variants[k];
     cfg::Diagnostics d;
-    hf::validate_filter(s, d);
+    hocbf::systems::validate_filter(s, d);
     ASSERT_TRUE(d.ok());
-    auto f = hf::make_safety_filter(s);
+    auto f = hocbf::systems::make_safety_filter(s);
     const auto& r = f->filter(State(10, 6.0, 2, M_PI / 2), Input(2.0, 0.0));
     EXPECT_EQ(r.status, hf::FilterStatus::kSolved);
     EXPECT_GE(r.margins[0], -1e-8);
@@ -182,8 +183,8 @@ TEST(SafetyFilter, EveryVariantAndLipschitzModeSolves) {
 }
 
 TEST(SafetyFilter, RobustFilterIsMoreCautiousThanPlain) {
-  auto plain = hf::make_safety_filter(scenario(cfg::FilterType::kHocbf));
-  auto robust = hf::make_safety_filter(scenario(cfg::FilterType::kHoMrCbf, 0.5));
+  auto plain = hocbf::systems::make_safety_filter(scenario(cfg::FilterType::kHocbf));
+  auto robust = hocbf::systems::make_safety_filter(scenario(cfg::FilterType::kHoMrCbf, 0.5));
   const State x(10, 6.0, 3, M_PI / 2);
   const Input a_plain = plain->filter(x, Input(3.0, 0.0)).u;
   const Input a_robust = robust->filter(x, Input(3.0, 0.0)).u;
@@ -194,7 +195,7 @@ TEST(SafetyFilter, NoHeapAllocationInOurSolvePath) {
   // NLopt's SLSQP allocates its work arrays with malloc inside nlopt_optimize
   // (not counted here); the filter itself must not allocate per solve.
   const cfg::Scenario s = scenario(cfg::FilterType::kHoMrCbf);
-  auto f = hf::make_safety_filter(s);
+  auto f = hocbf::systems::make_safety_filter(s);
   std::vector<State> xs;
   std::vector<Input> us;
   std::mt19937 rng(4);

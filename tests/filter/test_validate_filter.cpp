@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 
 namespace hf = hocbf::filter;
@@ -28,7 +29,7 @@ const cfg::Diagnostic* find(const std::vector<cfg::Diagnostic>& list, const std:
 TEST(ValidateFilter, PaperSetupIsValid) {
   for (auto type : {cfg::FilterType::kNone, cfg::FilterType::kHocbf, cfg::FilterType::kHoMrCbf}) {
     cfg::Diagnostics d;
-    hf::validate_filter(paper_scenario(type), d);
+    hocbf::systems::validate_filter(paper_scenario(type), d);
     EXPECT_TRUE(d.ok()) << (d.errors().empty() ? ""
                                                : d.errors()[0].path + ": " + d.errors()[0].what);
   }
@@ -37,7 +38,7 @@ TEST(ValidateFilter, PaperSetupIsValid) {
 TEST(ValidateFilter, FirstOrderFiltersAreRefusedForRelativeDegreeTwo) {
   for (auto type : {cfg::FilterType::kCbf, cfg::FilterType::kMrCbf}) {
     cfg::Diagnostics d;
-    hf::validate_filter(paper_scenario(type), d);
+    hocbf::systems::validate_filter(paper_scenario(type), d);
     const cfg::Diagnostic* e = find(d.errors(), "filter.type");
     ASSERT_NE(e, nullptr);
     EXPECT_NE(e->what.find("relative degree 2"), std::string::npos) << e->what;
@@ -49,11 +50,11 @@ TEST(ValidateFilter, PenaltyListLengthMustBeOneOrM) {
   cfg::Scenario s = paper_scenario(cfg::FilterType::kHocbf);
   s.filter.class_k.penalty = {1.0, 2.0};
   cfg::Diagnostics ok;
-  hf::validate_filter(s, ok);
+  hocbf::systems::validate_filter(s, ok);
   EXPECT_TRUE(ok.ok());
   s.filter.class_k.penalty = {1.0, 2.0, 3.0};
   cfg::Diagnostics d;
-  hf::validate_filter(s, d);
+  hocbf::systems::validate_filter(s, d);
   const cfg::Diagnostic* e = find(d.errors(), "filter.class_k.penalty");
   ASSERT_NE(e, nullptr);
   EXPECT_NE(e->what.find("3 penalties for relative degree 2"), std::string::npos) << e->what;
@@ -63,7 +64,7 @@ TEST(ValidateFilter, NonPositivePenaltyIsRefusedWithItsIndex) {
   cfg::Scenario s = paper_scenario(cfg::FilterType::kHocbf);
   s.filter.class_k.penalty = {1.0, -2.0};
   cfg::Diagnostics d;
-  hf::validate_filter(s, d);
+  hocbf::systems::validate_filter(s, d);
   EXPECT_NE(find(d.errors(), "filter.class_k.penalty.1"), nullptr);
 }
 
@@ -72,11 +73,11 @@ TEST(ValidateFilter, AnalyticLipschitzNeedsLinearClassK) {
   s.filter.class_k.type = cfg::ClassKType::kPower;
   s.filter.class_k.exponent = 2.0;
   cfg::Diagnostics d;
-  hf::validate_filter(s, d);
+  hocbf::systems::validate_filter(s, d);
   EXPECT_NE(find(d.errors(), "filter.lipschitz.mode"), nullptr);
   s.filter.lipschitz.mode = cfg::LipschitzMode::kSampled;
   cfg::Diagnostics d2;
-  hf::validate_filter(s, d2);
+  hocbf::systems::validate_filter(s, d2);
   EXPECT_TRUE(d2.ok());
 }
 
@@ -85,7 +86,7 @@ TEST(ValidateFilter, PowerExponentBelowOneIsRefused) {
   s.filter.class_k.type = cfg::ClassKType::kPower;
   s.filter.class_k.exponent = 0.5;
   cfg::Diagnostics d;
-  hf::validate_filter(s, d);
+  hocbf::systems::validate_filter(s, d);
   EXPECT_NE(find(d.errors(), "filter.class_k.exponent"), nullptr);
 }
 
@@ -93,13 +94,13 @@ TEST(ValidateFilter, StartInsideObstacleNamesPsi0AndItsValue) {
   cfg::Scenario s = paper_scenario(cfg::FilterType::kHocbf);
   s.initial_state << 10.0, 11.0, 2.0, 0.0;  // h = 1 - 4 = -3
   cfg::Diagnostics d;
-  hf::validate_filter(s, d);
+  hocbf::systems::validate_filter(s, d);
   const cfg::Diagnostic* e = find(d.errors(), "initial_state");
   ASSERT_NE(e, nullptr);
   EXPECT_NE(e->what.find("psi_0(x0) = -3"), std::string::npos) << e->what;
   s.filter.allow_unsafe_start = true;
   cfg::Diagnostics w;
-  hf::validate_filter(s, w);
+  hocbf::systems::validate_filter(s, w);
   EXPECT_TRUE(w.ok());
   EXPECT_NE(find(w.warnings(), "initial_state"), nullptr);
 }
@@ -109,11 +110,11 @@ TEST(ValidateFilter, RobustStartCheckCoversTheEpsBall) {
   cfg::Scenario s = paper_scenario(cfg::FilterType::kHocbf);
   s.initial_state << 10.0 - std::sqrt(4.5), 12.0, 0.0, 0.0;  // h = 4.5 - 4 = 0.5, v = 0
   cfg::Diagnostics plain;
-  hf::validate_filter(s, plain);
+  hocbf::systems::validate_filter(s, plain);
   EXPECT_TRUE(plain.ok()) << (plain.errors().empty() ? "" : plain.errors()[0].what);
   s.filter.type = cfg::FilterType::kHoMrCbf;
   cfg::Diagnostics robust;
-  hf::validate_filter(s, robust);
+  hocbf::systems::validate_filter(s, robust);
   const cfg::Diagnostic* e = find(robust.errors(), "initial_state");
   ASSERT_NE(e, nullptr);
   EXPECT_NE(e->what.find("psi_0"), std::string::npos) << e->what;
@@ -124,7 +125,7 @@ TEST(ValidateFilter, MovingTowardsObstacleFailsPsi1) {
   cfg::Scenario s = paper_scenario(cfg::FilterType::kHocbf);
   s.initial_state << 10.0, 9.0, 10.0, M_PI / 2;  // d = (0, -3): h = 5, Lf h = -60
   cfg::Diagnostics d;
-  hf::validate_filter(s, d);
+  hocbf::systems::validate_filter(s, d);
   const cfg::Diagnostic* e = find(d.errors(), "initial_state");
   ASSERT_NE(e, nullptr);
   EXPECT_NE(e->what.find("psi_1(x0) = -52.5"), std::string::npos) << e->what;
@@ -134,6 +135,6 @@ TEST(ValidateFilter, NegativeEpsilonIsRefused) {
   cfg::Scenario s = paper_scenario(cfg::FilterType::kHoMrCbf);
   s.filter.epsilon = -0.1;
   cfg::Diagnostics d;
-  hf::validate_filter(s, d);
+  hocbf::systems::validate_filter(s, d);
   EXPECT_NE(find(d.errors(), "filter.epsilon"), nullptr);
 }

@@ -6,6 +6,7 @@
 
 #include "hocbf/errors.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/sensing/worst_case.hpp"
 
 namespace hocbf::sensing {
@@ -42,14 +43,14 @@ Vec2 position_error(const State& z, const State& x) {
 }
 
 TEST(SensingModel, NoneIsTheTrueState) {
-  auto m = make_sensing_model(scenario(SensingErrorType::kNone, 0.0));
+  auto m = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kNone, 0.0));
   for (const State& x : walk(10)) EXPECT_EQ(m->measure(x), x);
 }
 
 TEST(SensingModel, ConstantBiasAddsTheBiasToThePosition) {
   auto s = scenario(SensingErrorType::kConstantBias, 0.0);
-  s.sensing.bias = Vec2(0.3, -1.0);
-  auto m = make_sensing_model(s);
+  s.sensing.bias = {{0, 0.3}, {1, -1.0}};
+  auto m = hocbf::systems::make_sensing_model(s);
   for (const State& x : walk(10)) {
     const State z = m->measure(x);
     EXPECT_EQ(z, (State() << x(0) + 0.3, x(1) - 1.0, x(2), x(3)).finished());
@@ -57,7 +58,7 @@ TEST(SensingModel, ConstantBiasAddsTheBiasToThePosition) {
 }
 
 TEST(SensingModel, RandomBiasIsConstantWithTheGivenNorm) {
-  auto m = make_sensing_model(scenario(SensingErrorType::kRandomBias, 0.7, 9));
+  auto m = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kRandomBias, 0.7, 9));
   const auto xs = walk(50);
   const Vec2 first = position_error(m->measure(xs[0]), xs[0]);
   EXPECT_NEAR(first.norm(), 0.7, 1e-14);
@@ -69,9 +70,9 @@ TEST(SensingModel, RandomBiasIsConstantWithTheGivenNorm) {
 
 TEST(SensingModel, RandomBiasDirectionDependsOnTheSeed) {
   const State x(1.0, 2.0, 0.0, 0.0);
-  auto a = make_sensing_model(scenario(SensingErrorType::kRandomBias, 1.0, 1));
-  auto a2 = make_sensing_model(scenario(SensingErrorType::kRandomBias, 1.0, 1));
-  auto b = make_sensing_model(scenario(SensingErrorType::kRandomBias, 1.0, 2));
+  auto a = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kRandomBias, 1.0, 1));
+  auto a2 = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kRandomBias, 1.0, 1));
+  auto b = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kRandomBias, 1.0, 2));
   EXPECT_EQ(a->measure(x), a2->measure(x));
   EXPECT_GT((a->measure(x) - b->measure(x)).norm(), 1e-6);
   const State before = a->measure(x);
@@ -85,7 +86,7 @@ TEST(SensingModel, RandomBiasDirectionsCoverTheCircle) {
   Vec2 sum = Vec2::Zero();
   const int n = 4000;
   for (int seed = 0; seed < n; ++seed) {
-    auto m = make_sensing_model(scenario(SensingErrorType::kRandomBias, 1.0, seed));
+    auto m = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kRandomBias, 1.0, seed));
     sum += m->measure(x).head<2>();
   }
   EXPECT_LT((sum / n).norm(), 0.05);  // standard error per component 0.011
@@ -93,7 +94,7 @@ TEST(SensingModel, RandomBiasDirectionsCoverTheCircle) {
 
 TEST(SensingModel, UniformBallStaysInsideTheBall) {
   const double magnitude = 0.4;
-  auto m = make_sensing_model(scenario(SensingErrorType::kUniformBall, magnitude, 3));
+  auto m = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kUniformBall, magnitude, 3));
   const auto xs = walk(2000);
   Vec2 previous = Vec2::Constant(1e9);
   int repeats = 0;
@@ -109,7 +110,7 @@ TEST(SensingModel, UniformBallStaysInsideTheBall) {
 
 TEST(SensingModel, UniformBallMeanRadiusIsTwoThirds) {
   const double magnitude = 2.5;
-  auto m = make_sensing_model(scenario(SensingErrorType::kUniformBall, magnitude, 17));
+  auto m = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kUniformBall, magnitude, 17));
   const State x(3.0, -4.0, 1.0, 0.2);
   const int n = 100000;
   double sum = 0.0;
@@ -120,9 +121,9 @@ TEST(SensingModel, UniformBallMeanRadiusIsTwoThirds) {
 
 TEST(SensingModel, UniformBallSequenceIsReproducibleAndResettable) {
   const auto xs = walk(100);
-  auto a = make_sensing_model(scenario(SensingErrorType::kUniformBall, 1.0, 5));
-  auto a2 = make_sensing_model(scenario(SensingErrorType::kUniformBall, 1.0, 5));
-  auto b = make_sensing_model(scenario(SensingErrorType::kUniformBall, 1.0, 6));
+  auto a = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kUniformBall, 1.0, 5));
+  auto a2 = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kUniformBall, 1.0, 5));
+  auto b = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kUniformBall, 1.0, 6));
   const auto za = measure_all(*a, xs);
   EXPECT_EQ(za, measure_all(*a2, xs));
   const auto zb = measure_all(*b, xs);
@@ -139,7 +140,7 @@ TEST(SensingModel, WorstCasePointsAwayFromTheNearestObstacle) {
   auto s = scenario(SensingErrorType::kWorstCase, 0.5);
   // The big obstacle's centre is farther, but its boundary is nearer.
   s.obstacles = {config::Obstacle{{4.0, 0.0}, 1.0}, config::Obstacle{{-10.0, 0.0}, 9.5}};
-  auto m = make_sensing_model(s);
+  auto m = hocbf::systems::make_sensing_model(s);
   const State x(0.0, 1.0, 2.0, 0.3);
   const Vec2 e = position_error(m->measure(x), x);
   EXPECT_NEAR(e.norm(), 0.5, 1e-15);
@@ -154,7 +155,7 @@ TEST(SensingModel, WorstCasePointsAwayFromTheNearestObstacle) {
 TEST(SensingModel, WorstCaseFollowsTheRobot) {
   auto s = scenario(SensingErrorType::kWorstCase, 0.2);
   s.obstacles = {config::Obstacle{{10.0, 12.0}, 2.0}};
-  auto m = make_sensing_model(s);
+  auto m = hocbf::systems::make_sensing_model(s);
   for (const State& x : walk(100)) {
     const Vec2 e = position_error(m->measure(x), x);
     EXPECT_NEAR(e.norm(), 0.2, 1e-15);
@@ -171,13 +172,13 @@ TEST(SensingModel, WorstCaseAtTheCentreIsDefined) {
 TEST(SensingModel, WorstCaseWithoutObstaclesIsAnInputError) {
   auto s = scenario(SensingErrorType::kWorstCase, 0.3);
   s.obstacles.clear();
-  EXPECT_THROW(make_sensing_model(s), InputError);
+  EXPECT_THROW(hocbf::systems::make_sensing_model(s), InputError);
 }
 
 TEST(SensingModel, ZeroMagnitudeGivesTheTrueState) {
   for (auto type : {SensingErrorType::kRandomBias, SensingErrorType::kUniformBall,
                     SensingErrorType::kWorstCase}) {
-    auto m = make_sensing_model(scenario(type, 0.0));
+    auto m = hocbf::systems::make_sensing_model(scenario(type, 0.0));
     for (const State& x : walk(5)) EXPECT_EQ(m->measure(x), x);
   }
 }

@@ -2,6 +2,8 @@
 // re-initialisation over many periods, and the failure paths.
 #include <gtest/gtest.h>
 
+#include "../support/unicycle_fixtures.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -34,7 +36,7 @@ State closed_form(const State& x0, const Input& u, double t) {
 config::SimulationConfig default_sim() { return config::SimulationConfig{}; }
 
 TEST(CvodeIntegrator, MatchesClosedFormOverOneLongSegment) {
-  CvodeIntegrator integ(default_sim(), {});
+  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(), hocbf::testing::circles({}));
   const State x0(1.0, -2.0, 3.0, 0.3);
   const Input u(0.7, -0.4);
   const auto& r = integ.advance(0.0, 5.0, x0, u);
@@ -44,7 +46,7 @@ TEST(CvodeIntegrator, MatchesClosedFormOverOneLongSegment) {
 }
 
 TEST(CvodeIntegrator, MatchesClosedFormWithZeroTurnRate) {
-  CvodeIntegrator integ(default_sim(), {});
+  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(), hocbf::testing::circles({}));
   const State x0(0.0, 0.0, 2.0, 0.785398);
   const Input u(-0.3, 0.0);
   const auto& r = integ.advance(2.0, 6.0, x0, u);
@@ -55,7 +57,7 @@ TEST(CvodeIntegrator, MatchesClosedFormWithZeroTurnRate) {
 TEST(CvodeIntegrator, ManyReInitialisedPeriodsStayAccurate) {
   // 20000 periods of 0.05 s: the solver is created once and re-initialised each
   // time; the chained result must still follow the closed form.
-  CvodeIntegrator integ(default_sim(), {config::Obstacle{{100.0, 100.0}, 1.0}});
+  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(), hocbf::testing::circles({config::Obstacle{{100.0, 100.0}, 1.0}}));
   const Input u(0.001, 0.2);
   const State x_start(0.0, 0.0, 1.0, 0.0);
   State x = x_start;
@@ -80,7 +82,7 @@ TEST(CvodeIntegrator, ManyReInitialisedPeriodsStayAccurate) {
 }
 
 TEST(CvodeIntegrator, ZeroLengthSegmentReturnsTheInitialState) {
-  CvodeIntegrator integ(default_sim(), {config::Obstacle{{5.0, 0.0}, 1.0}});
+  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(), hocbf::testing::circles({config::Obstacle{{5.0, 0.0}, 1.0}}));
   const State x0(0.0, 0.0, 1.0, 0.0);
   const auto& r = integ.advance(1.0, 1.0, x0, Input(1.0, 1.0));
   EXPECT_EQ(r.x_end, x0);
@@ -91,7 +93,7 @@ TEST(CvodeIntegrator, ZeroLengthSegmentReturnsTheInitialState) {
 TEST(CvodeIntegrator, TooFewInternalStepsIsARuntimeFailure) {
   config::SimulationConfig sim;
   sim.max_internal_steps = 1;
-  CvodeIntegrator integ(sim, {});
+  CvodeIntegrator integ(sim, hocbf::testing::unicycle(), hocbf::testing::circles({}));
   const State x0(0.0, 0.0, 1.0, 0.0);
   try {
     integ.advance(0.0, 10.0, x0, Input(1.0, 1.0));
@@ -108,25 +110,25 @@ TEST(CvodeIntegrator, NonPositiveStepBudgetIsRejected) {
   // CVODE itself would quietly use 500 steps instead.
   config::SimulationConfig sim;
   sim.max_internal_steps = 0;
-  EXPECT_THROW(CvodeIntegrator(sim, {}), RuntimeFailure);
+  EXPECT_THROW(CvodeIntegrator(sim, hocbf::testing::unicycle(), hocbf::testing::circles({})), RuntimeFailure);
 }
 
 TEST(CvodeIntegrator, StepBudgetCountsTheWholePeriodAcrossRootReturns) {
   // Every root return starts a new CVode call; the budget must still be per period.
   config::SimulationConfig sim;
-  CvodeIntegrator unlimited(sim, {config::Obstacle{{5.0, 1.0}, 2.0}});
+  CvodeIntegrator unlimited(sim, hocbf::testing::unicycle(), hocbf::testing::circles({config::Obstacle{{5.0, 1.0}, 2.0}}));
   const State x0(0.0, 0.0, 2.0, 0.0);
   const long needed = unlimited.advance(0.0, 5.0, x0, Input::Zero()).internal_steps;
   ASSERT_GT(needed, 2);
   sim.max_internal_steps = static_cast<int>(needed - 1);
-  CvodeIntegrator limited(sim, {config::Obstacle{{5.0, 1.0}, 2.0}});
+  CvodeIntegrator limited(sim, hocbf::testing::unicycle(), hocbf::testing::circles({config::Obstacle{{5.0, 1.0}, 2.0}}));
   EXPECT_THROW(limited.advance(0.0, 5.0, x0, Input::Zero()), RuntimeFailure);
 }
 
 TEST(CvodeIntegrator, UsableAgainAfterAFailure) {
   config::SimulationConfig sim;
   sim.max_internal_steps = 50;
-  CvodeIntegrator integ(sim, {});
+  CvodeIntegrator integ(sim, hocbf::testing::unicycle(), hocbf::testing::circles({}));
   const State x0(0.0, 0.0, 1.0, 0.0);
   EXPECT_THROW(integ.advance(0.0, 1e4, x0, Input(1.0, 1.0)), RuntimeFailure);
   // A control period right after succeeds (about a dozen steps).
@@ -138,7 +140,7 @@ TEST(CvodeIntegrator, NonPositiveToleranceIsRejectedWithTheFlagName) {
   config::SimulationConfig sim;
   sim.rel_tol = -1.0;
   try {
-    CvodeIntegrator integ(sim, {});
+    CvodeIntegrator integ(sim, hocbf::testing::unicycle(), hocbf::testing::circles({}));
     FAIL() << "expected RuntimeFailure";
   } catch (const RuntimeFailure& e) {
     const std::string what = e.what();
@@ -150,7 +152,7 @@ TEST(CvodeIntegrator, NonPositiveToleranceIsRejectedWithTheFlagName) {
 TEST(CvodeIntegrator, HugeStatesFailInsteadOfReturningTheInitialState) {
   // CVODE 6.4 returns CV_SUCCESS here without stepping (its step size
   // underflows); the error it reports through the handler must surface.
-  CvodeIntegrator integ(default_sim(), {});
+  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(), hocbf::testing::circles({}));
   EXPECT_THROW(integ.advance(0.0, 10.0, State(0.0, 0.0, 0.0, 0.0), Input(1e308, 0.0)),
                RuntimeFailure);
 }
@@ -158,7 +160,7 @@ TEST(CvodeIntegrator, HugeStatesFailInsteadOfReturningTheInitialState) {
 TEST(CvodeIntegrator, ExceptionInACallbackIsRethrownNotLeaked) {
   // |p - c|^2 overflows: the root function throws, its wrapper catches and
   // returns -1 (CV_RTFUNC_FAIL), and advance() rethrows the original exception.
-  CvodeIntegrator integ(default_sim(), {config::Obstacle{{1e300, 0.0}, 1.0}});
+  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(), hocbf::testing::circles({config::Obstacle{{1e300, 0.0}, 1.0}}));
   try {
     integ.advance(0.0, 1.0, State(0.0, 0.0, 1.0, 0.0), Input::Zero());
     FAIL() << "expected RuntimeFailure";
@@ -169,7 +171,7 @@ TEST(CvodeIntegrator, ExceptionInACallbackIsRethrownNotLeaked) {
 }
 
 TEST(CvodeIntegrator, RejectsBackwardsOrNonFiniteArguments) {
-  CvodeIntegrator integ(default_sim(), {});
+  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(), hocbf::testing::circles({}));
   const State x0(0.0, 0.0, 1.0, 0.0);
   EXPECT_THROW(integ.advance(1.0, 0.5, x0, Input::Zero()), RuntimeFailure);
   EXPECT_THROW(integ.advance(0.0, 1.0, State(NAN, 0.0, 1.0, 0.0), Input::Zero()), RuntimeFailure);

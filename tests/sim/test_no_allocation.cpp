@@ -5,6 +5,8 @@
 // executable so the interposition cannot affect other tests.
 #include <gtest/gtest.h>
 
+#include "../support/unicycle_fixtures.hpp"
+
 #include <atomic>
 #include <cstddef>
 #include <cstdlib>
@@ -61,7 +63,7 @@ TEST(NoAllocation, AdvanceWithRootsDoesNotAllocate) {
   std::vector<config::Obstacle> obstacles{config::Obstacle{{3.0, 0.5}, 1.0},
                                           config::Obstacle{{6.0, -2.5}, 2.0},
                                           config::Obstacle{{9.0, 1.0}, 0.5}};
-  sim::CvodeIntegrator integ(config::SimulationConfig{}, obstacles);
+  sim::CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles(obstacles));
   State x(0.0, 0.0, 2.0, 0.0);
   const Input u(0.1, 0.02);
   const double dt = 0.05;

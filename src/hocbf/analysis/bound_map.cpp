@@ -7,6 +7,8 @@
 
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
+#include "hocbf/filter/filter_settings_check.hpp"
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/io/yaml_format.hpp"
 
@@ -42,28 +44,33 @@ BoundMap compute_bound_map(const config::Scenario& scenario, int threads) {
   const auto start = std::chrono::steady_clock::now();
   const config::BoundMapConfig& g = scenario.bound_map;
   BoundMap map;
-  map.cells.resize(static_cast<std::size_t>(g.x.count) * static_cast<std::size_t>(g.y.count));
+  const config::GridAxis& gx = g.axes[0];
+  const config::GridAxis& gy = g.axes[1];
+  map.cells.resize(static_cast<std::size_t>(gx.count) * static_cast<std::size_t>(gy.count));
   const BisectionSettings settings{g.eps_max, g.eps_tolerance};
   // Rows are handed out one at a time: cells near an obstacle cost more.
   std::atomic<int> next_row{0};
   const auto worker = [&] {
-    filter::FilterProblem problem(scenario);
+    const auto problem_ptr = systems::make_filter_problem(scenario);
+    filter::FilterProblem& problem = *problem_ptr;
+    StateVector x = g.fixed;
     while (true) {
       const int j = next_row.fetch_add(1);
-      if (j >= g.y.count) return;
-      for (int i = 0; i < g.x.count; ++i) {
+      if (j >= gy.count) return;
+      for (int i = 0; i < gx.count; ++i) {
         BoundCell& cell =
-            map.cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.x.count) +
+            map.cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(gx.count) +
                       static_cast<std::size_t>(i)];
-        cell.x = axis_value(g.x, i);
-        cell.y = axis_value(g.y, j);
-        const State x(cell.x, cell.y, g.v, g.theta);
+        cell.x = axis_value(gx, i);
+        cell.y = axis_value(gy, j);
+        x(g.components[0]) = cell.x;
+        x(g.components[1]) = cell.y;
         cell.eps_prop2 = eps_prop2(problem, x, settings);
         cell.eps_feasible = eps_feasible(problem, x, settings);
       }
     }
   };
-  const int n = std::max(1, std::min(threads, g.y.count));
+  const int n = std::max(1, std::min(threads, gy.count));
   std::vector<std::thread> pool;
   for (int t = 1; t < n; ++t) pool.emplace_back(worker);
   worker();
@@ -72,8 +79,12 @@ BoundMap compute_bound_map(const config::Scenario& scenario, int threads) {
   return map;
 }
 
-std::string bound_map_csv(const BoundMap& map) {
-  std::string out = "x,y,eps_prop2,eps_feasible\n";
+std::string bound_map_csv(const BoundMap& map, const config::Scenario& scenario) {
+  const auto& states = scenario.system_model().states();
+  const auto& g = scenario.bound_map;
+  std::string out = states[static_cast<std::size_t>(g.components[0])].name + "," +
+                    states[static_cast<std::size_t>(g.components[1])].name +
+                    ",eps_prop2,eps_feasible\n";
   for (const auto& c : map.cells) {
     out += io::format_number(c.x) + "," + io::format_number(c.y) + ",";
     if (c.eps_prop2) out += io::format_number(*c.eps_prop2);
@@ -88,17 +99,30 @@ std::string bound_map_yaml(const BoundMap& map, const config::Scenario& s) {
   using io::format_number;
   const config::BoundMapConfig& g = s.bound_map;
   std::string out;
-  out += "v: " + format_number(g.v) + "\n";
-  out += "theta: " + format_number(g.theta) + "\n";
-  out += "input_bounds: {a: " + io::yaml_list({s.input_bounds.lo(0), s.input_bounds.hi(0)}) +
-         ", omega: " + io::yaml_list({s.input_bounds.lo(1), s.input_bounds.hi(1)}) + "}\n";
+  const model::System& sys = s.system_model();
+  const auto& states = sys.states();
+  // The held components, in state order (the unicycle's: v, theta).
+  for (int i = 0; i < sys.state_dim(); ++i) {
+    if (i == g.components[0] || i == g.components[1]) continue;
+    out += states[static_cast<std::size_t>(i)].name + ": " + format_number(g.fixed(i)) + "\n";
+  }
+  out += "input_bounds: {";
+  for (int j = 0; j < sys.input_dim(); ++j) {
+    out += (j ? ", " : "") + sys.inputs()[static_cast<std::size_t>(j)].name + ": " +
+           io::yaml_list({s.input_bounds.lo(j), s.input_bounds.hi(j)});
+  }
+  out += "}\n";
   out += "obstacles: " + io::yaml_obstacles(s.obstacles) + "\n";
   out += "penalty: " + io::yaml_list(s.filter.class_k.penalty) + "\n";
   const char* modes[] = {"analytic", "manual", "sampled"};
   out += std::string("lipschitz_mode: ") + modes[static_cast<int>(s.filter.lipschitz.mode)] + "\n";
-  out += "grid: {x: [" + format_number(g.x.min) + ", " + format_number(g.x.max) + ", " +
-         std::to_string(g.x.count) + "], y: [" + format_number(g.y.min) + ", " +
-         format_number(g.y.max) + ", " + std::to_string(g.y.count) + "]}\n";
+  const auto axis_text = [&](int k) {
+    const auto& a = g.axes[static_cast<std::size_t>(k)];
+    return states[static_cast<std::size_t>(g.components[static_cast<std::size_t>(k)])].name +
+           ": [" + format_number(a.min) + ", " + format_number(a.max) + ", " +
+           std::to_string(a.count) + "]";
+  };
+  out += "grid: {" + axis_text(0) + ", " + axis_text(1) + "}\n";
   std::vector<double> prop2, feasible, difference;
   int optimistic = 0;
   for (const auto& c : map.cells) {

@@ -7,9 +7,9 @@
 namespace hocbf::analysis {
 namespace {
 
-bool inside_some_obstacle(const filter::FilterProblem& problem, const State& x) {
+bool inside_some_obstacle(const filter::FilterProblem& problem, const StateVector& x) {
   for (int i = 0; i < problem.barrier_count(); ++i) {
-    if (problem.chain(i).barrier().value<double>(x) < 0.0) return true;
+    if (problem.barrier_value(i, x) < 0.0) return true;
   }
   return false;
 }
@@ -30,10 +30,9 @@ double bisect(Pred holds, const BisectionSettings& s) {
 
 }  // namespace
 
-double eps_prop2_barrier(const filter::FilterProblem& problem, int i, const State& x,
+double eps_prop2_barrier(const filter::FilterProblem& problem, int i, const StateVector& x,
                          const BisectionSettings& settings) {
-  const auto& chain = problem.chain(i);
-  const auto c = chain.condition(x);
+  const auto c = problem.condition(i, x);
   const double g_norm = c.G.norm();
   const double r_max = problem.input_bounds().hi.norm();
   const double r_min = problem.input_bounds().lo.norm();
@@ -51,7 +50,7 @@ double eps_prop2_barrier(const filter::FilterProblem& problem, int i, const Stat
   return bisect([&](double eps) { return eps < bound(eps); }, settings);
 }
 
-std::optional<double> eps_prop2(const filter::FilterProblem& problem, const State& x,
+std::optional<double> eps_prop2(const filter::FilterProblem& problem, const StateVector& x,
                                 const BisectionSettings& settings) {
   if (inside_some_obstacle(problem, x)) return std::nullopt;
   double out = settings.eps_max;
@@ -61,7 +60,7 @@ std::optional<double> eps_prop2(const filter::FilterProblem& problem, const Stat
   return out;
 }
 
-std::optional<double> eps_feasible(filter::FilterProblem& problem, const State& x,
+std::optional<double> eps_feasible(filter::FilterProblem& problem, const StateVector& x,
                                    const BisectionSettings& settings) {
   if (inside_some_obstacle(problem, x)) return std::nullopt;
   return bisect([&](double eps) { return problem.feasibility(x, eps).feasible; }, settings);

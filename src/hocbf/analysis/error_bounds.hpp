@@ -23,20 +23,20 @@ struct BisectionSettings {
 /// Proposition 2 for barrier i at the true state x: the largest eps with
 /// eps < max(A(|u_max|), A(|u_min|)), A(r) = (r |G| + F) / (2 (L_sum(eps) + r L_g(eps))).
 /// 0 when no eps >= 0 satisfies it, settings.eps_max when all up to it do.
-double eps_prop2_barrier(const filter::FilterProblem& problem, int i, const State& x,
+double eps_prop2_barrier(const filter::FilterProblem& problem, int i, const StateVector& x,
                          const BisectionSettings& settings);
 
 /// The scenario-level Proposition 2 bound: the smallest over the barriers
 /// (each barrier's condition must be feasible). Empty when x is inside an
 /// obstacle (some h < 0).
-std::optional<double> eps_prop2(const filter::FilterProblem& problem, const State& x,
+std::optional<double> eps_prop2(const filter::FilterProblem& problem, const StateVector& x,
                                 const BisectionSettings& settings);
 
 /// The largest eps (to settings.tolerance, at most settings.eps_max) for which
 /// the filter problem at estimate x, with the constants for that eps, has a
 /// solution in the input box. 0 when it has none even at eps = 0. Empty when x
 /// is inside an obstacle.
-std::optional<double> eps_feasible(filter::FilterProblem& problem, const State& x,
+std::optional<double> eps_feasible(filter::FilterProblem& problem, const StateVector& x,
                                    const BisectionSettings& settings);
 
 }  // namespace hocbf::analysis

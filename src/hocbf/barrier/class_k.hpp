@@ -5,11 +5,21 @@
 // Written on the scalar type so the chain can differentiate through it.
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "hocbf/barrier/dual.hpp"
-#include "hocbf/config/scenario.hpp"
 
 namespace hocbf::barrier {
+
+enum class ClassKType { kLinear, kPower };
+
+/// filter.class_k.*
+struct ClassKSettings {
+  ClassKType type = ClassKType::kLinear;
+  /// One penalty for every order (size 1) or one per order (size = relative degree).
+  std::vector<double> penalty{1.5};
+  double exponent = 1.0;  ///< power type only: alpha(s) = p s |s|^(exponent-1)
+};
 
 /// The deepest relative degree the chain is instantiated for.
 inline constexpr int kMaxRelativeDegree = 4;
@@ -20,7 +30,7 @@ class ClassK {
   /// From the scenario's filter.class_k. A single penalty applies to every
   /// order; a list gives one per order (extra orders repeat the last entry, but
   /// validate_filter requires the length to be 1 or m).
-  explicit ClassK(const config::ClassKConfig& cfg) : type_(cfg.type), exponent_(cfg.exponent) {
+  explicit ClassK(const ClassKSettings& cfg) : type_(cfg.type), exponent_(cfg.exponent) {
     penalty_.fill(cfg.penalty.empty() ? 1.0 : cfg.penalty.back());
     for (std::size_t i = 0; i < cfg.penalty.size() && i < penalty_.size(); ++i) {
       penalty_[i] = cfg.penalty[i];
@@ -33,7 +43,7 @@ class ClassK {
   }
   static ClassK power(std::array<double, kMaxRelativeDegree> penalty, double exponent) {
     ClassK k;
-    k.type_ = config::ClassKType::kPower;
+    k.type_ = ClassKType::kPower;
     k.penalty_ = penalty;
     k.exponent_ = exponent;
     return k;
@@ -43,16 +53,16 @@ class ClassK {
   template <class S>
   S apply(int order, const S& s) const {
     const double p = penalty_[static_cast<std::size_t>(order - 1)];
-    if (type_ == config::ClassKType::kLinear) return S(p) * s;
+    if (type_ == ClassKType::kLinear) return S(p) * s;
     return S(p) * signed_power(s, exponent_);
   }
 
   double penalty(int order) const { return penalty_[static_cast<std::size_t>(order - 1)]; }
-  config::ClassKType type() const { return type_; }
+  ClassKType type() const { return type_; }
   double exponent() const { return exponent_; }
 
  private:
-  config::ClassKType type_ = config::ClassKType::kLinear;
+  ClassKType type_ = ClassKType::kLinear;
   std::array<double, kMaxRelativeDegree> penalty_{};
   double exponent_ = 1.0;
 };

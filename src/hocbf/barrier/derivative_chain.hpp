@@ -47,6 +47,7 @@ struct BarrierValue {
 /// psi_I of the chain, for any scalar.
 template <class Model, class Barrier, int I>
 struct Psi {
+  const Model* model;
   const Barrier* barrier;
   const ClassK* class_k;
   template <class X>
@@ -55,8 +56,8 @@ struct Psi {
     if constexpr (I == 0) {
       return barrier->template value<S>(x);
     } else {
-      const auto r =
-          seeded(Psi<Model, Barrier, I - 1>{barrier, class_k}, x, Model::template drift<S>(x));
+      const auto r = seeded(Psi<Model, Barrier, I - 1>{model, barrier, class_k}, x,
+                            model->template drift<S>(x));
       return r.d + class_k->apply(I, r.v);  // Lf psi_{I-1} + alpha_I(psi_{I-1})
     }
   }
@@ -65,6 +66,7 @@ struct Psi {
 /// The N-fold Lie derivative Lf^N fn, for any scalar.
 template <class Model, int N, class Fn>
 struct LieF {
+  const Model* model;
   Fn fn;
   template <class X>
   typename X::Scalar operator()(const X& x) const {
@@ -72,7 +74,7 @@ struct LieF {
     if constexpr (N == 0) {
       return fn(x);
     } else {
-      return seeded(LieF<Model, N - 1, Fn>{fn}, x, Model::template drift<S>(x)).d;
+      return seeded(LieF<Model, N - 1, Fn>{model, fn}, x, model->template drift<S>(x)).d;
     }
   }
 };
@@ -135,23 +137,34 @@ class DerivativeChain {
     double g_jacobian = 0.0;
   };
 
-  DerivativeChain(const Barrier& barrier, const ClassK& class_k, int relative_degree)
-      : barrier_(barrier), class_k_(class_k), m_(relative_degree) {
+  DerivativeChain(const Model& model, const Barrier& barrier, const ClassK& class_k,
+                  int relative_degree)
+      : model_(model), barrier_(barrier), class_k_(class_k), m_(relative_degree) {
     if (m_ < 1 || m_ > kMaxRelativeDegree) {
       throw std::logic_error("DerivativeChain: relative degree out of range");
     }
   }
 
+  /// For models without parameters (default-constructible).
+  DerivativeChain(const Barrier& barrier, const ClassK& class_k, int relative_degree)
+      : DerivativeChain(Model{}, barrier, class_k, relative_degree) {}
+
   int relative_degree() const { return m_; }
+  const Model& model() const { return model_; }
   const Barrier& barrier() const { return barrier_; }
   const ClassK& class_k() const { return class_k_; }
 
   /// The relative degree: the smallest m with Lg Lf^{m-1} h not identically 0,
   /// judged at the probe states (|Lg psi_{m-1}| above tol at one of them).
   /// Returns 0 when Lg psi_i vanishes at every probe for every i < 4.
+  static int find_relative_degree(const Model& model, const Barrier& barrier,
+                                  const ClassK& class_k, const std::vector<StateVec>& probes,
+                                  double tol = 1e-10) {
+    return find_from<0>(model, barrier, class_k, probes, tol);
+  }
   static int find_relative_degree(const Barrier& barrier, const ClassK& class_k,
                                   const std::vector<StateVec>& probes, double tol = 1e-10) {
-    return find_from<0>(barrier, class_k, probes, tol);
+    return find_relative_degree(Model{}, barrier, class_k, probes, tol);
   }
 
   /// x0 and deterministic states around it (a Halton set in x0 +- 5 per
@@ -210,31 +223,31 @@ class DerivativeChain {
   }
 
   template <int I>
-  static int find_from(const Barrier& barrier, const ClassK& class_k,
+  static int find_from(const Model& model, const Barrier& barrier, const ClassK& class_k,
                        const std::vector<StateVec>& probes, double tol) {
     if constexpr (I >= kMaxRelativeDegree) {
       return 0;
     } else {
-      const detail::Psi<Model, Barrier, I> psi{&barrier, &class_k};
+      const detail::Psi<Model, Barrier, I> psi{&model, &barrier, &class_k};
       for (const StateVec& x : probes) {
-        const auto g = Model::template input_matrix<double>(x);
+        const auto g = model.template input_matrix<double>(x);
         for (int k = 0; k < kU; ++k) {
           const StateVec dir = g.col(k);
           const auto r = detail::seeded(psi, x, dir);
           if (!(std::abs(r.d) <= tol * (1.0 + std::abs(r.v)))) return I + 1;
         }
       }
-      return find_from<I + 1>(barrier, class_k, probes, tol);
+      return find_from<I + 1>(model, barrier, class_k, probes, tol);
     }
   }
 
   template <int M>
   Condition condition_at(const StateVec& x) const {
-    const detail::Psi<Model, Barrier, M - 1> top{&barrier_, &class_k_};
-    const auto along_f = detail::seeded(top, x, Model::template drift<double>(x));
+    const detail::Psi<Model, Barrier, M - 1> top{&model_, &barrier_, &class_k_};
+    const auto along_f = detail::seeded(top, x, model_.template drift<double>(x));
     Condition c;
     c.F = along_f.d + class_k_.apply(M, along_f.v);
-    const auto g = Model::template input_matrix<double>(x);
+    const auto g = model_.template input_matrix<double>(x);
     for (int k = 0; k < kU; ++k) {
       const StateVec dir = g.col(k);
       c.G(k) = detail::seeded(top, x, dir).d;
@@ -245,13 +258,14 @@ class DerivativeChain {
   template <int I, int M, class S>
   void fill_levels(TermsT<S>& t, const StateT<S>& x) const {
     if constexpr (I < M) {
-      const detail::Psi<Model, Barrier, I> psi{&barrier_, &class_k_};
+      const detail::Psi<Model, Barrier, I> psi{&model_, &barrier_, &class_k_};
       t.psi[I] = psi(x);
       if constexpr (I >= 1) {
         // sum term i = M - I: Lf^{M-I}(alpha_I o psi_{I-1})
         using Lower = detail::Psi<Model, Barrier, I - 1>;
-        const detail::AlphaOf<Lower> alpha_of{Lower{&barrier_, &class_k_}, &class_k_, I};
-        t.sum_terms[M - I] = detail::LieF<Model, M - I, detail::AlphaOf<Lower>>{alpha_of}(x);
+        const detail::AlphaOf<Lower> alpha_of{Lower{&model_, &barrier_, &class_k_}, &class_k_, I};
+        t.sum_terms[M - I] =
+            detail::LieF<Model, M - I, detail::AlphaOf<Lower>>{&model_, alpha_of}(x);
       }
       fill_levels<I + 1, M>(t, x);
     }
@@ -262,15 +276,15 @@ class DerivativeChain {
     TermsT<S> t;
     t.relative_degree = M;
     fill_levels<0, M>(t, x);
-    const detail::Psi<Model, Barrier, M - 1> top{&barrier_, &class_k_};
-    const auto along_f = detail::seeded(top, x, Model::template drift<S>(x));
-    const auto g = Model::template input_matrix<S>(x);
+    const detail::Psi<Model, Barrier, M - 1> top{&model_, &barrier_, &class_k_};
+    const auto along_f = detail::seeded(top, x, model_.template drift<S>(x));
+    const auto g = model_.template input_matrix<S>(x);
     for (int k = 0; k < kU; ++k) {
       const StateT<S> dir = g.col(k);
       t.lg_lf_m1_h(k) = detail::seeded(top, x, dir).d;
     }
     using H = detail::BarrierValue<Barrier>;
-    t.lf_m_h = detail::LieF<Model, M, H>{H{&barrier_}}(x);
+    t.lf_m_h = detail::LieF<Model, M, H>{&model_, H{&barrier_}}(x);
     t.o_h = along_f.d - t.lf_m_h;
     t.alpha_m_psi = class_k_.apply(M, along_f.v);
     t.F = along_f.d + t.alpha_m_psi;
@@ -309,6 +323,7 @@ class DerivativeChain {
     return out;
   }
 
+  Model model_;
   Barrier barrier_;
   ClassK class_k_;
   int m_;

@@ -1,11 +1,14 @@
 #include "hocbf/config/scenario_reader.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <set>
 #include <string>
 
 #include "hocbf/io/number_format.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace hocbf::config {
 namespace {
@@ -281,12 +284,106 @@ void read_simulation(MapReader& r, SimulationConfig& s) {
   }
 }
 
-void read_obstacles(MapReader& r, std::vector<Obstacle>& obstacles) {
+Rule rule_of(model::ParameterRule rule) {
+  switch (rule) {
+    case model::ParameterRule::kPositive:
+      return kPositive;
+    case model::ParameterRule::kNonNegative:
+      return kNonNegative;
+    case model::ParameterRule::kAny:
+      break;
+  }
+  return kAny;
+}
+
+std::string names_of(const std::vector<model::VariableInfo>& vars) {
+  std::string all;
+  for (const auto& v : vars) all += (all.empty() ? "" : ", ") + v.name;
+  return all;
+}
+
+// model: {type, <parameters>}. Returns the entry of the system (null when the
+// type is unknown: then nothing keyed by the system's names can be read).
+const systems::SystemEntry* read_model(MapReader& root, Scenario& s) {
+  std::vector<std::string> types;
+  for (const auto& e : systems::system_entries()) types.push_back(e.type);
+  const systems::SystemEntry* entry = systems::find_system(s.model);
+  YAML::Node n;
+  if (!root.has("model")) {
+    s.model_parameters.clear();
+    for (const auto& p : entry->parameters) s.model_parameters.push_back(p.default_value);
+    return entry;
+  }
+  sub_map(root, "model", [&](MapReader& m) {
+    const int t = m.choice("type", types);
+    if (t == -2) {
+      entry = nullptr;
+      for (const auto& e : systems::system_entries()) {
+        for (const auto& p : e.parameters) m.allow(p.name);
+      }
+      return;
+    }
+    if (t >= 0) entry = &systems::system_entries()[static_cast<std::size_t>(t)];
+    s.model = entry->type;
+    s.model_parameters.clear();
+    for (const auto& p : entry->parameters) {
+      double v = p.default_value;
+      m.number(p.name, v, rule_of(p.rule));
+      s.model_parameters.push_back(v);
+    }
+  });
+  if (!root.valid()) return nullptr;
+  return entry;
+}
+
+// The system's defaults for everything keyed by its names, when it is not the
+// unicycle (whose defaults are the Scenario's own: the paper's set-up).
+void apply_system_defaults(Scenario& s, const model::System& sys) {
+  s.initial_state = sys.default_initial_state();
+  s.input_bounds.lo = sys.default_input_lower();
+  s.input_bounds.hi = sys.default_input_upper();
+  const std::vector<int> components = sys.default_error_components();
+  s.filter.error_components = components;
+  s.sensing.components = components;
+  s.sensing.bias.clear();
+  for (int c : components) s.sensing.bias.emplace_back(c, 0.0);
+  const int nu = sys.input_dim();
+  s.controller.weights.effort.assign(static_cast<std::size_t>(nu), 0.05);
+  s.controller.weights.rate.assign(static_cast<std::size_t>(nu), 0.1);
+  if (std::string(sys.type()) == "acc") {
+    // Forces in N: weights per N^2 that make 1000 N cost like 0.05 m/s^2.
+    s.controller.weights.effort.assign(1, 1e-8);
+    s.controller.weights.rate.assign(1, 1e-8);
+  }
+  s.obstacles.clear();  // the paper's obstacle is the unicycle's default only
+  s.bound_map.configured = false;
+  s.bound_map.fixed = s.initial_state;
+}
+
+void read_state(MapReader& m, const model::System& sys, StateVector& x) {
+  for (int i = 0; i < sys.state_dim(); ++i) m.number(sys.states()[static_cast<std::size_t>(i)].name, x(i));
+}
+
+void read_input_bounds(MapReader& m, const model::System& sys, InputBounds& b) {
+  for (int j = 0; j < sys.input_dim(); ++j) {
+    const auto& in = sys.inputs()[static_cast<std::size_t>(j)];
+    read_bounds_pair(m, in.name, b.lo(j), b.hi(j), in.unit);
+  }
+}
+
+void read_obstacles(MapReader& r, const model::System& sys, std::vector<Obstacle>& obstacles) {
   YAML::Node n;
   if (!r.get("obstacles", n)) return;
   if (!n.IsSequence()) {
     r.diag().error("obstacles", "expected a list, found " + describe(n),
                    "a list of {center: [x, y], radius: D}");
+    return;
+  }
+  if (!sys.planar() && n.size() > 0) {
+    r.diag().error("obstacles",
+                   std::string("circles need a planar position, and model ") + sys.type() +
+                       " has none",
+                   "barriers: with a kind the system supports");
     return;
   }
   obstacles.clear();
@@ -306,7 +403,146 @@ void read_obstacles(MapReader& r, std::vector<Obstacle>& obstacles) {
   }
 }
 
-void read_sensing(MapReader& r, SensingConfig& s) {
+// barriers: [{type: KIND, <its fields>}], read as each kind's fields() say
+// and built once here so that a kind's own refusal (a state it needs, a zero
+// normal) is reported at its key.
+void read_barriers(MapReader& r, const model::System& sys,
+                   std::vector<barrier::BarrierSpec>& barriers) {
+  YAML::Node n;
+  if (!r.get("barriers", n)) return;
+  std::string kinds;
+  for (const auto& k : barrier::barrier_kinds()) kinds += (kinds.empty() ? "" : ", ") + k.type;
+  if (!n.IsSequence()) {
+    r.diag().error("barriers", "expected a list, found " + describe(n),
+                   "a list of {type: KIND, ...}, KIND one of " + kinds);
+    return;
+  }
+  barriers.clear();
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = "barriers." + std::to_string(i);
+    MapReader b(r.doc(), r.diag(), n[i], p);
+    barrier::BarrierSpec spec;
+    bool ok = b.valid();
+    const barrier::KindInfo* kind = nullptr;
+    if (ok) {
+      std::vector<std::string> types;
+      for (const auto& k : barrier::barrier_kinds()) types.push_back(k.type);
+      const int t = b.choice("type", types);
+      if (t >= 0) {
+        kind = &barrier::barrier_kinds()[static_cast<std::size_t>(t)];
+        spec.type = kind->type;
+      } else {
+        if (t == -1) r.diag().error(p + ".type", "missing", "one of " + kinds);
+        ok = false;
+        for (const auto& k : barrier::barrier_kinds())
+          for (const auto& f : k.fields) b.allow(f.name);
+      }
+    }
+    if (kind != nullptr) {
+      for (const auto& f : kind->fields) {
+        const std::string fp = p + "." + f.name;
+        const Rule rule = rule_of(f.rule);
+        const std::string what = f.meaning + (f.unit.empty() ? "" : " in " + f.unit);
+        if (!b.has(f.name)) {
+          b.allow(f.name);
+          if (f.required) {
+            r.diag().error(fp, "missing", what);
+            ok = false;
+          } else if (!f.default_value.empty()) {
+            spec.values.numbers[f.name] = f.default_value;
+          }
+          continue;
+        }
+        switch (f.type) {
+          case barrier::FieldType::kNumber: {
+            double v = 0.0;
+            YAML::Node node;
+            b.get(f.name, node);
+            if (b.read_number(node, fp, v, rule)) {
+              spec.values.numbers[f.name] = {v};
+            } else {
+              ok = false;
+            }
+            break;
+          }
+          case barrier::FieldType::kVector2: {
+            double v[2] = {0.0, 0.0};
+            if (b.numbers(f.name, v, 2, "[a, b]: " + what)) {
+              for (int k = 0; k < 2; ++k) {
+                if (!rule.holds(v[k])) {
+                  r.diag().error(fp + "." + std::to_string(k), "out of range", rule.expected);
+                  ok = false;
+                }
+              }
+              spec.values.numbers[f.name] = {v[0], v[1]};
+            } else {
+              ok = false;
+            }
+            break;
+          }
+          case barrier::FieldType::kStateName: {
+            std::string name;
+            b.text(f.name, name);
+            if (name.empty()) {
+              ok = false;
+            } else {
+              spec.values.names[f.name] = name;
+            }
+            break;
+          }
+        }
+      }
+    }
+    b.finish();
+    if (ok && kind != nullptr) {
+      barrier::AnyBarrier built;
+      if (auto error = barrier::make_barrier(spec, sys, built)) {
+        r.diag().error(error->field.empty() ? p : p + "." + error->field, error->what,
+                       error->expected);
+      }
+    }
+    barriers.push_back(spec);
+  }
+}
+
+// A list of state names (or, for the unicycle's historical form, indices).
+bool read_components(MapReader& r, const std::string& key, const model::System& sys,
+                     std::vector<int>& out) {
+  YAML::Node comps;
+  if (!r.get(key, comps)) return false;
+  const std::string path = join(r.path(), key);
+  const std::string expected = "a non-empty list of distinct state names (" +
+                               names_of(sys.states()) + ") or indices 0.." +
+                               std::to_string(sys.state_dim() - 1);
+  if (!comps.IsSequence() || comps.size() == 0) {
+    r.diag().error(path, "expected a list, found " + describe(comps), expected);
+    return false;
+  }
+  std::vector<int> values;
+  bool ok = true;
+  for (std::size_t i = 0; i < comps.size(); ++i) {
+    const std::string pi = path + "." + std::to_string(i);
+    r.doc().record(pi, comps[i]);
+    int v = -1;
+    if (comps[i].IsScalar() && sys.state_index(comps[i].Scalar()) >= 0) {
+      v = sys.state_index(comps[i].Scalar());
+    } else if (!r.read_integer(comps[i], pi, v, 0, sys.state_dim() - 1)) {
+      ok = false;
+      continue;
+    }
+    for (int w : values)
+      if (w == v) {
+        r.diag().error(path, "component " + sys.states()[static_cast<std::size_t>(v)].name +
+                                 " repeated", expected);
+        ok = false;
+      }
+    values.push_back(v);
+  }
+  if (ok) out = values;
+  return ok;
+}
+
+void read_sensing(MapReader& r, const model::System& sys, SensingConfig& s) {
   r.seed("seed", s.seed);
   sub_map(r, "error", [&](MapReader& e) {
     const int t =
@@ -315,6 +551,7 @@ void read_sensing(MapReader& r, SensingConfig& s) {
     if (t == -2) {
       e.allow("bias");
       e.allow("magnitude");
+      e.allow("components");
       return;
     }
     const bool is_bias = s.type == SensingErrorType::kConstantBias;
@@ -323,11 +560,29 @@ void read_sensing(MapReader& r, SensingConfig& s) {
                                s.type == SensingErrorType::kWorstCase;
     if (is_bias) {
       sub_map(e, "bias", [&](MapReader& b) {
-        b.number("x", s.bias.x());
-        b.number("y", s.bias.y());
+        // Every state may carry a bias; the defaults (0 on the system's error
+        // components) stay for the ones not given.
+        for (int i = 0; i < sys.state_dim(); ++i) {
+          const std::string& name = sys.states()[static_cast<std::size_t>(i)].name;
+          if (!b.has(name)) {
+            b.allow(name);
+            continue;
+          }
+          double v = 0.0;
+          b.number(name, v);
+          bool found = false;
+          for (auto& [c, value] : s.bias) {
+            if (c == i) {
+              value = v;
+              found = true;
+            }
+          }
+          if (!found) s.bias.emplace_back(i, v);
+        }
       });
       if (!e.has("bias"))
-        e.diag().error(join(e.path(), "bias"), "missing for constant_bias", "bias: {x, y} in m");
+        e.diag().error(join(e.path(), "bias"), "missing for constant_bias",
+                       "bias: {<state>: value, ...} with states of " + names_of(sys.states()));
     } else if (e.has("bias")) {
       e.allow("bias");
       YAML::Node n;
@@ -340,19 +595,31 @@ void read_sensing(MapReader& r, SensingConfig& s) {
       e.number("magnitude", s.magnitude, kNonNegative);
       if (!e.has("magnitude"))
         e.diag().error(join(e.path(), "magnitude"), std::string("missing for ") + to_string(s.type),
-                       "a magnitude >= 0 in m");
-    } else if (e.has("magnitude")) {
-      YAML::Node n;
-      e.get("magnitude", n);
-      e.diag().error(join(e.path(), "magnitude"),
-                     std::string("does not apply to type ") + to_string(s.type),
-                     "magnitude only with random_bias, uniform_ball or worst_case");
+                       "a magnitude >= 0 in the units of the error components");
+      std::vector<int> comps;
+      if (read_components(e, "components", sys, comps)) {
+        if (comps.size() > 4) {
+          e.diag().error(join(e.path(), "components"), "more than 4 components",
+                         "1 to 4 state names");
+        } else {
+          s.components = comps;
+        }
+      }
+    } else {
+      for (const char* key : {"magnitude", "components"}) {
+        if (!e.has(key)) continue;
+        YAML::Node n;
+        e.get(key, n);
+        e.diag().error(join(e.path(), key),
+                       std::string("does not apply to type ") + to_string(s.type),
+                       std::string(key) + " only with random_bias, uniform_ball or worst_case");
+      }
     }
   });
 }
 
-void read_controller(MapReader& r, ControllerConfig& c) {
-  const int t = r.choice("type", {"mpc", "go_to_goal"});
+void read_controller(MapReader& r, const model::System& sys, ControllerConfig& c) {
+  const int t = r.choice("type", {"mpc", "go_to_goal", "clf_qp"});
   if (t >= 0) c.type = static_cast<ControllerType>(t);
   double goal[2] = {c.goal.x(), c.goal.y()};
   if (r.numbers("goal", goal, 2, "[x, y] in m")) c.goal = Vec2(goal[0], goal[1]);
@@ -366,11 +633,17 @@ void read_controller(MapReader& r, ControllerConfig& c) {
   sub_map(r, "weights", [&](MapReader& w) {
     w.number("goal", c.weights.goal, kNonNegative);
     w.number("speed", c.weights.speed, kNonNegative);
-    w.number("effort_a", c.weights.effort_a, kNonNegative);
-    w.number("effort_omega", c.weights.effort_omega, kNonNegative);
-    w.number("rate_a", c.weights.rate_a, kNonNegative);
-    w.number("rate_omega", c.weights.rate_omega, kNonNegative);
+    for (int j = 0; j < sys.input_dim(); ++j) {
+      const std::string& name = sys.inputs()[static_cast<std::size_t>(j)].name;
+      w.number("effort_" + name, c.weights.effort[static_cast<std::size_t>(j)], kNonNegative);
+      w.number("rate_" + name, c.weights.rate[static_cast<std::size_t>(j)], kNonNegative);
+    }
     w.number("terminal", c.weights.terminal, kNonNegative);
+  });
+  sub_map(r, "clf_qp", [&](MapReader& q) {
+    q.number("rate", c.clf_qp.rate, kPositive);
+    q.number("input_weight", c.clf_qp.input_weight, kPositive);
+    q.number("slack_weight", c.clf_qp.slack_weight, kPositive);
   });
   r.text("algorithm", c.algorithm);
   r.integer("max_iterations", c.max_iterations, 1, 1000000);
@@ -378,7 +651,7 @@ void read_controller(MapReader& r, ControllerConfig& c) {
   r.number("tolerance", c.tolerance, kPositive);
 }
 
-void read_filter(MapReader& r, FilterConfig& f) {
+void read_filter(MapReader& r, const model::System& sys, FilterConfig& f) {
   const int t = r.choice("type", {"none", "cbf", "hocbf", "mr-cbf", "ho-mr-cbf"});
   if (t >= 0) f.type = static_cast<FilterType>(t);
   r.number("epsilon", f.epsilon, kNonNegative);
@@ -414,31 +687,7 @@ void read_filter(MapReader& r, FilterConfig& f) {
     }
     k.number("exponent", f.class_k.exponent, kPositive);
   });
-  YAML::Node comps;
-  if (r.get("error_components", comps)) {
-    const std::string path = join(r.path(), "error_components");
-    const std::string expected = "a non-empty list of distinct state indices 0..3 (x, y, v, theta)";
-    if (!comps.IsSequence() || comps.size() == 0) {
-      r.diag().error(path, "expected a list, found " + describe(comps), expected);
-    } else {
-      std::vector<int> values;
-      bool ok = true;
-      for (std::size_t i = 0; i < comps.size(); ++i) {
-        int v = 0;
-        if (!r.read_integer(comps[i], path + "." + std::to_string(i), v, 0, 3)) {
-          ok = false;
-          continue;
-        }
-        for (int w : values)
-          if (w == v) {
-            r.diag().error(path, "index " + std::to_string(v) + " repeated", expected);
-            ok = false;
-          }
-        values.push_back(v);
-      }
-      if (ok) f.error_components = values;
-    }
-  }
+  read_components(r, "error_components", sys, f.error_components);
   sub_map(r, "lipschitz", [&](MapReader& l) {
     const int m = l.choice("mode", {"analytic", "manual", "sampled"});
     if (m >= 0) f.lipschitz.mode = static_cast<LipschitzMode>(m);
@@ -454,16 +703,67 @@ void read_filter(MapReader& r, FilterConfig& f) {
   });
 }
 
-void read_bound_map(MapReader& r, BoundMapConfig& b) {
-  read_grid_axis(r, "x", b.x);
-  read_grid_axis(r, "y", b.y);
-  r.number("v", b.v);
-  r.number("theta", b.theta);
-  if (static_cast<double>(b.x.count) * b.y.count > 1e7) {
-    r.diag().error(join(r.path(), "x"),
-                   "more than 10^7 cells (" + std::to_string(b.x.count) + " x " +
-                       std::to_string(b.y.count) + ")",
-                   "x count times y count at most 10^7");
+// bound_map: a state key with [min, max, count] is an axis, one with a number
+// is held at that value. The unicycle's axes default to x and y; every other
+// system names its two axes.
+void read_bound_map(MapReader& r, const model::System& sys, BoundMapConfig& b) {
+  std::vector<int> list_keys, number_keys;
+  for (int i = 0; i < sys.state_dim(); ++i) {
+    const std::string& name = sys.states()[static_cast<std::size_t>(i)].name;
+    if (!r.has(name)) {
+      r.allow(name);
+      continue;
+    }
+    YAML::Node n;
+    r.get(name, n);
+    if (n.IsSequence()) {
+      list_keys.push_back(i);
+    } else {
+      number_keys.push_back(i);
+      double v = 0.0;
+      if (r.read_number(n, join(r.path(), name), v, kAny)) b.fixed(i) = v;
+    }
+  }
+  // The axes: the list keys, plus the default axes not held at a number.
+  std::vector<int> axes = list_keys;
+  if (b.configured) {
+    for (int c : b.components) {
+      const bool listed = std::find(list_keys.begin(), list_keys.end(), c) != list_keys.end();
+      const bool held = std::find(number_keys.begin(), number_keys.end(), c) != number_keys.end();
+      if (!listed && !held) axes.push_back(c);
+    }
+  }
+  std::sort(axes.begin(), axes.end());
+  const std::string expected = "two state keys with [min, max, count] (of " +
+                               names_of(sys.states()) + "), the others held at a number";
+  if (axes.size() != 2) {
+    if (!list_keys.empty() || b.configured) {
+      r.diag().error(r.path(),
+                     "the map needs exactly two axes, found " + std::to_string(axes.size()),
+                     expected);
+    }
+  } else {
+    std::array<GridAxis, 2> grids = b.axes;
+    for (int k = 0; k < 2; ++k) {
+      const int c = axes[static_cast<std::size_t>(k)];
+      // a default axis keeps its default grid when not given
+      GridAxis axis = (b.configured && b.components[static_cast<std::size_t>(k)] == c)
+                          ? b.axes[static_cast<std::size_t>(k)]
+                          : GridAxis{};
+      if (std::find(list_keys.begin(), list_keys.end(), c) != list_keys.end()) {
+        read_grid_axis(r, sys.states()[static_cast<std::size_t>(c)].name, axis);
+      }
+      grids[static_cast<std::size_t>(k)] = axis;
+    }
+    b.components = {axes[0], axes[1]};
+    b.axes = grids;
+    b.configured = true;
+    if (static_cast<double>(b.axes[0].count) * b.axes[1].count > 1e7) {
+      r.diag().error(join(r.path(), sys.states()[static_cast<std::size_t>(axes[0])].name),
+                     "more than 10^7 cells (" + std::to_string(b.axes[0].count) + " x " +
+                         std::to_string(b.axes[1].count) + ")",
+                     "the two axes' counts multiplied at most 10^7");
+    }
   }
   r.number("eps_max", b.eps_max, kPositive);
   r.number("eps_tolerance", b.eps_tolerance, kPositive);
@@ -509,6 +809,8 @@ const char* to_string(ControllerType type) {
       return "mpc";
     case ControllerType::kGoToGoal:
       return "go_to_goal";
+    case ControllerType::kClfQp:
+      return "clf_qp";
   }
   return "?";
 }
@@ -519,46 +821,60 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   MapReader root(document, diagnostics, document.root(), "");
   if (!root.valid()) return s;
 
-  sub_map(root, "model", [&](MapReader& m) {
-    const int t = m.choice("type", {"unicycle"});
-    if (t >= 0) s.model = "unicycle";
-  });
-  sub_map(root, "initial_state", [&](MapReader& m) {
-    m.number("x", s.initial_state(0));
-    m.number("y", s.initial_state(1));
-    m.number("v", s.initial_state(2));
-    m.number("theta", s.initial_state(3));
-  });
-  sub_map(root, "input_bounds", [&](MapReader& m) {
-    read_bounds_pair(m, "a", s.input_bounds.lo(0), s.input_bounds.hi(0), "m/s^2");
-    read_bounds_pair(m, "omega", s.input_bounds.lo(1), s.input_bounds.hi(1), "rad/s");
-  });
+  // The model first: every other section is keyed by its states' and inputs' names.
+  const systems::SystemEntry* entry = read_model(root, s);
+  if (entry == nullptr) {
+    // An unknown model: nothing else can be read meaningfully.
+    for (const char* key : {"initial_state", "input_bounds", "simulation", "obstacles", "barriers",
+                            "sensing", "controller", "filter", "bound_map"}) {
+      root.allow(key);
+    }
+    root.finish();
+    return s;
+  }
+  s.system = entry->make_model(s.model_parameters);
+  const model::System& sys = *s.system;
+  if (s.model != "unicycle") apply_system_defaults(s, sys);
+
+  sub_map(root, "initial_state", [&](MapReader& m) { read_state(m, sys, s.initial_state); });
+  sub_map(root, "input_bounds", [&](MapReader& m) { read_input_bounds(m, sys, s.input_bounds); });
   sub_map(root, "simulation", [&](MapReader& m) { read_simulation(m, s.simulation); });
-  read_obstacles(root, s.obstacles);
-  sub_map(root, "sensing", [&](MapReader& m) { read_sensing(m, s.sensing); });
-  sub_map(root, "controller", [&](MapReader& m) { read_controller(m, s.controller); });
-  sub_map(root, "filter", [&](MapReader& m) { read_filter(m, s.filter); });
-  sub_map(root, "bound_map", [&](MapReader& m) { read_bound_map(m, s.bound_map); });
+  read_obstacles(root, sys, s.obstacles);
+  read_barriers(root, sys, s.barriers);
+  sub_map(root, "sensing", [&](MapReader& m) { read_sensing(m, sys, s.sensing); });
+  sub_map(root, "controller", [&](MapReader& m) { read_controller(m, sys, s.controller); });
+  sub_map(root, "filter", [&](MapReader& m) { read_filter(m, sys, s.filter); });
+  if (s.model != "unicycle" && !root.has("bound_map")) s.bound_map.fixed = s.initial_state;
+  sub_map(root, "bound_map", [&](MapReader& m) { read_bound_map(m, sys, s.bound_map); });
 
   root.finish();
 
   // Cross-key checks.
-  if (s.filter.type != FilterType::kNone && s.obstacles.empty()) {
-    diagnostics.error("obstacles", "empty, so the safety filter has no barrier",
-                      "at least one obstacle, or filter.type: none");
+  const std::size_t n_barriers = s.obstacles.size() + s.barriers.size();
+  if (s.filter.type != FilterType::kNone && n_barriers == 0) {
+    diagnostics.error(s.barriers.empty() && sys.planar() ? "obstacles" : "barriers",
+                      "empty, so the safety filter has no barrier",
+                      "at least one obstacle or barrier, or filter.type: none");
   }
-  if (s.sensing.type == SensingErrorType::kWorstCase && s.obstacles.empty()) {
-    diagnostics.error("sensing.error.type", "worst_case needs at least one obstacle",
-                      "an obstacles list that is not empty, or another error type");
+  if (s.sensing.type == SensingErrorType::kWorstCase && n_barriers == 0) {
+    diagnostics.error("sensing.error.type", "worst_case needs at least one barrier",
+                      "an obstacles or barriers list that is not empty, or another error type");
   }
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
-    const auto& o = s.obstacles[i];
-    const double distance = (s.initial_state.head<2>() - o.center).norm() - o.radius;
-    if (distance < 0.0) {
+  if (!diagnostics.ok()) return s;  // the barriers below need every spec valid
+  const auto barriers = systems::named_barriers(s);
+  for (const auto& nb : barriers) {
+    const double h = nb.barrier.value_at(s.initial_state.data());
+    if (nb.barrier.get_if<barrier::CircleBarrier>() != nullptr) {
+      const double distance = nb.barrier.distance(s.initial_state.data());
+      if (distance >= 0.0) continue;
       diagnostics.error("initial_state",
-                        "the start lies inside obstacle " + std::to_string(i) + " (" +
+                        "the start lies inside " + nb.label + " (" +
                             io::format_number(-distance) + " m inside its boundary)",
                         "a start outside every obstacle");
+    } else if (h < 0.0) {
+      diagnostics.error("initial_state",
+                        "the start violates " + nb.label + " (h = " + io::format_number(h) + ")",
+                        "a start where every barrier is >= 0");
     }
   }
   return s;

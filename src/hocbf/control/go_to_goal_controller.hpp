@@ -1,30 +1,52 @@
 #pragma once
-// A simple feedback performance controller (controller.type: go_to_goal):
-// speed toward the tapered reference speed, heading toward the goal. A cheap
-// baseline beside the MPC, and a controller with no solver to fail.
+// A simple feedback performance controller (controller.type: go_to_goal): the
+// system's law of go_to_goal_law.hpp. A cheap baseline beside the MPC, and a
+// controller with no solver to fail.
 #include <Eigen/Core>
 
-#include "hocbf/config/scenario.hpp"
+#include "hocbf/control/controller_settings.hpp"
+#include "hocbf/control/go_to_goal_law.hpp"
 #include "hocbf/control/performance_controller.hpp"
+#include "hocbf/model/input_bounds.hpp"
 
 namespace hocbf::control {
 
-/// The go-to-goal feedback law at x, clipped to the box. Also the MPC's cold
-/// start: its rollout over the horizon is a sensible first plan.
-Input go_to_goal_input(const config::ControllerConfig& config, const config::InputBounds& bounds,
-                       double approach_distance, const Eigen::Ref<const State>& x);
-
-class GoToGoalController final : public PerformanceController {
+template <class Sys>
+class GoToGoalControllerT final : public PerformanceController {
  public:
-  GoToGoalController(const config::ControllerConfig& config, const config::InputBounds& bounds,
-                     double approach_distance);
-  ControllerOutput compute(double t, const Eigen::Ref<const State>& x_hat) override;
+  using InputFixed = typename Sys::template InputT<double>;
+  using StateFixed = typename Sys::template StateT<double>;
+
+  GoToGoalControllerT(const Sys& sys, const ControllerSettings& config,
+                      const model::InputBounds& bounds, double approach_distance)
+      : sys_(sys),
+        config_(config),
+        lo_(bounds.lo),
+        hi_(bounds.hi),
+        approach_distance_(approach_distance) {}
+  GoToGoalControllerT(const ControllerSettings& config, const model::InputBounds& bounds,
+                      double approach_distance)
+      : GoToGoalControllerT(Sys{}, config, bounds, approach_distance) {}
+
+  ControllerOutput compute(double /*t*/, const StateVector& x_hat) override {
+    ControllerOutput out;
+    InputFixed u = go_to_goal_law(sys_, config_, lo_, hi_, approach_distance_, StateFixed(x_hat));
+    if (!u.allFinite()) {
+      u = InputFixed::Zero().cwiseMax(lo_).cwiseMin(hi_);
+      out.status = ControllerStatus::kFallback;
+    }
+    out.u = u;
+    return out;
+  }
   void reset() override {}
 
  private:
-  config::ControllerConfig config_;
-  config::InputBounds bounds_;
+  Sys sys_;
+  ControllerSettings config_;
+  InputFixed lo_, hi_;
   double approach_distance_;
 };
+
+using GoToGoalController = GoToGoalControllerT<model::Unicycle>;
 
 }  // namespace hocbf::control

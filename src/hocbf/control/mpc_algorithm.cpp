@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace hocbf::control {
 
@@ -37,14 +38,14 @@ std::string str(double value) {
   return out.str();
 }
 
-void require(bool ok, config::Diagnostics& diagnostics, const std::string& path, double value,
+void require(bool ok, Diagnostics& diagnostics, const std::string& path, double value,
              const std::string& expected) {
   if (!ok) diagnostics.error(path, "value " + str(value) + " is out of range", expected);
 }
 }  // namespace
 
-void validate_controller(const config::Scenario& scenario, config::Diagnostics& diagnostics) {
-  const config::ControllerConfig& c = scenario.controller;
+void validate_controller(const ControllerSettings& c, const model::System& system,
+                         Diagnostics& diagnostics) {
   const auto finite_nonneg = [](double v) { return std::isfinite(v) && v >= 0.0; };
   require(finite_nonneg(c.speed_ref), diagnostics, "controller.speed_ref", c.speed_ref,
           "a finite number >= 0");
@@ -52,7 +53,15 @@ void validate_controller(const config::Scenario& scenario, config::Diagnostics& 
           "a finite number >= 0");
   require(finite_nonneg(c.k_heading), diagnostics, "controller.k_heading", c.k_heading,
           "a finite number >= 0");
-  if (c.type != config::ControllerType::kMpc) return;
+  if (c.type == ControllerType::kClfQp) {
+    require(std::isfinite(c.clf_qp.rate) && c.clf_qp.rate > 0.0, diagnostics,
+            "controller.clf_qp.rate", c.clf_qp.rate, "a finite number > 0 (1/s)");
+    require(finite_nonneg(c.clf_qp.slack_weight) && c.clf_qp.slack_weight > 0.0, diagnostics,
+            "controller.clf_qp.slack_weight", c.clf_qp.slack_weight, "a finite number > 0");
+    require(std::isfinite(c.clf_qp.input_weight), diagnostics, "controller.clf_qp.input_weight",
+            c.clf_qp.input_weight, "a finite number > 0");
+  }
+  if (c.type != ControllerType::kMpc) return;
   if (!is_supported_mpc_algorithm(c.algorithm)) {
     diagnostics.error("controller.algorithm",
                       "'" + c.algorithm + "' is not a supported NLopt algorithm",
@@ -69,14 +78,23 @@ void validate_controller(const config::Scenario& scenario, config::Diagnostics& 
           c.max_time, "a finite number > 0 (seconds)");
   require(finite_nonneg(c.tolerance), diagnostics, "controller.tolerance", c.tolerance,
           "a finite number >= 0");
-  const config::MpcWeights& w = c.weights;
-  const std::pair<const char*, double> weights[] = {
-      {"goal", w.goal},         {"speed", w.speed},
-      {"effort_a", w.effort_a}, {"effort_omega", w.effort_omega},
-      {"rate_a", w.rate_a},     {"rate_omega", w.rate_omega},
-      {"terminal", w.terminal}};
+  const MpcWeights& w = c.weights;
+  std::vector<std::pair<std::string, double>> weights = {
+      {"goal", w.goal}, {"speed", w.speed}, {"terminal", w.terminal}};
+  const auto& inputs = system.inputs();
+  if (w.effort.size() != inputs.size() || w.rate.size() != inputs.size()) {
+    diagnostics.error("controller.weights",
+                      "the effort and rate weights do not match the " +
+                          std::to_string(inputs.size()) + " inputs of model " + system.type(),
+                      "one effort_<input> and one rate_<input> per input");
+    return;
+  }
+  for (std::size_t j = 0; j < inputs.size(); ++j) {
+    weights.emplace_back("effort_" + inputs[j].name, w.effort[j]);
+    weights.emplace_back("rate_" + inputs[j].name, w.rate[j]);
+  }
   for (const auto& [name, value] : weights) {
-    require(finite_nonneg(value), diagnostics, std::string("controller.weights.") + name, value,
+    require(finite_nonneg(value), diagnostics, "controller.weights." + name, value,
             "a finite number >= 0");
   }
 }

@@ -3,8 +3,9 @@
 // controller's config checks that need this knowledge. Config validation calls these.
 #include <string>
 
-#include "hocbf/config/diagnostics.hpp"
-#include "hocbf/config/scenario.hpp"
+#include "hocbf/control/controller_settings.hpp"
+#include "hocbf/diagnostics.hpp"
+#include "hocbf/model/system.hpp"
 
 namespace hocbf::control {
 
@@ -16,8 +17,10 @@ namespace hocbf::control {
 bool is_supported_mpc_algorithm(const std::string& name);
 
 /// The controller.* checks the performance controllers rely on: algorithm
-/// name, horizon >= 1, step > 0, finite non-negative weights, max_iterations >= 1,
-/// max_time > 0, tolerance >= 0, speed_ref >= 0, gains >= 0.
-void validate_controller(const config::Scenario& scenario, config::Diagnostics& diagnostics);
+/// name, horizon >= 1, step > 0, finite non-negative weights (one effort and
+/// one rate weight per input of SYSTEM), max_iterations >= 1, max_time > 0,
+/// tolerance >= 0, speed_ref >= 0, gains >= 0, clf_qp rate > 0 and weights.
+void validate_controller(const ControllerSettings& settings, const model::System& system,
+                         Diagnostics& diagnostics);
 
 }  // namespace hocbf::control

@@ -3,64 +3,217 @@
 // the decision variables are the N inputs, the states follow by RK4 rollout
 // from the estimate. evaluate() returns the cost and its exact gradient by a
 // reverse (adjoint) sweep through the discretisation. docs/mpc.md writes the
-// cost out. All storage is sized once in the constructor, so evaluate() never
-// allocates.
+// cost out for every kind of system:
+//   planar with a speed (unicycle, double integrator): goal and speed terms;
+//   planar without one (Dubins car): the goal term;
+//   not planar, with a speed (acc): speed tracking, speed - speed_ref;
+// plus effort and rate terms on every input. All storage is sized once in the
+// constructor, so evaluate() never allocates.
 #include <Eigen/Core>
+#include <array>
+#include <unsupported/Eigen/AutoDiff>
 #include <vector>
 
-#include "hocbf/config/scenario.hpp"
+#include "hocbf/control/controller_settings.hpp"
+#include "hocbf/control/goal_approach.hpp"
 #include "hocbf/control/rk4.hpp"
+#include "hocbf/control/system_traits.hpp"
+#include "hocbf/model/unicycle.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::control {
 
 struct MpcCostParameters {
-  Vec2 goal{20.0, 20.0};           ///< m
+  Vec2 goal{20.0, 20.0};           ///< m (planar systems)
   double speed_ref = 2.0;          ///< m/s, far from the goal
   double approach_distance = 2.0;  ///< m, see goal_approach.hpp
-  config::MpcWeights weights;
+  MpcWeights weights;
 };
 
-class MpcProblem {
+template <class Sys>
+class MpcProblemT {
  public:
-  /// horizon >= 1 steps of step > 0 seconds.
-  MpcProblem(int horizon, double step, const MpcCostParameters& parameters);
+  static constexpr int kN = Sys::kStateDim;
+  static constexpr int kU = Sys::kInputDim;
+  using StateFixed = typename Sys::template StateT<double>;
+  using InputFixed = typename Sys::template InputT<double>;
+
+  /// horizon >= 1 steps of step > 0 seconds; weights.effort and weights.rate
+  /// have one entry per input.
+  MpcProblemT(const Sys& sys, int horizon, double step, const MpcCostParameters& parameters)
+      : sys_(sys),
+        horizon_(horizon),
+        step_(step),
+        p_(parameters),
+        states_(static_cast<std::size_t>(horizon) + 1, StateFixed::Zero()),
+        a_(static_cast<std::size_t>(horizon)),
+        b_(static_cast<std::size_t>(horizon)) {
+    for (int j = 0; j < kU; ++j) {
+      effort_[j] = j < static_cast<int>(p_.weights.effort.size()) ? p_.weights.effort[j] : 0.0;
+      rate_weight_[j] = j < static_cast<int>(p_.weights.rate.size()) ? p_.weights.rate[j] : 0.0;
+    }
+  }
+  /// For systems without parameters.
+  MpcProblemT(int horizon, double step, const MpcCostParameters& parameters)
+      : MpcProblemT(Sys{}, horizon, step, parameters) {}
 
   int horizon() const { return horizon_; }
   double step() const { return step_; }
-  /// 2 * horizon: [a_0, omega_0, a_1, omega_1, ...].
-  int num_variables() const { return kInputDim * horizon_; }
+  /// kU * horizon: [u_0, u_1, ...], each u_k its kU inputs.
+  int num_variables() const { return kU * horizon_; }
 
   /// The state the prediction starts from (the estimate x_hat).
-  void set_initial_state(const Eigen::Ref<const State>& x0) { states_[0] = x0; }
+  void set_initial_state(const Eigen::Ref<const StateFixed>& x0) { states_[0] = x0; }
   /// The input applied before the horizon starts (the rate term's u_{-1}).
-  void set_previous_input(const Eigen::Ref<const Input>& u_prev) { u_prev_ = u_prev; }
+  void set_previous_input(const Eigen::Ref<const InputFixed>& u_prev) { u_prev_ = u_prev; }
 
   /// Cost of the plan u (num_variables() values). When gradient is not null,
   /// writes dJ/du there (num_variables() values).
   double evaluate(const double* u, double* gradient) noexcept;
 
   /// The predicted states x_0..x_N of the last evaluate().
-  const std::vector<State>& predicted_states() const { return states_; }
+  const std::vector<StateFixed>& predicted_states() const { return states_; }
 
-  /// Stage cost rate l(x) (per second) on a predicted state: goal and speed terms.
+  /// Stage cost rate l(x) (per second) on a predicted state.
   template <class S>
-  S state_cost_rate(const model::Unicycle::StateT<S>& x) const;
+  S state_cost_rate(const typename Sys::template StateT<S>& x) const;
   /// Terminal cost on x_N.
   template <class S>
-  S terminal_cost(const model::Unicycle::StateT<S>& x) const;
+  S terminal_cost(const typename Sys::template StateT<S>& x) const;
 
  private:
-  double state_cost_rate_gradient(const State& x, State& gradient) const;
-  double terminal_cost_gradient(const State& x, State& gradient) const;
+  using StateAd = Eigen::AutoDiffScalar<StateFixed>;  // derivatives with respect to the state
 
+  static typename Sys::template StateT<StateAd> seeded(const StateFixed& x) {
+    typename Sys::template StateT<StateAd> xa;
+    for (int i = 0; i < kN; ++i) xa(i) = StateAd(x(i), kN, i);
+    return xa;
+  }
+  double state_cost_rate_gradient(const StateFixed& x, StateFixed& gradient) const {
+    const StateAd l = state_cost_rate<StateAd>(seeded(x));
+    gradient = l.derivatives();
+    return l.value();
+  }
+  double terminal_cost_gradient(const StateFixed& x, StateFixed& gradient) const {
+    const StateAd l = terminal_cost<StateAd>(seeded(x));
+    gradient = l.derivatives();
+    return l.value();
+  }
+  InputFixed input(const double* u, int k) const {
+    return Eigen::Map<const InputFixed>(u + kU * k);
+  }
+
+  Sys sys_;
   int horizon_;
   double step_;
   MpcCostParameters p_;
-  Input u_prev_ = Input::Zero();
-  std::vector<State> states_;         // x_0 .. x_N
-  std::vector<StepStateJacobian> a_;  // d x_{k+1} / d x_k
-  std::vector<StepInputJacobian> b_;  // d x_{k+1} / d u_k
+  std::array<double, kU> effort_{};
+  std::array<double, kU> rate_weight_{};
+  InputFixed u_prev_ = InputFixed::Zero();
+  std::vector<StateFixed> states_;                 // x_0 .. x_N
+  std::vector<StepStateJacobianT<Sys>> a_;         // d x_{k+1} / d x_k
+  std::vector<StepInputJacobianT<Sys>> b_;         // d x_{k+1} / d u_k
 };
+
+/// The paper's robot.
+using MpcProblem = MpcProblemT<model::Unicycle>;
+
+template <class Sys>
+template <class S>
+S MpcProblemT<Sys>::state_cost_rate(const typename Sys::template StateT<S>& x) const {
+  if constexpr (kPlanar<Sys>) {
+    const S dx = x(Sys::kPositionX) - p_.goal.x();
+    const S dy = x(Sys::kPositionY) - p_.goal.y();
+    const S d2 = dx * dx + dy * dy;
+    if constexpr (kHasSpeed<Sys>) {
+      // The cost sees a heading only through the dynamics: no wrapping problem.
+      const S speed_error =
+          sys_.template speed<S>(x) - reference_speed<S>(d2, p_.speed_ref, p_.approach_distance);
+      return p_.weights.goal * goal_penalty<S>(d2, p_.approach_distance) +
+             p_.weights.speed * speed_error * speed_error;
+    } else {
+      return p_.weights.goal * goal_penalty<S>(d2, p_.approach_distance);
+    }
+  } else if constexpr (kHasSpeed<Sys>) {
+    const S speed_error = sys_.template speed<S>(x) - p_.speed_ref;
+    return p_.weights.speed * speed_error * speed_error;
+  } else {
+    return S(0.0);
+  }
+}
+
+template <class Sys>
+template <class S>
+S MpcProblemT<Sys>::terminal_cost(const typename Sys::template StateT<S>& x) const {
+  if constexpr (kPlanar<Sys>) {
+    const S dx = x(Sys::kPositionX) - p_.goal.x();
+    const S dy = x(Sys::kPositionY) - p_.goal.y();
+    return p_.weights.terminal * goal_penalty<S>(dx * dx + dy * dy, p_.approach_distance);
+  } else if constexpr (kHasSpeed<Sys>) {
+    const S speed_error = sys_.template speed<S>(x) - p_.speed_ref;
+    return p_.weights.terminal * speed_error * speed_error;
+  } else {
+    return S(0.0);
+  }
+}
+
+template <class Sys>
+double MpcProblemT<Sys>::evaluate(const double* u, double* gradient) noexcept {
+  const double dt = step_;
+  // Input rate as a time derivative: dt * w_rate * ((u_k - u_{k-1}) / dt)^2.
+  std::array<double, kU> rate{};
+  for (int j = 0; j < kU; ++j) rate[j] = rate_weight_[j] / dt;
+
+  // The sums run in this order so that every system's cost is evaluated the
+  // same way (and the unicycle's exactly as it always was).
+  double cost = 0.0;
+  InputFixed previous = u_prev_;
+  for (int k = 0; k < horizon_; ++k) {
+    const InputFixed uk = input(u, k);
+    const InputFixed du = uk - previous;
+    double effort = effort_[0] * uk(0) * uk(0);
+    for (int j = 1; j < kU; ++j) effort += effort_[j] * uk(j) * uk(j);
+    double term = dt * effort;
+    for (int j = 0; j < kU; ++j) term += rate[j] * du(j) * du(j);
+    cost += term;
+    previous = uk;
+  }
+
+  if (gradient == nullptr) {
+    for (int k = 0; k < horizon_; ++k) {
+      states_[k + 1] = rk4_step<double>(sys_, states_[k], input(u, k), dt);
+      cost += dt * state_cost_rate<double>(states_[k + 1]);
+    }
+    return cost + terminal_cost<double>(states_[horizon_]);
+  }
+
+  // Forward sweep: states and step Jacobians.
+  for (int k = 0; k < horizon_; ++k) {
+    states_[k + 1] = rk4_step_jacobian(sys_, states_[k], input(u, k), dt, a_[k], b_[k]);
+  }
+  // Reverse sweep: lambda_k = dJ/dx_k, propagated back through each RK4 step.
+  StateFixed lambda;
+  cost += terminal_cost_gradient(states_[horizon_], lambda);
+  StateFixed stage_gradient;
+  for (int k = horizon_ - 1; k >= 0; --k) {
+    cost += dt * state_cost_rate_gradient(states_[k + 1], stage_gradient);
+    lambda += dt * stage_gradient;  // now dJ/dx_{k+1} in full
+    const InputFixed g = b_[k].transpose() * lambda;
+    for (int j = 0; j < kU; ++j) gradient[kU * k + j] = g(j);
+    lambda = a_[k].transpose() * lambda;  // dJ/dx_k without x_k's own stage term
+  }
+  // Gradient of the input terms (effort and rate).
+  previous = u_prev_;
+  for (int k = 0; k < horizon_; ++k) {
+    const InputFixed uk = input(u, k);
+    const InputFixed du = uk - previous;
+    for (int j = 0; j < kU; ++j) {
+      gradient[kU * k + j] += 2.0 * dt * effort_[j] * uk(j) + 2.0 * rate[j] * du(j);
+      if (k > 0) gradient[kU * (k - 1) + j] -= 2.0 * rate[j] * du(j);
+    }
+    previous = uk;
+  }
+  return cost;
+}
 
 }  // namespace hocbf::control

@@ -1,8 +1,8 @@
 #pragma once
-// The MPC's prediction model: one classical Runge-Kutta 4 step of the
-// unicycle (eq. 17) over dt with the input held, the same zero-order hold the
-// simulator applies. Written on Unicycle::dynamics, templated on the scalar,
-// and differentiated by forward automatic differentiation with a fixed-size
+// The MPC's prediction model: one classical Runge-Kutta 4 step of a system
+// over dt with the input held, the same zero-order hold the simulator applies.
+// Written on the system's dynamics, templated on the scalar, and
+// differentiated by forward automatic differentiation with a fixed-size
 // derivative vector (no heap allocation).
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
@@ -12,43 +12,64 @@
 
 namespace hocbf::control {
 
-using StepStateJacobian = Eigen::Matrix<double, kStateDim, kStateDim>;  ///< d x+ / d x
-using StepInputJacobian = Eigen::Matrix<double, kStateDim, kInputDim>;  ///< d x+ / d u
+template <class Sys>
+using StepStateJacobianT = Eigen::Matrix<double, Sys::kStateDim, Sys::kStateDim>;  ///< d x+ / d x
+template <class Sys>
+using StepInputJacobianT = Eigen::Matrix<double, Sys::kStateDim, Sys::kInputDim>;  ///< d x+ / d u
 
-/// x(t + dt) from x(t) under constant u, by one RK4 step.
-template <class S>
-model::Unicycle::StateT<S> rk4_step(const model::Unicycle::StateT<S>& x,
-                                    const model::Unicycle::InputT<S>& u, double dt) {
-  using M = model::Unicycle;
-  using StateS = M::StateT<S>;
-  const StateS k1 = M::dynamics<S>(x, u);
+using StepStateJacobian = StepStateJacobianT<model::Unicycle>;
+using StepInputJacobian = StepInputJacobianT<model::Unicycle>;
+
+/// x(t + dt) from x(t) under constant u, by one RK4 step of SYS.
+template <class S, class Sys>
+typename Sys::template StateT<S> rk4_step(const Sys& sys, const typename Sys::template StateT<S>& x,
+                                          const typename Sys::template InputT<S>& u, double dt) {
+  using StateS = typename Sys::template StateT<S>;
+  const StateS k1 = sys.template dynamics<S>(x, u);
   const StateS x2 = x + k1 * (0.5 * dt);
-  const StateS k2 = M::dynamics<S>(x2, u);
+  const StateS k2 = sys.template dynamics<S>(x2, u);
   const StateS x3 = x + k2 * (0.5 * dt);
-  const StateS k3 = M::dynamics<S>(x3, u);
+  const StateS k3 = sys.template dynamics<S>(x3, u);
   const StateS x4 = x + k3 * dt;
-  const StateS k4 = M::dynamics<S>(x4, u);
+  const StateS k4 = sys.template dynamics<S>(x4, u);
   return x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
 }
 
+/// The unicycle's step (the paper's robot).
+template <class S>
+model::Unicycle::StateT<S> rk4_step(const model::Unicycle::StateT<S>& x,
+                                    const model::Unicycle::InputT<S>& u, double dt) {
+  return rk4_step<S>(model::Unicycle{}, x, u, dt);
+}
+
 /// One RK4 step and its Jacobians A = d x+/d x, B = d x+/d u.
-inline State rk4_step_jacobian(const State& x, const Input& u, double dt, StepStateJacobian& a,
-                               StepInputJacobian& b) {
-  constexpr int kVars = kStateDim + kInputDim;
+template <class Sys>
+typename Sys::template StateT<double> rk4_step_jacobian(
+    const Sys& sys, const typename Sys::template StateT<double>& x,
+    const typename Sys::template InputT<double>& u, double dt, StepStateJacobianT<Sys>& a,
+    StepInputJacobianT<Sys>& b) {
+  constexpr int kN = Sys::kStateDim;
+  constexpr int kU = Sys::kInputDim;
+  constexpr int kVars = kN + kU;
   using Derivatives = Eigen::Matrix<double, kVars, 1>;
   using Ad = Eigen::AutoDiffScalar<Derivatives>;
-  model::Unicycle::StateT<Ad> xa;
-  model::Unicycle::InputT<Ad> ua;
-  for (int i = 0; i < kStateDim; ++i) xa(i) = Ad(x(i), kVars, i);
-  for (int j = 0; j < kInputDim; ++j) ua(j) = Ad(u(j), kVars, kStateDim + j);
-  const model::Unicycle::StateT<Ad> next = rk4_step<Ad>(xa, ua, dt);
-  State out;
-  for (int i = 0; i < kStateDim; ++i) {
+  typename Sys::template StateT<Ad> xa;
+  typename Sys::template InputT<Ad> ua;
+  for (int i = 0; i < kN; ++i) xa(i) = Ad(x(i), kVars, i);
+  for (int j = 0; j < kU; ++j) ua(j) = Ad(u(j), kVars, kN + j);
+  const typename Sys::template StateT<Ad> next = rk4_step<Ad>(sys, xa, ua, dt);
+  typename Sys::template StateT<double> out;
+  for (int i = 0; i < kN; ++i) {
     out(i) = next(i).value();
-    a.row(i) = next(i).derivatives().template head<kStateDim>().transpose();
-    b.row(i) = next(i).derivatives().template tail<kInputDim>().transpose();
+    a.row(i) = next(i).derivatives().template head<kN>().transpose();
+    b.row(i) = next(i).derivatives().template tail<kU>().transpose();
   }
   return out;
+}
+
+inline State rk4_step_jacobian(const State& x, const Input& u, double dt, StepStateJacobian& a,
+                               StepInputJacobian& b) {
+  return rk4_step_jacobian(model::Unicycle{}, x, u, dt, a, b);
 }
 
 }  // namespace hocbf::control

@@ -8,30 +8,27 @@
 //
 // The constants depend on eps in analytic and sampled mode (the eps-ball they
 // hold over grows with it); manual constants do not.
+//
+// FilterProblem is the runtime interface, with states and inputs of the
+// system's size; SystemFilterProblem<Sys> (system_filter_problem.hpp)
+// implements it once for every registered system, and the registry's
+// make_filter_problem builds the one a scenario needs.
 #include <array>
-#include <memory>
 #include <vector>
 
-#include "hocbf/barrier/circle_barrier.hpp"
-#include "hocbf/barrier/derivative_chain.hpp"
-#include "hocbf/config/scenario.hpp"
-#include "hocbf/filter/barrier_condition.hpp"
-#include "hocbf/filter/condition_solver.hpp"
-#include "hocbf/model/unicycle.hpp"
-#include "hocbf/robust/ball_samples.hpp"
+#include "hocbf/barrier/class_k.hpp"
+#include "hocbf/model/input_bounds.hpp"
 #include "hocbf/robust/lipschitz.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::filter {
-
-using UnicycleCircleChain = barrier::DerivativeChain<model::Unicycle, barrier::CircleBarrier>;
 
 /// One barrier at one estimate.
 struct BarrierTerms {
   int relative_degree = 0;
   std::array<double, barrier::kMaxRelativeDegree> psi{};  ///< psi_0..psi_{m-1}
   double lf_m_h = 0.0;                                    ///< Lf^m h
-  Input lg_lf_m1_h = Input::Zero();                       ///< Lg Lf^{m-1} h  (G)
+  InputVector lg_lf_m1_h;                                 ///< Lg Lf^{m-1} h  (G)
   double o_h = 0.0;                                       ///< O(h)
   double alpha_m_psi = 0.0;                               ///< alpha_m(psi_{m-1})
   double F = 0.0;                                         ///< Lf^m h + O(h) + alpha_m(psi_{m-1})
@@ -39,65 +36,49 @@ struct BarrierTerms {
   double l_g = 0.0;                                       ///< L[Lg Lf^{m-1} h] for that eps
 };
 
+/// The condition c(x, u) = F + G u of one barrier at one state.
+struct ConditionValue {
+  double F = 0.0;
+  InputVector G;
+};
+
 struct Feasibility {
-  bool feasible = false;    ///< some u in the box has every margin >= -tolerance
-  Input u = Input::Zero();  ///< the input in the box with the largest smallest margin
+  bool feasible = false;  ///< some u in the box has every margin >= -tolerance
+  InputVector u;          ///< the input in the box with the largest smallest margin
   double max_min_margin = 0.0;
 };
 
 class FilterProblem {
  public:
-  /// The scenario must have passed validate_filter (any filter.type; for
-  /// `none` the chain is still built, with eps taken as asked).
-  explicit FilterProblem(const config::Scenario& scenario);
+  virtual ~FilterProblem() = default;
 
-  int barrier_count() const { return static_cast<int>(chains_.size()); }
+  virtual int barrier_count() const = 0;
+  virtual int state_dim() const = 0;
+  virtual int input_dim() const = 0;
   /// The relative degree of barrier i.
-  int relative_degree(int i) const { return chains_[static_cast<size_t>(i)].relative_degree(); }
+  virtual int relative_degree(int i) const = 0;
   /// mr-cbf or ho-mr-cbf.
-  bool robust() const { return robust_; }
+  virtual bool robust() const = 0;
   /// The eps the filter uses: filter.epsilon for the robust types, 0 otherwise.
-  double filter_epsilon() const { return filter_eps_; }
-  const config::InputBounds& input_bounds() const { return bounds_; }
-  const UnicycleCircleChain& chain(int i) const { return chains_[static_cast<size_t>(i)]; }
+  virtual double filter_epsilon() const = 0;
+  virtual const model::InputBounds& input_bounds() const = 0;
 
+  /// h_i(x).
+  virtual double barrier_value(int i, const StateVector& x) const = 0;
+  /// F_i and G_i at x.
+  virtual ConditionValue condition(int i, const StateVector& x) const = 0;
   /// L_sum and L_g of barrier i over the eps-ball around x_hat (filter.lipschitz.mode).
-  robust::LipschitzBounds lipschitz(int i, const State& x_hat, double eps) const;
+  virtual robust::LipschitzBounds lipschitz(int i, const StateVector& x_hat, double eps) const = 0;
   /// Lipschitz constants of psi_0..psi_{m-1} of barrier i over the eps-ball
-  /// (analytic for the unicycle circle with linear class-K, else sampled).
-  std::array<double, barrier::kMaxRelativeDegree> psi_lipschitz(int i, const State& x_hat,
-                                                                double eps) const;
+  /// (analytic where derived, else sampled).
+  virtual std::array<double, barrier::kMaxRelativeDegree> psi_lipschitz(
+      int i, const StateVector& x_hat, double eps) const = 0;
   /// Every term of barrier i at x_hat, with the constants for eps.
-  BarrierTerms terms(int i, const State& x_hat, double eps) const;
-  /// The conditions of every barrier (out: barrier_count() entries). With
-  /// eps = 0 the constants are not computed (they would be multiplied by 0).
-  void conditions(const State& x_hat, double eps, BarrierCondition* out) const;
-  /// margin_i(u) of one condition.
-  static double margin(const BarrierCondition& c, double eps, const Input& u) {
-    return condition_margin(c, eps, u);
-  }
+  virtual BarrierTerms terms(int i, const StateVector& x_hat, double eps) const = 0;
   /// Is there an input in the box with every margin >= 0 at x_hat for eps
   /// (constants for that eps)? Uses the problem's own solver scratch: one
   /// FilterProblem per thread.
-  Feasibility feasibility(const State& x_hat, double eps);
-
- private:
-  std::vector<UnicycleCircleChain> chains_;
-  config::InputBounds bounds_;
-  config::LipschitzConfig lipschitz_;
-  std::vector<int> error_components_;
-  std::unique_ptr<robust::BallSamples> samples_;
-  std::vector<Vec2> centers_;
-  bool robust_ = false;
-  bool analytic_ok_ =
-      false;  ///< the analytic formulas apply (unicycle, circle, linear, m=2, position)
-  double filter_eps_ = 0.0;
-  std::unique_ptr<ConditionSolver> solver_;
-  std::vector<BarrierCondition> scratch_;
+  virtual Feasibility feasibility(const StateVector& x_hat, double eps) = 0;
 };
-
-/// The relative degree of obstacle i's barrier with the scenario's model, found
-/// at probes around the initial state (0 if not found up to kMaxRelativeDegree).
-int barrier_relative_degree(const config::Scenario& scenario, int obstacle);
 
 }  // namespace hocbf::filter

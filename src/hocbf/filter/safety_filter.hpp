@@ -1,12 +1,13 @@
 #pragma once
 // The safety filter: u_safe = argmin 1/2 ||u - u_perf||^2 subject to every
-// barrier's (robust) HOCBF condition and the input box (DESIGN.md section 1).
+// barrier's (robust) HOCBF condition and the input box (docs/math.md).
+// Implementations are templated on the system (barrier_safety_filter.hpp) and
+// built by the system registry (systems/).
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
 
-#include "hocbf/config/diagnostics.hpp"
-#include "hocbf/config/scenario.hpp"
+#include "hocbf/model/input_bounds.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::filter {
@@ -18,10 +19,10 @@ enum class FilterStatus {
 };
 
 struct FilterResult {
-  Input u = Input::Zero();  ///< always inside the input box, never NaN
+  InputVector u;  ///< always inside the input box, never NaN
   FilterStatus status = FilterStatus::kSolved;
   int iterations = 0;
-  /// Each barrier's margin c_i(x_hat, u) - eps (L_sum + L_g ||u||) at u, in obstacle order.
+  /// Each barrier's margin c_i(x_hat, u) - eps (L_sum + L_g ||u||) at u, in barrier order.
   std::vector<double> margins;
 };
 
@@ -29,19 +30,26 @@ class SafetyFilter {
  public:
   virtual ~SafetyFilter() = default;
   /// Filters u_perf at estimate x_hat. The reference stays valid until the next call.
-  virtual const FilterResult& filter(const Eigen::Ref<const State>& x_hat,
-                                     const Eigen::Ref<const Input>& u_perf) = 0;
+  virtual const FilterResult& filter(const StateVector& x_hat, const InputVector& u_perf) = 0;
   /// Forget the warm start (a new run starts).
   virtual void reset() = 0;
 };
 
-/// The filter selected by scenario.filter.type (kNone passes u_perf through).
-/// The scenario must have passed validate_filter.
-std::unique_ptr<SafetyFilter> make_safety_filter(const config::Scenario& scenario);
+/// filter.type: none. The input is only clipped to the box, which keeps the
+/// FilterResult promise (always in the box); no barrier is evaluated.
+class PassThroughFilter final : public SafetyFilter {
+ public:
+  explicit PassThroughFilter(const model::InputBounds& b) : bounds_(b) {}
+  const FilterResult& filter(const StateVector& /*x_hat*/, const InputVector& u) override {
+    result_.u = u.allFinite() ? bounds_.clip(u) : bounds_.clip(InputVector::Zero(u.size()));
+    result_.status = u.allFinite() ? FilterStatus::kSolved : FilterStatus::kFailed;
+    return result_;
+  }
+  void reset() override {}
 
-/// Checks that need the math: the filter type applies to the barriers' relative
-/// degree, penalty list lengths match it, the start lies in every S_i (an error
-/// unless filter.allow_unsafe_start, then a warning). Errors name the key path.
-void validate_filter(const config::Scenario& scenario, config::Diagnostics& diagnostics);
+ private:
+  model::InputBounds bounds_;
+  FilterResult result_;
+};
 
 }  // namespace hocbf::filter

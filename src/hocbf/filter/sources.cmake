@@ -1,7 +1,4 @@
 # Sources of the filter concern (explicit list).
 list(APPEND HOCBF_CORE_SOURCES
   ${HOCBF_SRC}/filter/condition_solver.cpp
-  ${HOCBF_SRC}/filter/filter_problem.cpp
-  ${HOCBF_SRC}/filter/barrier_safety_filter.cpp
-  ${HOCBF_SRC}/filter/make_safety_filter.cpp
-  ${HOCBF_SRC}/filter/validate_filter.cpp)
+  ${HOCBF_SRC}/filter/filter_settings_check.cpp)

@@ -2,35 +2,45 @@
 
 #include <cmath>
 
-#include "hocbf/config/scenario_reader.hpp"
+#include "hocbf/filter/filter_settings_check.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/io/yaml_format.hpp"
 
 namespace hocbf::io {
 
-const char* trajectory_header() {
-  return "t,x,y,v,theta,x_hat,y_hat,v_hat,theta_hat,u_perf_a,u_perf_omega,u_a,u_omega,h,h_hat,"
-         "feasible,mpc_fallback";
+std::string trajectory_header(const model::System& system) {
+  std::string out = "t";
+  for (const auto& s : system.states()) out += "," + s.name;
+  for (const auto& s : system.states()) out += "," + s.name + "_hat";
+  for (const auto& u : system.inputs()) out += ",u_perf_" + u.name;
+  for (const auto& u : system.inputs()) out += ",u_" + u.name;
+  return out + ",h,h_hat,feasible,mpc_fallback";
 }
 
-std::string trajectory_csv(const sim::RunResult& result) {
-  std::string out = trajectory_header();
+void append_trajectory_row(const sim::StepRecord& r, std::string& out) {
+  const auto cell = [&](double v) {
+    // h and h_hat are +inf without barriers: an empty cell, not "inf".
+    if (std::isfinite(v)) out += format_number(v);
+    out += ',';
+  };
+  cell(r.t);
+  for (Eigen::Index i = 0; i < r.x.size(); ++i) cell(r.x(i));
+  for (Eigen::Index i = 0; i < r.x_hat.size(); ++i) cell(r.x_hat(i));
+  for (Eigen::Index i = 0; i < r.u_perf.size(); ++i) cell(r.u_perf(i));
+  for (Eigen::Index i = 0; i < r.u.size(); ++i) cell(r.u(i));
+  cell(r.h);
+  cell(r.h_hat);
+  out += r.feasible ? '1' : '0';
+  out += ',';
+  out += r.mpc_fallback ? '1' : '0';
+  out += '\n';
+}
+
+std::string trajectory_csv(const sim::RunResult& result, const model::System& system) {
+  std::string out = trajectory_header(system);
   out += '\n';
   out.reserve(out.size() + result.trajectory.size() * 200);
-  for (const auto& r : result.trajectory) {
-    const double values[] = {r.t,         r.x(0),     r.x(1),     r.x(2),     r.x(3),
-                             r.x_hat(0),  r.x_hat(1), r.x_hat(2), r.x_hat(3), r.u_perf(0),
-                             r.u_perf(1), r.u(0),     r.u(1),     r.h,        r.h_hat};
-    for (double v : values) {
-      // h and h_hat are +inf without obstacles: an empty cell, not "inf".
-      if (std::isfinite(v)) out += format_number(v);
-      out += ',';
-    }
-    out += r.feasible ? '1' : '0';
-    out += ',';
-    out += r.mpc_fallback ? '1' : '0';
-    out += '\n';
-  }
+  for (const auto& r : result.trajectory) append_trajectory_row(r, out);
   return out;
 }
 
@@ -58,9 +68,11 @@ std::string summary_yaml(const sim::RunSummary& s, const config::Scenario& scena
   boolean("reached_goal", s.reached_goal);
   number("time_to_goal", s.time_to_goal);
   number("final_goal_distance", s.final_goal_distance);
-  out += "final_state: [" + format_number(s.final_state(0)) + ", " +
-         format_number(s.final_state(1)) + ", " + format_number(s.final_state(2)) + ", " +
-         format_number(s.final_state(3)) + "]\n";
+  out += "final_state: [";
+  for (Eigen::Index i = 0; i < s.final_state.size(); ++i) {
+    out += (i ? ", " : "") + format_number(s.final_state(i));
+  }
+  out += "]\n";
   out += "timing:\n";
   number("filter_us_median", s.timing.filter_us_median, "  ");
   number("filter_us_p99", s.timing.filter_us_p99, "  ");
@@ -68,7 +80,8 @@ std::string summary_yaml(const sim::RunSummary& s, const config::Scenario& scena
   number("mpc_us_p99", s.timing.mpc_us_p99, "  ");
   number("wall_s", s.timing.wall_s, "  ");
   out += "scenario:\n";
-  out += std::string("  filter: ") + config::to_string(scenario.filter.type) + "\n";
+  out += std::string("  model: ") + scenario.model + "\n";
+  out += std::string("  filter: ") + filter::filter_type_name(scenario.filter.type) + "\n";
   number("epsilon", scenario.filter.epsilon, "  ");
   out += "  goal: [" + format_number(scenario.controller.goal.x()) + ", " +
          format_number(scenario.controller.goal.y()) + "]\n";

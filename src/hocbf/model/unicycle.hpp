@@ -1,24 +1,54 @@
 #pragma once
 // The wheeled robot of the paper, eq. 17: x' = f(x) + g(x) u with
 // x = [x, y, v, theta] and u = [a, omega]. The g matrix is authoritative:
-// u1 = a drives v, u2 = omega drives theta.
+// u1 = a drives v, u2 = omega drives theta (the paper's prose swaps them).
 //
 // Written once, templated on the scalar type, so that derivatives (Lie
 // derivatives of barriers, MPC gradients) come from automatic differentiation.
+// The pattern every system follows is described in system.hpp.
 #include <Eigen/Core>
 #include <cmath>
+#include <vector>
+
+#include "hocbf/model/variable_info.hpp"
 
 namespace hocbf::model {
 
 struct Unicycle {
+  static constexpr const char* kType = "unicycle";
   static constexpr int kStateDim = 4;
   static constexpr int kInputDim = 2;
+  static constexpr int kPositionX = 0;
+  static constexpr int kPositionY = 1;
   template <class S>
   using StateT = Eigen::Matrix<S, kStateDim, 1>;
   template <class S>
   using InputT = Eigen::Matrix<S, kInputDim, 1>;
   template <class S>
   using InputMatrixT = Eigen::Matrix<S, kStateDim, kInputDim>;
+
+  static std::vector<VariableInfo> state_info() {
+    return {{"x", "m", "position"},
+            {"y", "m", "position"},
+            {"v", "m/s", "speed along the heading"},
+            {"theta", "rad", "heading"}};
+  }
+  static std::vector<VariableInfo> input_info() {
+    return {{"a", "m/s^2", "acceleration"}, {"omega", "rad/s", "turn rate"}};
+  }
+  static std::vector<ParameterInfo> parameter_info() { return {}; }
+
+  Unicycle() = default;
+  explicit Unicycle(const std::vector<double>& /*parameters: none*/) {}
+  std::vector<double> parameters() const { return {}; }
+
+  /// The paper's set-up (DESIGN defaults): start at the origin at 2 m/s heading
+  /// 45 degrees, |a| <= 5 m/s^2, |omega| <= 1 rad/s.
+  std::vector<double> default_initial_state() const { return {0.0, 0.0, 2.0, 0.7853981633974483}; }
+  std::vector<double> default_input_lower() const { return {-5.0, -1.0}; }
+  std::vector<double> default_input_upper() const { return {5.0, 1.0}; }
+  /// The paper's error: position only.
+  std::vector<int> default_error_components() const { return {0, 1}; }
 
   /// Drift f(x).
   template <class S>
@@ -46,6 +76,12 @@ struct Unicycle {
   template <class S>
   static StateT<S> dynamics(const StateT<S>& x, const InputT<S>& u) {
     return drift<S>(x) + input_matrix<S>(x) * u;
+  }
+
+  /// The speed the MPC's speed term tracks.
+  template <class S>
+  static S speed(const StateT<S>& x) {
+    return x(2);
   }
 };
 

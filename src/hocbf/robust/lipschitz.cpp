@@ -32,4 +32,27 @@ std::array<double, 2> analytic_unicycle_circle_psi(const State& x_hat, const Vec
   return {2.0 * (d_hat.norm() + eps), (2.0 * v * n + 2.0 * p1 * d_hat).norm() + 2.0 * p1 * eps};
 }
 
+LipschitzBounds analytic_double_integrator_circle(const Eigen::Vector4d& x_hat,
+                                                  const Vec2& center, double p1, double p2,
+                                                  double eps) {
+  const Vec2 w = x_hat.tail<2>();
+  const Vec2 d_hat = x_hat.head<2>() - center;
+  LipschitzBounds out;
+  // Lf^2 h = 2 |w|^2: no position. Lf(alpha_1 o h) = 2 p1 d.w: gradient 2 p1 w.
+  // alpha_2 o psi_1 = p2 (2 d.w + p1 (|d|^2 - D^2)): gradient p2 (2 w + 2 p1 d),
+  // at most p2 ||2 w + 2 p1 d_hat|| + 2 p1 p2 eps over |d - d_hat| <= eps.
+  out.l_sum = 2.0 * p1 * w.norm() + p2 * (2.0 * w + 2.0 * p1 * d_hat).norm() + 2.0 * p1 * p2 * eps;
+  // Lg Lf h = 2 d: Jacobian 2 I, spectral norm 2.
+  out.l_g = 2.0;
+  return out;
+}
+
+std::array<double, 2> analytic_double_integrator_circle_psi(const Eigen::Vector4d& x_hat,
+                                                            const Vec2& center, double p1,
+                                                            double eps) {
+  const Vec2 w = x_hat.tail<2>();
+  const Vec2 d_hat = x_hat.head<2>() - center;
+  return {2.0 * (d_hat.norm() + eps), (2.0 * w + 2.0 * p1 * d_hat).norm() + 2.0 * p1 * eps};
+}
+
 }  // namespace hocbf::robust

@@ -33,6 +33,24 @@ LipschitzBounds analytic_unicycle_circle(const State& x_hat, const Vec2& center,
 std::array<double, 2> analytic_unicycle_circle_psi(const State& x_hat, const Vec2& center,
                                                    double p1, double eps);
 
+/// The double integrator [x, y, vx, vy] and one circle, linear class-K,
+/// position-only error (docs/math.md): with d = p - c and velocity w,
+///   L[Lf^2 h] = 0, L[Lf(alpha_1 o h)] = 2 p1 |w|,
+///   L[alpha_2 o psi_1] = p2 ||2 w + 2 p1 d_hat|| + 2 p1 p2 eps,  L[Lg Lf h] = 2.
+LipschitzBounds analytic_double_integrator_circle(const Eigen::Vector4d& x_hat,
+                                                  const Vec2& center, double p1, double p2,
+                                                  double eps);
+/// L[h] = 2 (||d_hat|| + eps), L[psi_1] = ||2 w + 2 p1 d_hat|| + 2 p1 eps.
+std::array<double, 2> analytic_double_integrator_circle_psi(const Eigen::Vector4d& x_hat,
+                                                            const Vec2& center, double p1,
+                                                            double eps);
+
+/// The adaptive cruise control's headway barrier with an error on the gap z
+/// only, linear class-K (relative degree 1): h is z minus a function of v, and
+/// Lf h and Lg h do not depend on z, so L[Lf h] = 0, L[alpha_1 o h] = p1,
+/// L[Lg h] = 0 (exact, global). L[h] = 1.
+inline LipschitzBounds analytic_acc_headway_gap(double p1) { return {p1, 0.0}; }
+
 /// x_hat + eps e for a unit-ball point e laid over the listed components.
 template <class StateVec>
 StateVec ball_point(const StateVec& x_hat, double eps, const std::vector<int>& components,

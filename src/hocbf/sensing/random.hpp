@@ -4,23 +4,32 @@
 // sin/cos are not bit-identical across standard libraries; these helpers use
 // only the raw engine output and IEEE-exact operations (+, *, /, sqrt), so a
 // seed gives the same bytes on every conforming machine.
+#include <Eigen/Core>
 #include <random>
 
 #include "hocbf/types.hpp"
 
 namespace hocbf::sensing {
 
+/// Up to four error components.
+inline constexpr int kMaxErrorDim = 4;
+using ErrorVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxErrorDim, 1>;
+
 /// Uniform in [0, 1): the top 53 bits of one engine draw, times 2^-53.
 double uniform01(std::mt19937_64& engine);
 
-/// Uniform by area in the closed unit disk, by rejection from the square
-/// [-1, 1)^2 (accepts pi/4 of the draws). Equivalent in law to r = sqrt(U),
-/// phi = 2 pi U', without the trigonometry.
-Vec2 uniform_in_unit_disk(std::mt19937_64& engine);
+/// Uniform by volume in the closed unit ball of DIM (1..4) dimensions, by
+/// rejection from the cube [-1, 1)^dim. Equivalent in law to the polar
+/// construction, without the trigonometry.
+ErrorVector uniform_in_unit_ball(std::mt19937_64& engine, int dim);
 
-/// Uniform direction on the unit circle: a disk sample, normalised. Samples
-/// closer than 1e-6 to the centre are rejected too, so the normalisation keeps
-/// full precision.
+/// Uniform direction on the unit sphere of DIM dimensions: a ball sample,
+/// normalised. Samples closer than 1e-6 to the centre are rejected too, so
+/// the normalisation keeps full precision.
+ErrorVector uniform_unit_direction(std::mt19937_64& engine, int dim);
+
+/// The plane's cases (dim 2), as the paper's studies use them.
+Vec2 uniform_in_unit_disk(std::mt19937_64& engine);
 Vec2 uniform_unit_direction(std::mt19937_64& engine);
 
 }  // namespace hocbf::sensing

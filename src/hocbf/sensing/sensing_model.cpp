@@ -9,99 +9,119 @@
 namespace hocbf::sensing {
 namespace {
 
-// The error touches the position only (DESIGN.md section 1).
-State with_position_error(const Eigen::Ref<const State>& x, const Vec2& e) {
-  State z = x;
-  z.head<2>() += e;
+StateVector with_error(const StateVector& x, const std::vector<int>& components,
+                       const ErrorVector& e) {
+  StateVector z = x;
+  for (std::size_t k = 0; k < components.size(); ++k) {
+    z(components[k]) += e(static_cast<int>(k));
+  }
   return z;
 }
 
 class NoError final : public SensingModel {
  public:
-  State measure(const Eigen::Ref<const State>& x) override { return x; }
+  StateVector measure(const StateVector& x) override { return x; }
   void reset() override {}
 };
 
 class ConstantBias final : public SensingModel {
  public:
-  explicit ConstantBias(const Vec2& bias) : bias_(bias) {}
-  State measure(const Eigen::Ref<const State>& x) override { return with_position_error(x, bias_); }
+  explicit ConstantBias(const std::vector<std::pair<int, double>>& bias) {
+    for (const auto& [i, b] : bias) {
+      components_.push_back(i);
+      values_.push_back(b);
+    }
+  }
+  StateVector measure(const StateVector& x) override {
+    StateVector z = x;
+    for (std::size_t k = 0; k < components_.size(); ++k) z(components_[k]) += values_[k];
+    return z;
+  }
   void reset() override {}
 
  private:
-  Vec2 bias_;
+  std::vector<int> components_;
+  std::vector<double> values_;
 };
 
 // A bias of fixed norm whose direction is drawn once per run from the seed.
 class RandomBias final : public SensingModel {
  public:
-  RandomBias(double magnitude, std::uint64_t seed) : magnitude_(magnitude), seed_(seed) { reset(); }
-  State measure(const Eigen::Ref<const State>& x) override { return with_position_error(x, bias_); }
+  RandomBias(double magnitude, std::uint64_t seed, std::vector<int> components)
+      : magnitude_(magnitude), seed_(seed), components_(std::move(components)) {
+    reset();
+  }
+  StateVector measure(const StateVector& x) override { return with_error(x, components_, bias_); }
   void reset() override {
     std::mt19937_64 engine(seed_);
-    bias_ = magnitude_ * uniform_unit_direction(engine);
+    bias_ = magnitude_ * uniform_unit_direction(engine, static_cast<int>(components_.size()));
   }
 
  private:
   double magnitude_;
   std::uint64_t seed_;
-  Vec2 bias_ = Vec2::Zero();
+  std::vector<int> components_;
+  ErrorVector bias_;
 };
 
-// A fresh error every step, uniform by area in the disk of radius magnitude.
+// A fresh error every step, uniform by volume in the ball of radius magnitude.
 class UniformBall final : public SensingModel {
  public:
-  UniformBall(double magnitude, std::uint64_t seed)
-      : magnitude_(magnitude), seed_(seed), engine_(seed) {}
-  State measure(const Eigen::Ref<const State>& x) override {
-    return with_position_error(x, magnitude_ * uniform_in_unit_disk(engine_));
+  UniformBall(double magnitude, std::uint64_t seed, std::vector<int> components)
+      : magnitude_(magnitude), seed_(seed), components_(std::move(components)), engine_(seed) {}
+  StateVector measure(const StateVector& x) override {
+    return with_error(
+        x, components_,
+        magnitude_ * uniform_in_unit_ball(engine_, static_cast<int>(components_.size())));
   }
   void reset() override { engine_.seed(seed_); }
 
  private:
   double magnitude_;
   std::uint64_t seed_;
+  std::vector<int> components_;
   std::mt19937_64 engine_;
 };
 
-// Each step the error of norm magnitude that hides the nearest obstacle most.
+// Each step the error of norm magnitude that hides the nearest barrier most.
 class WorstCase final : public SensingModel {
  public:
-  WorstCase(double magnitude, std::vector<config::Obstacle> obstacles)
-      : magnitude_(magnitude), obstacles_(std::move(obstacles)) {}
-  State measure(const Eigen::Ref<const State>& x) override {
-    return with_position_error(x, worst_case_error(x.head<2>(), obstacles_, magnitude_));
+  WorstCase(double magnitude, std::vector<barrier::AnyBarrier> barriers,
+            std::vector<int> components)
+      : magnitude_(magnitude), barriers_(std::move(barriers)), components_(std::move(components)) {}
+  StateVector measure(const StateVector& x) override {
+    return with_error(x, components_, worst_case_error(x, barriers_, components_, magnitude_));
   }
   void reset() override {}
 
  private:
   double magnitude_;
-  std::vector<config::Obstacle> obstacles_;
+  std::vector<barrier::AnyBarrier> barriers_;
+  std::vector<int> components_;
 };
 
 }  // namespace
 
-std::unique_ptr<SensingModel> make_sensing_model(const config::Scenario& scenario) {
-  const config::SensingConfig& s = scenario.sensing;
+std::unique_ptr<SensingModel> make_sensing_model(const SensingSettings& s,
+                                                 const std::vector<barrier::AnyBarrier>& barriers) {
   switch (s.type) {
-    case config::SensingErrorType::kNone:
+    case SensingErrorType::kNone:
       return std::make_unique<NoError>();
-    case config::SensingErrorType::kConstantBias:
+    case SensingErrorType::kConstantBias:
       return std::make_unique<ConstantBias>(s.bias);
-    case config::SensingErrorType::kRandomBias:
-      return std::make_unique<RandomBias>(s.magnitude, s.seed);
-    case config::SensingErrorType::kUniformBall:
-      return std::make_unique<UniformBall>(s.magnitude, s.seed);
-    case config::SensingErrorType::kWorstCase:
-      if (scenario.obstacles.empty()) {
-        throw InputError(scenario.source +
-                         ": sensing.error.type: worst_case needs at least one obstacle "
-                         "(the error points away from the nearest one)");
+    case SensingErrorType::kRandomBias:
+      return std::make_unique<RandomBias>(s.magnitude, s.seed, s.components);
+    case SensingErrorType::kUniformBall:
+      return std::make_unique<UniformBall>(s.magnitude, s.seed, s.components);
+    case SensingErrorType::kWorstCase:
+      if (barriers.empty()) {
+        throw InputError(
+            "sensing.error.type: worst_case needs at least one barrier (the error points away "
+            "from the nearest one)");
       }
-      return std::make_unique<WorstCase>(s.magnitude, scenario.obstacles);
+      return std::make_unique<WorstCase>(s.magnitude, barriers, s.components);
   }
-  throw InputError(scenario.source + ": sensing.error.type: unknown value " +
-                   std::to_string(static_cast<int>(s.type)));
+  throw InputError("sensing.error.type: unknown value " + std::to_string(static_cast<int>(s.type)));
 }
 
 }  // namespace hocbf::sensing

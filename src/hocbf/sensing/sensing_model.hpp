@@ -1,13 +1,13 @@
 #pragma once
-// Sensing error models (DESIGN.md section 3): the measurement z = x + e with the
-// error e on the position components. Seeded and reproducible: the same config
-// and seed give the same sequence of errors.
-#include <Eigen/Core>
+// Sensing error models (sensing.error): the measurement z = x + e with the
+// error e on chosen state components (sensing.error.components; the bias's
+// keys for constant_bias). Seeded and reproducible: the same settings and
+// seed give the same sequence of errors on every machine.
 #include <memory>
-#include <random>
 #include <vector>
 
-#include "hocbf/config/scenario.hpp"
+#include "hocbf/barrier/barrier_kinds.hpp"
+#include "hocbf/sensing/sensing_settings.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::sensing {
@@ -16,12 +16,14 @@ class SensingModel {
  public:
   virtual ~SensingModel() = default;
   /// Measurement of the true state at one control step.
-  virtual State measure(const Eigen::Ref<const State>& x_true) = 0;
+  virtual StateVector measure(const StateVector& x_true) = 0;
   /// Restart the error sequence from the seed.
   virtual void reset() = 0;
 };
 
-/// The model selected by scenario.sensing (worst_case uses scenario.obstacles).
-std::unique_ptr<SensingModel> make_sensing_model(const config::Scenario& scenario);
+/// The model selected by SETTINGS; worst_case hides the nearest of BARRIERS
+/// (it needs at least one: InputError otherwise).
+std::unique_ptr<SensingModel> make_sensing_model(const SensingSettings& settings,
+                                                 const std::vector<barrier::AnyBarrier>& barriers);
 
 }  // namespace hocbf::sensing

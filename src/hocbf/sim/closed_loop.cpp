@@ -12,7 +12,7 @@
 #include "hocbf/sensing/estimator.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
-#include "hocbf/sim/obstacle_metrics.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace hocbf::sim {
 namespace {
@@ -38,19 +38,33 @@ void percentiles(std::vector<double>& samples, double& median, double& p99) {
   p99 = rank(0.99);
 }
 
-void require_finite(const State& x, const char* what, double t) {
+void require_finite(const StateVector& x, const char* what, double t) {
   if (!x.allFinite()) {
     throw RuntimeFailure(std::string("non-finite ") + what + " at t = " + std::to_string(t) + " s");
   }
 }
 
+// Smallest h_i and smallest distance over the barriers at x (+inf without barriers).
+double min_barrier(const std::vector<barrier::AnyBarrier>& barriers, const StateVector& x) {
+  double h = std::numeric_limits<double>::infinity();
+  for (const auto& b : barriers) h = std::min(h, b.value_at(x.data()));
+  return h;
+}
+double min_distance(const std::vector<barrier::AnyBarrier>& barriers, const StateVector& x) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& b : barriers) d = std::min(d, b.distance(x.data()));
+  return d;
+}
+
 }  // namespace
 
-int step_count(const config::SimulationConfig& simulation) {
+int step_count(const SimulationSettings& simulation) {
   return static_cast<int>(std::floor(simulation.duration / simulation.control_period + 1e-9));
 }
 
+
 struct ClosedLoop::Components {
+  std::vector<barrier::AnyBarrier> barriers;
   std::unique_ptr<sensing::SensingModel> sensing;
   std::unique_ptr<sensing::Estimator> estimator;
   std::unique_ptr<control::PerformanceController> controller;
@@ -60,12 +74,13 @@ struct ClosedLoop::Components {
 
 ClosedLoop::ClosedLoop(const config::Scenario& scenario)
     : scenario_(scenario), components_(std::make_unique<Components>()) {
-  components_->sensing = sensing::make_sensing_model(scenario_);
+  components_->barriers = systems::scenario_barriers(scenario_);
+  components_->sensing = sensing::make_sensing_model(scenario_.sensing, components_->barriers);
   components_->estimator = std::make_unique<sensing::PassThroughEstimator>();
-  components_->controller = control::make_performance_controller(scenario_);
-  components_->safety_filter = filter::make_safety_filter(scenario_);
-  components_->integrator =
-      std::make_unique<CvodeIntegrator>(scenario_.simulation, scenario_.obstacles);
+  components_->controller = systems::make_performance_controller(scenario_);
+  components_->safety_filter = systems::make_safety_filter(scenario_);
+  components_->integrator = std::make_unique<CvodeIntegrator>(
+      scenario_.simulation, scenario_.system_model(), components_->barriers);
 }
 
 ClosedLoop::~ClosedLoop() = default;
@@ -80,8 +95,14 @@ RunResult ClosedLoop::run() {
 
   const int steps = step_count(scenario_.simulation);
   const double period = scenario_.simulation.control_period;
-  const auto& obstacles = scenario_.obstacles;
+  const auto& barriers = c.barriers;
   const Vec2 goal = scenario_.controller.goal;
+  const model::System& system = scenario_.system_model();
+  const bool planar = system.planar();
+  const int ix = system.position_x(), iy = system.position_y();
+  const auto goal_distance = [&](const StateVector& x) {
+    return (Vec2(x(ix), x(iy)) - goal).norm();
+  };
 
   RunResult result;
   result.trajectory.reserve(static_cast<std::size_t>(steps));
@@ -93,13 +114,13 @@ RunResult ClosedLoop::run() {
   const double inf = std::numeric_limits<double>::infinity();
   s.min_h = s.min_h_hat = s.min_distance = s.min_distance_hat = inf;
 
-  State x = scenario_.initial_state;
+  StateVector x = scenario_.initial_state;
   for (int k = 0; k < steps; ++k) {
     const double t = k * period;
     StepRecord row;
     row.t = t;
     row.x = x;
-    const State z = c.sensing->measure(x);
+    const StateVector z = c.sensing->measure(x);
     row.x_hat = c.estimator->estimate(t, z);
     require_finite(row.x_hat, "state estimate", t);
 
@@ -118,16 +139,16 @@ RunResult ClosedLoop::run() {
     if (!row.u.allFinite() || !row.u_perf.allFinite()) {
       throw RuntimeFailure("non-finite control input at t = " + std::to_string(t) + " s");
     }
-    row.h = min_barrier(obstacles, x.head<2>());
-    row.h_hat = min_barrier(obstacles, row.x_hat.head<2>());
+    row.h = min_barrier(barriers, x);
+    row.h_hat = min_barrier(barriers, row.x_hat);
 
     s.min_h_hat = std::min(s.min_h_hat, row.h_hat);
-    s.min_distance_hat = std::min(s.min_distance_hat, min_distance(obstacles, row.x_hat.head<2>()));
+    s.min_distance_hat = std::min(s.min_distance_hat, min_distance(barriers, row.x_hat));
     if (filtered.status == filter::FilterStatus::kInfeasible) ++s.infeasible_steps;
     if (filtered.status == filter::FilterStatus::kFailed) ++s.filter_failed_steps;
     if (row.mpc_fallback) ++s.mpc_fallback_steps;
-    if (s.time_to_goal < 0.0 &&
-        (x.head<2>() - goal).norm() <= scenario_.controller.goal_tolerance) {
+    if (planar && s.time_to_goal < 0.0 &&
+        goal_distance(x) <= scenario_.controller.goal_tolerance) {
       s.time_to_goal = t;
     }
 
@@ -145,8 +166,10 @@ RunResult ClosedLoop::run() {
 
   s.steps = steps;
   s.final_state = x;
-  s.final_goal_distance = (x.head<2>() - goal).norm();
-  s.reached_goal = s.final_goal_distance <= scenario_.controller.goal_tolerance;
+  if (planar) {
+    s.final_goal_distance = goal_distance(x);
+    s.reached_goal = s.final_goal_distance <= scenario_.controller.goal_tolerance;
+  }
   if (s.time_to_goal < 0.0 && s.reached_goal) s.time_to_goal = steps * period;
   percentiles(filter_us, s.timing.filter_us_median, s.timing.filter_us_p99);
   percentiles(mpc_us, s.timing.mpc_us_median, s.timing.mpc_us_p99);

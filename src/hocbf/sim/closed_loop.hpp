@@ -15,11 +15,11 @@ namespace hocbf::sim {
 /// One row of trajectory.csv: the state at t and the input held over [t, t + period).
 struct StepRecord {
   double t = 0.0;
-  State x = State::Zero();
-  State x_hat = State::Zero();
-  Input u_perf = Input::Zero();
-  Input u = Input::Zero();
-  double h = 0.0;      ///< smallest barrier value over the obstacles at x
+  StateVector x;
+  StateVector x_hat;
+  InputVector u_perf;
+  InputVector u;
+  double h = 0.0;      ///< smallest barrier value over the barriers at x
   double h_hat = 0.0;  ///< the same at x_hat
   bool feasible = true;
   bool mpc_fallback = false;
@@ -37,17 +37,17 @@ struct RunSummary {
   int steps = 0;
   double min_h = 0.0;             ///< continuous time
   double min_h_hat = 0.0;         ///< at the control steps (the estimate exists only there)
-  double min_distance = 0.0;      ///< m, continuous time; negative inside an obstacle
+  double min_distance = 0.0;      ///< continuous time; negative inside an obstacle
   double min_distance_hat = 0.0;  ///< m, at the control steps
   bool collided = false;
-  double collision_time = -1.0;      ///< s, first entry into an obstacle (-1 when none)
+  double collision_time = -1.0;      ///< s, first entry into an unsafe set (-1 when none)
   int infeasible_steps = 0;          ///< steps whose filter problem had no solution
   int filter_failed_steps = 0;       ///< steps whose filter solver failed
   int mpc_fallback_steps = 0;        ///< steps where the MPC used its previous plan
   bool reached_goal = false;         ///< final true position within controller.goal_tolerance
   double time_to_goal = -1.0;        ///< s, first step within the tolerance (-1 when never)
-  double final_goal_distance = 0.0;  ///< m
-  State final_state = State::Zero();
+  double final_goal_distance = -1.0;  ///< m (-1 for a system without a planar position)
+  StateVector final_state;
   Timing timing;
 };
 
@@ -57,7 +57,7 @@ struct RunResult {
 };
 
 /// Number of control steps of a scenario: floor(duration / control_period).
-int step_count(const config::SimulationConfig& simulation);
+int step_count(const SimulationSettings& simulation);
 
 class ClosedLoop {
  public:

@@ -18,16 +18,20 @@
 #include <vector>
 
 #include "hocbf/errors.hpp"
-#include "hocbf/model/unicycle.hpp"
+#include "hocbf/barrier/dual.hpp"
 
-// Method choice. The unicycle with a held input is not stiff: its Jacobian
+// Method choice. The systems shipped are not stiff with a held input. The
+// unicycle's Jacobian
 //   J = [[0,0,cos th,-v sin th],[0,0,sin th,v cos th],[0,0,0,0],[0,0,0,0]]
-// is nilpotent (J^2 = 0), so every eigenvalue is zero. Adams-Moulton is the
-// right family for non-stiff problems (higher order for the same number of RHS
-// evaluations than BDF), and the fixed-point corrector converges in about two
-// iterations because the iteration matrix h*gamma*J is nilpotent too. That
+// is nilpotent (J^2 = 0), so every eigenvalue is zero; so are the double
+// integrator's and the Dubins car's, and the adaptive cruise control's one
+// nonzero eigenvalue, -Fr'(v)/m = -(f1 + 2 f2 v)/m ~ -0.01/s, is slow. Adams-
+// Moulton is the right family for non-stiff problems (higher order for the
+// same number of RHS evaluations than BDF), and the fixed-point corrector
+// converges in a few iterations because h*gamma*J is nilpotent or small. That
 // needs neither a Jacobian nor a dense matrix or linear solver, which keeps the
-// per-step cost to a few RHS evaluations.
+// per-step cost to a few RHS evaluations. A stiff system added later would
+// want CV_BDF with a Newton corrector here.
 
 namespace hocbf::sim {
 namespace {
@@ -57,15 +61,12 @@ std::string flag_name(int flag) {
   return out;
 }
 
-// Number of root functions per obstacle: h_i and dh_i/dt.
+// Number of root functions per barrier: h_i and dh_i/dt.
 constexpr int kRootsPerObstacle = 2;
 
 }  // namespace
 
 struct CvodeIntegrator::Impl {
-  struct Circle {
-    double cx, cy, radius, radius_sq;
-  };
 
   // Declaration order is the reverse of destruction order: CVODE memory goes
   // first, the context last.
@@ -74,12 +75,14 @@ struct CvodeIntegrator::Impl {
   std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter> nls;
   std::unique_ptr<void, CvodeDeleter> mem;
 
-  config::SimulationConfig sim;
-  std::vector<Circle> circles;
+  SimulationSettings sim;
+  const model::System* system = nullptr;
+  int n = 0;  // state dimension
+  std::vector<barrier::AnyBarrier> barriers;
   std::vector<int> roots_found;     // CVodeGetRootInfo output, sized once
   std::vector<int> root_direction;  // -1 for h (entry), +1 for dh/dt (distance minimum)
 
-  Input u = Input::Zero();  // the held input the RHS reads
+  InputVector u;  // the held input the RHS reads
   SegmentResult result;
 
   // Filled by the C callbacks instead of letting anything escape them.
@@ -90,10 +93,10 @@ struct CvodeIntegrator::Impl {
   static int rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) noexcept {
     auto* self = static_cast<Impl*>(user_data);
     try {
-      const Eigen::Map<const State> x(N_VGetArrayPointer(y));
-      Eigen::Map<State> dx(N_VGetArrayPointer(ydot));
-      dx = model::Unicycle::dynamics<double>(x, self->u);
-      if (!dx.allFinite()) {
+      const double* x = N_VGetArrayPointer(y);
+      double* dx = N_VGetArrayPointer(ydot);
+      self->system->dynamics(x, self->u.data(), dx);
+      if (!Eigen::Map<const Eigen::VectorXd>(dx, self->n).allFinite()) {
         throw RuntimeFailure("CVODE right-hand side: non-finite state derivative");
       }
       return 0;
@@ -106,19 +109,14 @@ struct CvodeIntegrator::Impl {
   static int roots(realtype /*t*/, N_Vector y, realtype* g, void* user_data) noexcept {
     auto* self = static_cast<Impl*>(user_data);
     try {
-      const Eigen::Map<const State> x(N_VGetArrayPointer(y));
-      const double vx = x(2) * std::cos(x(3));
-      const double vy = x(2) * std::sin(x(3));
-      for (std::size_t i = 0; i < self->circles.size(); ++i) {
-        const Circle& c = self->circles[i];
-        const double dx = x(0) - c.cx;
-        const double dy = x(1) - c.cy;
-        g[kRootsPerObstacle * i] = dx * dx + dy * dy - c.radius_sq;
-        g[kRootsPerObstacle * i + 1] = 2.0 * (dx * vx + dy * vy);
+      const double* x = N_VGetArrayPointer(y);
+      for (std::size_t i = 0; i < self->barriers.size(); ++i) {
+        const auto [h, dh] = self->value_and_rate(i, x);
+        g[kRootsPerObstacle * i] = h;
+        g[kRootsPerObstacle * i + 1] = dh;
         // CVODE's sign tests silently misbehave on inf/NaN; say what happened.
-        if (!std::isfinite(g[kRootsPerObstacle * i]) ||
-            !std::isfinite(g[kRootsPerObstacle * i + 1])) {
-          throw RuntimeFailure("CVODE root function: non-finite barrier value for obstacle " +
+        if (!std::isfinite(h) || !std::isfinite(dh)) {
+          throw RuntimeFailure("CVODE root function: non-finite barrier value for barrier " +
                                std::to_string(i));
         }
       }
@@ -127,6 +125,18 @@ struct CvodeIntegrator::Impl {
       self->callback_error = std::current_exception();
       return -1;  // CVode returns CV_RTFUNC_FAIL
     }
+  }
+
+  // h_i(x) and dh_i/dt = grad h_i . (f(x) + g(x) u) under the held input: one
+  // evaluation of h on dual numbers seeded with the vector field.
+  std::pair<double, double> value_and_rate(std::size_t i, const double* x) const {
+    std::array<double, kMaxStateDim> x_dot{};
+    system->dynamics(x, u.data(), x_dot.data());
+    using D = barrier::Dual<double>;
+    Eigen::Matrix<D, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStateDim, 1> xd(n);
+    for (int k = 0; k < n; ++k) xd(k) = D(x[k], x_dot[static_cast<std::size_t>(k)]);
+    const D h = barriers[i].value<D>(xd);
+    return {h.v, h.d};
   }
 
   static void error_handler(int error_code, const char* module, const char* function, char* msg,
@@ -170,12 +180,9 @@ struct CvodeIntegrator::Impl {
   // Folds the state at time t into min_distance / min_h; returns min_i h_i.
   double record(const double* x) {
     double h_min = std::numeric_limits<double>::infinity();
-    for (const Circle& c : circles) {
-      const double dx = x[0] - c.cx;
-      const double dy = x[1] - c.cy;
-      const double r_sq = dx * dx + dy * dy;
-      h_min = std::min(h_min, r_sq - c.radius_sq);
-      result.min_distance = std::min(result.min_distance, std::sqrt(r_sq) - c.radius);
+    for (const barrier::AnyBarrier& b : barriers) {
+      h_min = std::min(h_min, b.value_at(x));
+      result.min_distance = std::min(result.min_distance, b.distance(x));
     }
     result.min_h = std::min(result.min_h, h_min);
     return h_min;
@@ -188,21 +195,21 @@ struct CvodeIntegrator::Impl {
   }
 };
 
-CvodeIntegrator::CvodeIntegrator(const config::SimulationConfig& sim,
-                                 std::vector<config::Obstacle> obstacles)
+CvodeIntegrator::CvodeIntegrator(const SimulationSettings& sim, const model::System& system,
+                                 std::vector<barrier::AnyBarrier> barriers)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.sim = sim;
+  m.system = &system;
+  m.n = system.state_dim();
+  m.u = InputVector::Zero(system.input_dim());
   // CVODE would silently replace a non-positive mxstep by its default of 500.
   if (sim.max_internal_steps <= 0) {
     throw RuntimeFailure("CvodeIntegrator: simulation.max_internal_steps must be positive, got " +
                          std::to_string(sim.max_internal_steps));
   }
-  m.circles.reserve(obstacles.size());
-  for (const config::Obstacle& o : obstacles) {
-    m.circles.push_back({o.center.x(), o.center.y(), o.radius, o.radius * o.radius});
-  }
-  const int n_roots = static_cast<int>(kRootsPerObstacle * m.circles.size());
+  m.barriers = std::move(barriers);
+  const int n_roots = static_cast<int>(kRootsPerObstacle * m.barriers.size());
   m.roots_found.assign(n_roots, 0);
   m.root_direction.resize(n_roots);
   for (int i = 0; i < n_roots; i += kRootsPerObstacle) {
@@ -215,7 +222,7 @@ CvodeIntegrator::CvodeIntegrator(const config::SimulationConfig& sim,
     throw RuntimeFailure("SUNDIALS SUNContext_Create failed");
   }
   m.ctx.reset(ctx);
-  m.y.reset(N_VNew_Serial(kStateDim, ctx));
+  m.y.reset(N_VNew_Serial(m.n, ctx));
   if (!m.y) throw RuntimeFailure("SUNDIALS N_VNew_Serial failed");
   N_VConst(0.0, m.y.get());
 
@@ -243,9 +250,8 @@ CvodeIntegrator::CvodeIntegrator(const config::SimulationConfig& sim,
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
-const SegmentResult& CvodeIntegrator::advance(double t0, double t1,
-                                              const Eigen::Ref<const State>& x0,
-                                              const Eigen::Ref<const Input>& u) {
+const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateVector& x0,
+                                              const InputVector& u) {
   Impl& m = *impl_;
   if (!std::isfinite(t0) || !std::isfinite(t1) || t1 < t0) {
     throw RuntimeFailure("CvodeIntegrator::advance: need finite t0 <= t1, got [" +
@@ -260,22 +266,18 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1,
   m.cvode_message[0] = '\0';
   m.callback_error = nullptr;
   m.u = u;
+  if (x0.size() != m.n || u.size() != m.system->input_dim()) {
+    throw RuntimeFailure("CvodeIntegrator::advance: state or input of the wrong size");
+  }
   double* y = N_VGetArrayPointer(m.y.get());
-  Eigen::Map<State> y_state(y);
-  y_state = x0;
+  Eigen::Map<Eigen::VectorXd>(y, m.n) = x0;
 
   // Starting inside, or on the boundary heading in, is an entry at t0: CVODE
   // does not report a root at the initial time.
   m.record(y);
-  {
-    const Eigen::Map<const State> x(y);
-    for (const Impl::Circle& c : m.circles) {
-      const double dx = x(0) - c.cx;
-      const double dy = x(1) - c.cy;
-      const double h = dx * dx + dy * dy - c.radius_sq;
-      const double dh = 2.0 * x(2) * (dx * std::cos(x(3)) + dy * std::sin(x(3)));
-      if (h < 0.0 || (h == 0.0 && dh < 0.0)) m.mark_entry(t0);
-    }
+  for (std::size_t i = 0; i < m.barriers.size(); ++i) {
+    const auto [h, dh] = m.value_and_rate(i, y);
+    if (h < 0.0 || (h == 0.0 && dh < 0.0)) m.mark_entry(t0);
   }
   if (t1 == t0) {
     m.result.x_end = x0;
@@ -326,7 +328,7 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1,
     if (m.record(y) < 0.0) m.mark_entry(t);
     if (flag == CV_SUCCESS || flag == CV_TSTOP_RETURN) break;
   }
-  m.result.x_end = Eigen::Map<const State>(y);
+  m.result.x_end = Eigen::Map<const Eigen::VectorXd>(y, m.n);
   m.result.internal_steps = steps;
   return m.result;
 }

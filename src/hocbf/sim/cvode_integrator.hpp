@@ -1,5 +1,5 @@
 #pragma once
-// CVODE integration of the true robot over one control period with the input
+// CVODE integration of the true system over one control period with the input
 // held constant. The SUNContext, N_Vector, nonlinear solver and CVODE memory
 // are owned by RAII; the solver is created once and re-initialised
 // (CVodeReInit) each period. Root finding on every barrier h_i and on its time
@@ -10,18 +10,21 @@
 #include <memory>
 #include <vector>
 
-#include "hocbf/config/scenario.hpp"
+#include "hocbf/barrier/barrier_kinds.hpp"
+#include "hocbf/model/system.hpp"
+#include "hocbf/sim/simulation_settings.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::sim {
 
 struct SegmentResult {
-  State x_end = State::Zero();
-  /// Smallest distance to the nearest obstacle boundary, |p - c_i| - D_i, over
-  /// [t0, t1] (continuous time; negative inside an obstacle). +inf without obstacles.
+  StateVector x_end;
+  /// Smallest distance to the nearest barrier's boundary (each kind's
+  /// distance(); |p - c_i| - D_i for a circle) over [t0, t1] (continuous time;
+  /// negative inside an obstacle). +inf without barriers.
   double min_distance = std::numeric_limits<double>::infinity();
-  /// Smallest barrier value h_i = |p - c_i|^2 - D_i^2 over all obstacles over
-  /// [t0, t1] (continuous time). +inf without obstacles.
+  /// Smallest barrier value h_i over all barriers over [t0, t1] (continuous
+  /// time). +inf without barriers.
   double min_h = std::numeric_limits<double>::infinity();
   /// Time of the first entry into any obstacle within [t0, t1]; NaN when
   /// `entered` is false. A segment that starts inside an obstacle (h < 0), or on
@@ -36,7 +39,9 @@ class CvodeIntegrator {
  public:
   /// Creates the CVODE solver once. Throws hocbf::RuntimeFailure when CVODE
   /// rejects the settings (e.g. non-positive tolerances).
-  CvodeIntegrator(const config::SimulationConfig& sim, std::vector<config::Obstacle> obstacles);
+  /// SYSTEM must outlive the integrator.
+  CvodeIntegrator(const SimulationSettings& sim, const model::System& system,
+                  std::vector<barrier::AnyBarrier> barriers);
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
@@ -45,8 +50,8 @@ class CvodeIntegrator {
   /// hocbf::RuntimeFailure with the CVODE function, flag name and message on any
   /// failed return code (the integrator stays usable afterwards). Allocates no
   /// heap memory on success. The reference stays valid until the next call.
-  const SegmentResult& advance(double t0, double t1, const Eigen::Ref<const State>& x0,
-                               const Eigen::Ref<const Input>& u);
+  const SegmentResult& advance(double t0, double t1, const StateVector& x0,
+                               const InputVector& u);
 
  private:
   struct Impl;

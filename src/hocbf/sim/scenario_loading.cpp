@@ -1,9 +1,8 @@
 #include "hocbf/sim/scenario_loading.hpp"
 
 #include "hocbf/config/scenario_reader.hpp"
-#include "hocbf/control/performance_controller.hpp"
 #include "hocbf/errors.hpp"
-#include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace hocbf::sim {
 
@@ -12,8 +11,8 @@ LoadedScenario validate_document(config::YamlDocument& document, config::Diagnos
   loaded.scenario = config::read_scenario(document, diagnostics);
   // The math-dependent checks only make sense on a structurally valid scenario.
   if (diagnostics.ok()) {
-    control::validate_controller(loaded.scenario, diagnostics);
-    filter::validate_filter(loaded.scenario, diagnostics);
+    systems::validate_controller(loaded.scenario, diagnostics);
+    systems::validate_filter(loaded.scenario, diagnostics);
   }
   if (!diagnostics.ok()) throw InputError(config::format_errors(document, diagnostics));
   for (const auto& w : diagnostics.warnings()) loaded.warnings.push_back(document.format(w));

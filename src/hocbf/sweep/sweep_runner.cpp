@@ -28,7 +28,7 @@ std::vector<RunOutcome> run_sweep(const SweepPlan& plan, int begin, int end, int
         sim::ClosedLoop loop(run.scenario);
         const sim::RunResult result = loop.run();
         outcome.summary = result.summary;
-        if (plan.sweep.keep_trajectories) outcome.trajectory_csv = io::trajectory_csv(result);
+        if (plan.sweep.keep_trajectories) outcome.trajectory_csv = io::trajectory_csv(result, run.scenario.system_model());
         outcome.ok = true;
       } catch (const std::exception& e) {
         outcome.ok = false;

@@ -1,4 +1,4 @@
-#include "hocbf/control/go_to_goal_controller.hpp"
+#include "hocbf/control/go_to_goal_law.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +7,7 @@
 
 namespace hocbf::control {
 
-GoToGoalController::GoToGoalController(const config::ControllerConfig& config,
-                                       const config::InputBounds& bounds, double approach_distance)
-    : config_(config), bounds_(bounds), approach_distance_(approach_distance) {}
-
-Input go_to_goal_input(const config::ControllerConfig& config, const config::InputBounds& bounds,
+Input go_to_goal_input(const ControllerSettings& config, const model::InputBounds& bounds,
                        double approach_distance, const Eigen::Ref<const State>& x) {
   const Vec2 to_goal = config.goal - x.head<2>();
   const double v_ref = reference_speed(to_goal.squaredNorm(), config.speed_ref, approach_distance);
@@ -25,16 +21,6 @@ Input go_to_goal_input(const config::ControllerConfig& config, const config::Inp
   const double turn_scale = config.speed_ref > 0.0 ? v_ref / config.speed_ref : 0.0;
   const Input u(config.k_speed * (v_des - x(2)), config.k_heading * turn_scale * heading_error);
   return u.cwiseMax(bounds.lo).cwiseMin(bounds.hi);
-}
-
-ControllerOutput GoToGoalController::compute(double /*t*/, const Eigen::Ref<const State>& x_hat) {
-  ControllerOutput out;
-  out.u = go_to_goal_input(config_, bounds_, approach_distance_, x_hat);
-  if (!out.u.allFinite()) {
-    out.u = Input::Zero().cwiseMax(bounds_.lo).cwiseMin(bounds_.hi);
-    out.status = ControllerStatus::kFallback;
-  }
-  return out;
 }
 
 }  // namespace hocbf::control

@@ -1,0 +1,120 @@
+#pragma once
+// Every barrier kind, behind one value type. Adding a kind: write its struct
+// (value<S>(x), distance(x), fields(), make(); see circle_barrier.hpp) and add
+// it to BarrierKinds below. The reader, the validation, the filter, the
+// integrator's collision events and the outputs then know it.
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "hocbf/barrier/acc_headway_barrier.hpp"
+#include "hocbf/barrier/barrier_fields.hpp"
+#include "hocbf/barrier/circle_barrier.hpp"
+#include "hocbf/barrier/ellipse_barrier.hpp"
+#include "hocbf/barrier/half_plane_barrier.hpp"
+#include "hocbf/barrier/raw_state.hpp"
+#include "hocbf/barrier/state_bound_barrier.hpp"
+#include "hocbf/model/system.hpp"
+
+namespace hocbf::barrier {
+
+template <class... Kinds>
+struct KindList {
+  using Variant = std::variant<Kinds...>;
+};
+
+/// The registered kinds (the registration line).
+using BarrierKinds = KindList<CircleBarrier, EllipseBarrier, HalfPlaneBarrier, StateBoundBarrier,
+                              AccHeadwayBarrier>;
+
+/// One barrier of any kind; a barrier for DerivativeChain like each kind.
+class AnyBarrier {
+ public:
+  AnyBarrier() = default;
+  template <class Kind, class = std::enable_if_t<!std::is_same_v<std::decay_t<Kind>, AnyBarrier>>>
+  AnyBarrier(Kind kind) : kind_(std::move(kind)) {}  // NOLINT: every kind converts
+
+  template <class S, class X>
+  S value(const X& x) const {
+    return std::visit([&](const auto& b) { return b.template value<S>(x); }, kind_);
+  }
+  /// h at a plain array of state values.
+  double value_at(const double* x) const { return value<double>(RawState{x}); }
+  /// The kind's distance to its boundary (see each kind; negative when unsafe).
+  double distance(const double* x) const {
+    return std::visit([&](const auto& b) { return b.distance(x); }, kind_);
+  }
+  const char* type() const {
+    return std::visit([](const auto& b) { return std::decay_t<decltype(b)>::kType; }, kind_);
+  }
+  template <class Kind>
+  const Kind* get_if() const {
+    return std::get_if<Kind>(&kind_);
+  }
+
+ private:
+  typename BarrierKinds::Variant kind_;
+};
+
+/// A kind's name and fields (for the reader and the README).
+struct KindInfo {
+  std::string type;
+  std::vector<FieldInfo> fields;
+};
+
+namespace detail {
+template <class... Kinds>
+std::vector<KindInfo> kind_infos(KindList<Kinds...>) {
+  return {KindInfo{Kinds::kType, Kinds::fields()}...};
+}
+template <class Kind, class... Rest>
+std::optional<BuildError> make_kind(const BarrierSpec& spec, const model::System& sys,
+                                    AnyBarrier& out, bool& known) {
+  if (spec.type == Kind::kType) {
+    known = true;
+    Kind k;
+    if (auto error = Kind::make(spec.values, sys, k)) return error;
+    out = AnyBarrier(std::move(k));
+    return std::nullopt;
+  }
+  if constexpr (sizeof...(Rest) > 0) {
+    return make_kind<Rest...>(spec, sys, out, known);
+  } else {
+    return std::nullopt;
+  }
+}
+template <class... Kinds>
+std::optional<BuildError> make_any(KindList<Kinds...>, const BarrierSpec& spec,
+                                   const model::System& sys, AnyBarrier& out, bool& known) {
+  return make_kind<Kinds...>(spec, sys, out, known);
+}
+}  // namespace detail
+
+inline const std::vector<KindInfo>& barrier_kinds() {
+  static const std::vector<KindInfo> kinds = detail::kind_infos(BarrierKinds{});
+  return kinds;
+}
+
+inline const KindInfo* find_barrier_kind(const std::string& type) {
+  for (const auto& k : barrier_kinds()) {
+    if (k.type == type) return &k;
+  }
+  return nullptr;
+}
+
+/// Builds SPEC (its values read as its kind's fields() say) for SYS.
+inline std::optional<BuildError> make_barrier(const BarrierSpec& spec, const model::System& sys,
+                                              AnyBarrier& out) {
+  bool known = false;
+  auto error = detail::make_any(BarrierKinds{}, spec, sys, out, known);
+  if (!known) {
+    std::string all;
+    for (const auto& k : barrier_kinds()) all += (all.empty() ? "" : ", ") + k.type;
+    return BuildError{"type", "unknown barrier kind '" + spec.type + "'", "one of: " + all};
+  }
+  return error;
+}
+
+}  // namespace hocbf::barrier

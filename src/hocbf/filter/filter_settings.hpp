@@ -1,0 +1,30 @@
+#pragma once
+// filter.*: the safety filter's type and settings (docs/filters.md).
+#include <vector>
+
+#include "hocbf/barrier/class_k.hpp"
+#include "hocbf/robust/lipschitz_settings.hpp"
+
+namespace hocbf::filter {
+
+enum class FilterType { kNone, kCbf, kHocbf, kMrCbf, kHoMrCbf };
+
+enum class OnInfeasible { kLeastViolation, kPerformance, kBrake };
+
+struct FilterSettings {
+  FilterType type = FilterType::kNone;
+  barrier::ClassKSettings class_k;
+  double epsilon = 0.0;  ///< the error bound the filter assumes (units of the error components)
+  /// State components the measurement error touches (indices into the state).
+  std::vector<int> error_components{0, 1};
+  bool allow_unsafe_start = false;
+  robust::LipschitzSettings lipschitz;
+  OnInfeasible on_infeasible = OnInfeasible::kLeastViolation;
+  double tolerance = 1e-10;  ///< SLSQP tolerance on u
+  int max_iterations = 200;
+};
+
+/// mr-cbf and ho-mr-cbf: the types that use eps.
+inline bool is_robust(FilterType t) { return t == FilterType::kMrCbf || t == FilterType::kHoMrCbf; }
+
+}  // namespace hocbf::filter

@@ -1,0 +1,125 @@
+#include "hocbf/filter/filter_settings_check.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace hocbf::filter {
+namespace {
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+
+bool check_class_k(const barrier::ClassKSettings& k, Diagnostics& d) {
+  bool ok = true;
+  if (k.penalty.empty()) {
+    d.error("filter.class_k.penalty", "no penalty given",
+            "a positive number, or a list with one per order");
+    ok = false;
+  }
+  for (size_t j = 0; j < k.penalty.size(); ++j) {
+    if (!(std::isfinite(k.penalty[j]) && k.penalty[j] > 0.0)) {
+      const std::string path = k.penalty.size() == 1
+                                   ? std::string("filter.class_k.penalty")
+                                   : "filter.class_k.penalty." + std::to_string(j);
+      d.error(path, "penalty " + num(k.penalty[j]) + " does not make a class-K function",
+              "a finite number > 0");
+      ok = false;
+    }
+  }
+  if (k.type == barrier::ClassKType::kPower && !(std::isfinite(k.exponent) && k.exponent >= 1.0)) {
+    d.error("filter.class_k.exponent",
+            "exponent " + num(k.exponent) +
+                ": below 1 the chain's derivatives of alpha are unbounded at psi = 0",
+            "a finite number >= 1");
+    ok = false;
+  }
+  return ok;
+}
+
+bool check_robust_settings(const FilterSettings& f, int state_dim, Diagnostics& d) {
+  bool ok = true;
+  const auto& c = f.error_components;
+  std::set<int> seen;
+  bool components_ok = !c.empty() && c.size() <= 4;
+  for (int i : c) components_ok = components_ok && i >= 0 && i < state_dim && seen.insert(i).second;
+  if (!components_ok) {
+    d.error("filter.error_components", "not a list of distinct state components",
+            "1 to 4 distinct state names (or indices below " + std::to_string(state_dim) + ")");
+    ok = false;
+  }
+  const auto& l = f.lipschitz;
+  if (l.mode == robust::LipschitzMode::kManual) {
+    if (!(std::isfinite(l.l_sum) && l.l_sum >= 0.0)) {
+      d.error("filter.lipschitz.l_sum", "L_sum " + num(l.l_sum) + " is not a Lipschitz constant",
+              "a finite number >= 0");
+      ok = false;
+    }
+    if (!(std::isfinite(l.l_g) && l.l_g >= 0.0)) {
+      d.error("filter.lipschitz.l_g", "L_g " + num(l.l_g) + " is not a Lipschitz constant",
+              "a finite number >= 0");
+      ok = false;
+    }
+  }
+  // The samples also serve the start check in manual mode.
+  if (l.samples < 1) {
+    d.error("filter.lipschitz.samples", "need at least one sample of the eps-ball",
+            "an integer >= 1");
+    ok = false;
+  }
+  if (!(std::isfinite(l.safety_factor) && l.safety_factor >= 1.0)) {
+    d.error("filter.lipschitz.safety_factor",
+            "safety factor " + num(l.safety_factor) + " would shrink the sampled estimate",
+            "a finite number >= 1");
+    ok = false;
+  }
+  return ok;
+}
+
+}  // namespace
+
+const char* filter_type_name(FilterType t) {
+  switch (t) {
+    case FilterType::kNone:
+      return "none";
+    case FilterType::kCbf:
+      return "cbf";
+    case FilterType::kHocbf:
+      return "hocbf";
+    case FilterType::kMrCbf:
+      return "mr-cbf";
+    case FilterType::kHoMrCbf:
+      return "ho-mr-cbf";
+  }
+  return "?";
+}
+
+bool check_filter_settings(const FilterSettings& f, int state_dim, Diagnostics& d) {
+  const bool robust = is_robust(f.type);
+  const std::string type = filter_type_name(f.type);
+  bool ok = check_class_k(f.class_k, d);
+  if (!(std::isfinite(f.epsilon) && f.epsilon >= 0.0)) {
+    d.error("filter.epsilon", "error bound " + num(f.epsilon) + " is not a distance",
+            "a finite number >= 0 (m)");
+    ok = false;
+  } else if (!robust && f.epsilon > 0.0) {
+    d.warning("filter.epsilon", "ignored by `" + type + "`: only mr-cbf and ho-mr-cbf use it");
+  }
+  if (!(std::isfinite(f.tolerance) && f.tolerance > 0.0)) {
+    d.error("filter.tolerance", "SLSQP tolerance " + num(f.tolerance) + " cannot be met",
+            "a finite number > 0");
+    ok = false;
+  }
+  if (f.max_iterations < 1) {
+    d.error("filter.max_iterations", "SLSQP needs at least one evaluation", "an integer >= 1");
+    ok = false;
+  }
+  if (robust) ok = check_robust_settings(f, state_dim, d) && ok;
+  return ok;
+}
+
+}  // namespace hocbf::filter

@@ -1,0 +1,19 @@
+#pragma once
+// The one place where the rules on filter.* settings live (the README's
+// table says the same): every check that needs no system, barrier or state.
+// validate_filter runs it first; the safety filter's constructor relies on it.
+#include <string>
+
+#include "hocbf/diagnostics.hpp"
+#include "hocbf/filter/filter_settings.hpp"
+
+namespace hocbf::filter {
+
+/// "none", "cbf", "hocbf", "mr-cbf", "ho-mr-cbf".
+const char* filter_type_name(FilterType type);
+
+/// Checks F for a system of STATE_DIM states; false (with the errors in D)
+/// when a rule is broken. Warns when epsilon is set but unused.
+bool check_filter_settings(const FilterSettings& f, int state_dim, Diagnostics& d);
+
+}  // namespace hocbf::filter

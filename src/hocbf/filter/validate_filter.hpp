@@ -1,0 +1,119 @@
+#pragma once
+// The filter checks that need the math, for system Sys: the filter type
+// applies to every barrier's relative degree, penalty list lengths match it,
+// analytic Lipschitz constants exist for every pair, and the start lies in
+// every S_i (an error unless filter.allow_unsafe_start, then a warning).
+// Errors name the key path. The rules on single settings (ranges) are
+// FilterSettings' own (filter_settings_check.hpp) and run first.
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hocbf/barrier/barrier_kinds.hpp"
+#include "hocbf/diagnostics.hpp"
+#include "hocbf/filter/filter_settings.hpp"
+#include "hocbf/filter/filter_settings_check.hpp"
+#include "hocbf/filter/named_barrier.hpp"
+#include "hocbf/filter/system_filter_problem.hpp"
+#include "hocbf/model/input_bounds.hpp"
+#include "hocbf/robust/analytic_lipschitz.hpp"
+
+namespace hocbf::filter {
+
+namespace detail {
+inline std::string num(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+inline std::string kind_words(const barrier::AnyBarrier& b) {
+  return std::string("the ") + b.type() + " barrier";
+}
+}  // namespace detail
+
+template <class Sys>
+void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
+                     const FilterSettings& f, const model::InputBounds& bounds,
+                     const StateVector& x0_in, Diagnostics& d) {
+  if (f.type == FilterType::kNone) return;
+  const std::string type = filter_type_name(f.type);
+  const bool robust = is_robust(f.type);
+  const bool first_order = f.type == FilterType::kCbf || f.type == FilterType::kMrCbf;
+  if (!check_filter_settings(f, Sys::kStateDim, d)) return;  // the chain needs valid settings
+
+  using Problem = SystemFilterProblem<Sys>;
+  const barrier::ClassK k(f.class_k);
+  const typename Problem::StateFixed x0 = x0_in;
+  std::vector<barrier::AnyBarrier> plain;
+  for (const NamedBarrier& nb : barriers) {
+    const int m = Problem::find_relative_degree(sys, nb.barrier, k, x0);
+    if (m == 0) {
+      d.error(nb.path,
+              "the input never reaches this barrier (Lg Lf^k h = 0 for every k < " +
+                  std::to_string(barrier::kMaxRelativeDegree) + ")",
+              "a barrier of relative degree 1 to " + std::to_string(barrier::kMaxRelativeDegree));
+      return;
+    }
+    if (first_order && m != 1) {
+      d.error("filter.type",
+              "`" + type + "` needs relative degree 1, but " + detail::kind_words(nb.barrier) +
+                  " of " + nb.path + " has relative degree " + std::to_string(m) +
+                  " with model " + Sys::kType + ": Lg h is identically 0 (no input moves it " +
+                  "directly)",
+              robust ? "ho-mr-cbf" : "hocbf");
+      return;
+    }
+    const size_t n_pen = f.class_k.penalty.size();
+    if (n_pen != 1 && n_pen != static_cast<size_t>(m)) {
+      d.error("filter.class_k.penalty",
+              std::to_string(n_pen) + " penalties for relative degree " + std::to_string(m),
+              "1 (every order) or " + std::to_string(m) + " (one per order)");
+      return;
+    }
+    if (robust && f.lipschitz.mode == robust::LipschitzMode::kAnalytic) {
+      const std::string why =
+          robust::analytic_unavailable<Sys>(nb.barrier, f.class_k.type, f.error_components, m);
+      if (!why.empty()) {
+        d.error("filter.lipschitz.mode", why + " (" + nb.path + ")",
+                "lipschitz.mode sampled or manual");
+        return;
+      }
+    }
+    plain.push_back(nb.barrier);
+  }
+
+  // The guarantee needs the start inside every S_k = {psi_k >= 0}, k < m; for
+  // the robust filters, for every state the true one can be: psi_k(x0) -
+  // eps L[psi_k] >= 0 with L[psi_k] the local Lipschitz constant over the
+  // eps-ball (analytic mode: exact bounds; otherwise the sampled estimate).
+  const Problem problem(sys, plain, f, bounds, x0_in);
+  const double eps = problem.filter_epsilon();
+  for (int i = 0; i < problem.barrier_count(); ++i) {
+    const auto t = problem.terms(i, x0_in, 0.0);
+    const auto lpsi = robust && eps > 0.0 ? problem.psi_lipschitz(i, x0_in, eps)
+                                          : std::array<double, barrier::kMaxRelativeDegree>{};
+    for (int kk = 0; kk < t.relative_degree; ++kk) {
+      const double worst = t.psi[kk] - eps * lpsi[kk];
+      if (worst >= 0.0) continue;
+      std::string what = "the start is outside S_" + std::to_string(kk) + " of " +
+                         barriers[static_cast<size_t>(i)].label + ": psi_" + std::to_string(kk) +
+                         "(x0) = " + detail::num(t.psi[kk]);
+      if (robust && eps > 0.0) {
+        what += ", and psi_" + std::to_string(kk) + "(x0) - eps L[psi_" + std::to_string(kk) +
+                "] = " + detail::num(worst) + " (a state within eps = " + detail::num(eps) +
+                " of x0 may be)";
+      }
+      if (f.allow_unsafe_start) {
+        d.warning("initial_state", what + "; the safety guarantee does not hold");
+      } else {
+        d.error("initial_state", what,
+                "psi_k(x0) >= 0 for every k < m (or filter.allow_unsafe_start: true)");
+      }
+    }
+  }
+}
+
+}  // namespace hocbf::filter

@@ -1,0 +1,162 @@
+#pragma once
+// A system: a control-affine model x' = f(x) + g(x) u.
+//
+// Each system is written once as a struct templated on the scalar (see
+// unicycle.hpp for the pattern), so that every derivative the simulator needs
+// (the barrier chain's Lie derivatives, the MPC's Jacobians, the estimators'
+// Jacobians) comes from automatic differentiation of the same code. A system
+// struct provides:
+//
+//   static constexpr const char* kType;        // model.type in a scenario
+//   static constexpr int kStateDim, kInputDim; // at most kMaxStateDim / kMaxInputDim
+//   static constexpr int kPositionX, kPositionY; // planar position components, or -1
+//   template <class S> using StateT / InputT / InputMatrixT;
+//   static std::vector<VariableInfo> state_info(), input_info();
+//   static std::vector<ParameterInfo> parameter_info();
+//   explicit Sys(const std::vector<double>& parameters);  // parameter_info() order
+//   template <class S> StateT<S> drift(const StateT<S>& x) const;
+//   template <class S> InputMatrixT<S> input_matrix(const StateT<S>& x) const;
+//   std::vector<double> default_initial_state() const;       // state_info() order
+//   std::vector<double> default_input_lower() const, default_input_upper() const;
+//   std::vector<int> default_error_components() const;       // what sensing errors touch
+//   std::vector<double> parameters() const;                  // as given
+//
+// and optionally `template <class S> S speed(const StateT<S>& x) const` (the
+// MPC's speed term) when the speed is a function of the state.
+//
+// Everything else in the simulator reaches a system through the runtime
+// interface below, which SystemModel<Sys> implements once for every
+// registered system (systems/system_registry.cpp).
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hocbf/model/variable_info.hpp"
+#include "hocbf/types.hpp"
+
+namespace hocbf::model {
+
+/// The runtime face of a system: immutable once built.
+class System {
+ public:
+  virtual ~System() = default;
+
+  virtual const char* type() const = 0;
+  virtual int state_dim() const = 0;
+  virtual int input_dim() const = 0;
+  virtual const std::vector<VariableInfo>& states() const = 0;
+  virtual const std::vector<VariableInfo>& inputs() const = 0;
+  virtual const std::vector<ParameterInfo>& parameter_info() const = 0;
+  /// The parameter values the system was built with (parameter_info() order).
+  virtual const std::vector<double>& parameters() const = 0;
+  /// The value of the parameter NAME; throws std::out_of_range for no such name.
+  double parameter(const std::string& name) const;
+
+  /// Planar position components [x, y], or -1 when the system has none.
+  virtual int position_x() const = 0;
+  virtual int position_y() const = 0;
+  bool planar() const { return position_x() >= 0 && position_y() >= 0; }
+
+  /// x' = f(x) + g(x) u at (x, u); arrays of state_dim() and input_dim() values.
+  virtual void dynamics(const double* x, const double* u, double* x_dot) const = 0;
+  /// f(x) (state_dim() values) and g(x) (state_dim() x input_dim(), column-major).
+  virtual void drift(const double* x, double* f) const = 0;
+  virtual void input_matrix(const double* x, double* g) const = 0;
+
+  virtual StateVector default_initial_state() const = 0;
+  virtual InputVector default_input_lower() const = 0;
+  virtual InputVector default_input_upper() const = 0;
+  virtual std::vector<int> default_error_components() const = 0;
+
+  int state_index(const std::string& name) const { return index_of(states(), name); }
+  int input_index(const std::string& name) const { return index_of(inputs(), name); }
+
+  StateVector dynamics(const StateVector& x, const InputVector& u) const {
+    StateVector dx(state_dim());
+    dynamics(x.data(), u.data(), dx.data());
+    return dx;
+  }
+};
+
+/// System for one registered system struct Sys.
+template <class Sys>
+class SystemModel final : public System {
+ public:
+  using StateFixed = typename Sys::template StateT<double>;
+  using InputFixed = typename Sys::template InputT<double>;
+
+  explicit SystemModel(const std::vector<double>& parameters)
+      : sys_(parameters),
+        states_(Sys::state_info()),
+        inputs_(Sys::input_info()),
+        parameter_info_(Sys::parameter_info()),
+        parameters_(sys_.parameters()) {}
+
+  /// The typed system, for the components templated on it.
+  const Sys& typed() const { return sys_; }
+
+  const char* type() const override { return Sys::kType; }
+  int state_dim() const override { return Sys::kStateDim; }
+  int input_dim() const override { return Sys::kInputDim; }
+  const std::vector<VariableInfo>& states() const override { return states_; }
+  const std::vector<VariableInfo>& inputs() const override { return inputs_; }
+  const std::vector<ParameterInfo>& parameter_info() const override { return parameter_info_; }
+  const std::vector<double>& parameters() const override { return parameters_; }
+  int position_x() const override { return Sys::kPositionX; }
+  int position_y() const override { return Sys::kPositionY; }
+
+  void dynamics(const double* x, const double* u, double* x_dot) const override {
+    const Eigen::Map<const StateFixed> xs(x);
+    const Eigen::Map<const InputFixed> us(u);
+    Eigen::Map<StateFixed> out(x_dot);
+    out = sys_.template dynamics<double>(xs, us);
+  }
+  void drift(const double* x, double* f) const override {
+    const Eigen::Map<const StateFixed> xs(x);
+    Eigen::Map<StateFixed> out(f);
+    out = sys_.template drift<double>(xs);
+  }
+  void input_matrix(const double* x, double* g) const override {
+    const Eigen::Map<const StateFixed> xs(x);
+    Eigen::Map<typename Sys::template InputMatrixT<double>> out(g);
+    out = sys_.template input_matrix<double>(xs);
+  }
+
+  StateVector default_initial_state() const override {
+    return to_vector<StateVector>(sys_.default_initial_state());
+  }
+  InputVector default_input_lower() const override {
+    return to_vector<InputVector>(sys_.default_input_lower());
+  }
+  InputVector default_input_upper() const override {
+    return to_vector<InputVector>(sys_.default_input_upper());
+  }
+  std::vector<int> default_error_components() const override {
+    return sys_.default_error_components();
+  }
+
+ private:
+  template <class V>
+  static V to_vector(const std::vector<double>& values) {
+    V v(static_cast<Eigen::Index>(values.size()));
+    for (std::size_t i = 0; i < values.size(); ++i) v(static_cast<Eigen::Index>(i)) = values[i];
+    return v;
+  }
+
+  Sys sys_;
+  std::vector<VariableInfo> states_;
+  std::vector<VariableInfo> inputs_;
+  std::vector<ParameterInfo> parameter_info_;
+  std::vector<double> parameters_;
+};
+
+inline double System::parameter(const std::string& name) const {
+  const auto& info = parameter_info();
+  for (std::size_t i = 0; i < info.size(); ++i) {
+    if (info[i].name == name) return parameters()[i];
+  }
+  throw std::out_of_range("system " + std::string(type()) + " has no parameter " + name);
+}
+
+}  // namespace hocbf::model

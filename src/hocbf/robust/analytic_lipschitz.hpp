@@ -1,0 +1,110 @@
+#pragma once
+// Which (system, barrier kind) pairs have analytic Lipschitz constants
+// (lipschitz.hpp, derived in docs/math.md), and the dispatch to them. Every
+// other pair uses filter.lipschitz.mode sampled or manual; asking for
+// analytic there is refused with the reason (analytic_unavailable).
+#include <algorithm>
+#include <array>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "hocbf/barrier/barrier_kinds.hpp"
+#include "hocbf/barrier/class_k.hpp"
+#include "hocbf/model/adaptive_cruise.hpp"
+#include "hocbf/model/double_integrator.hpp"
+#include "hocbf/model/unicycle.hpp"
+#include "hocbf/robust/lipschitz.hpp"
+
+namespace hocbf::robust {
+
+namespace detail {
+inline bool same_components(std::vector<int> a, std::vector<int> b) {
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b;
+}
+}  // namespace detail
+
+/// Empty when analytic constants exist for barrier B of system Sys with
+/// class-K type TYPE, error components COMPONENTS and relative degree M;
+/// otherwise why not (one sentence, for the validation message).
+template <class Sys>
+std::string analytic_unavailable(const barrier::AnyBarrier& b, barrier::ClassKType type,
+                                 const std::vector<int>& components, int m) {
+  if (type != barrier::ClassKType::kLinear) {
+    return "analytic Lipschitz constants are derived for linear class-K functions only, and "
+           "filter.class_k.type is power";
+  }
+  const bool circle = b.get_if<barrier::CircleBarrier>() != nullptr;
+  if constexpr (std::is_same_v<Sys, model::Unicycle> ||
+                std::is_same_v<Sys, model::DoubleIntegrator>) {
+    if (!circle) {
+      return std::string("analytic Lipschitz constants are derived for circles only with ") +
+             Sys::kType + ", and this barrier is a " + b.type();
+    }
+    if (!detail::same_components(components, {Sys::kPositionX, Sys::kPositionY})) {
+      return "analytic Lipschitz constants are derived for a position-only error, and "
+             "filter.error_components is not the position";
+    }
+    if (m != 2) return "analytic Lipschitz constants are derived for relative degree 2";
+    return {};
+  } else if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
+    if (b.get_if<barrier::AccHeadwayBarrier>() == nullptr) {
+      return std::string("analytic Lipschitz constants of acc are derived for the acc_headway "
+                         "barrier only, and this barrier is a ") +
+             b.type();
+    }
+    if (components != std::vector<int>{2}) {
+      return "analytic Lipschitz constants of acc are derived for an error on the gap z only";
+    }
+    if (m != 1) return "analytic Lipschitz constants of acc are derived for relative degree 1";
+    return {};
+  } else {
+    return std::string("no analytic Lipschitz constants are derived for model ") + Sys::kType;
+  }
+}
+
+/// L_sum and L_g over the eps-ball around x_hat (the pair must be available).
+template <class Sys>
+LipschitzBounds analytic_bounds(const barrier::AnyBarrier& b, const barrier::ClassK& k,
+                                const typename Sys::template StateT<double>& x_hat, double eps) {
+  if constexpr (std::is_same_v<Sys, model::Unicycle>) {
+    const auto* c = b.get_if<barrier::CircleBarrier>();
+    return analytic_unicycle_circle(x_hat, c->center, k.penalty(1), k.penalty(2), eps);
+  } else if constexpr (std::is_same_v<Sys, model::DoubleIntegrator>) {
+    const auto* c = b.get_if<barrier::CircleBarrier>();
+    return analytic_double_integrator_circle(x_hat, c->center, k.penalty(1), k.penalty(2), eps);
+  } else if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
+    return analytic_acc_headway_gap(k.penalty(1));
+  } else {
+    (void)b, (void)k, (void)x_hat, (void)eps;
+    return {};
+  }
+}
+
+/// Lipschitz constants of psi_0..psi_{m-1} over the eps-ball (same pairs).
+template <class Sys>
+std::array<double, barrier::kMaxRelativeDegree> analytic_psi_bounds(
+    const barrier::AnyBarrier& b, const barrier::ClassK& k,
+    const typename Sys::template StateT<double>& x_hat, double eps) {
+  std::array<double, barrier::kMaxRelativeDegree> out{};
+  if constexpr (std::is_same_v<Sys, model::Unicycle>) {
+    const auto* c = b.get_if<barrier::CircleBarrier>();
+    const auto a = analytic_unicycle_circle_psi(x_hat, c->center, k.penalty(1), eps);
+    out[0] = a[0];
+    out[1] = a[1];
+  } else if constexpr (std::is_same_v<Sys, model::DoubleIntegrator>) {
+    const auto* c = b.get_if<barrier::CircleBarrier>();
+    const auto a = analytic_double_integrator_circle_psi(x_hat, c->center, k.penalty(1), eps);
+    out[0] = a[0];
+    out[1] = a[1];
+  } else if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
+    out[0] = 1.0;  // dh/dz = 1
+  } else {
+    (void)b, (void)k, (void)x_hat, (void)eps;
+  }
+  return out;
+}
+
+}  // namespace hocbf::robust

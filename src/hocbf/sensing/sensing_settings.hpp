@@ -1,0 +1,25 @@
+#pragma once
+// sensing.*: which error corrupts the measurement, on which state components.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace hocbf::sensing {
+
+enum class SensingErrorType { kNone, kConstantBias, kRandomBias, kUniformBall, kWorstCase };
+
+struct SensingSettings {
+  SensingErrorType type = SensingErrorType::kNone;
+  /// constant_bias: (state index, bias) pairs; estimate = true + bias on those
+  /// components. The unicycle's default is {x: 0, y: 0}.
+  std::vector<std::pair<int, double>> bias{{0, 0.0}, {1, 0.0}};
+  /// random_bias / uniform_ball / worst_case: the error's norm (in the units
+  /// of the components).
+  double magnitude = 0.0;
+  /// The state components the random and worst-case errors act on (the
+  /// system's default: the position of a planar system, the gap of acc).
+  std::vector<int> components{0, 1};
+  std::uint64_t seed = 1;
+};
+
+}  // namespace hocbf::sensing

@@ -1,0 +1,100 @@
+#include "hocbf/systems/system_registry.hpp"
+
+#include <stdexcept>
+
+#include "hocbf/control/mpc_algorithm.hpp"
+#include "hocbf/model/adaptive_cruise.hpp"
+#include "hocbf/model/double_integrator.hpp"
+#include "hocbf/model/dubins_car.hpp"
+#include "hocbf/model/unicycle.hpp"
+#include "hocbf/systems/system_components.hpp"
+
+namespace hocbf::systems {
+
+const std::vector<SystemEntry>& system_entries() {
+  // The registration lines: one a system.
+  static const std::vector<SystemEntry> entries = {
+      make_entry<model::Unicycle>("the paper's wheeled robot (eq. 17), x = [x, y, v, theta], "
+                                  "u = [a, omega]"),
+      make_entry<model::DoubleIntegrator>(
+          "a point mass in the plane, x = [x, y, vx, vy], u = [ax, ay]"),
+      make_entry<model::DubinsCar>(
+          "the constant-speed kinematic unicycle, x = [x, y, theta], u = [omega]"),
+      make_entry<model::AdaptiveCruise>(
+          "adaptive cruise control (Ames et al. 2014), x = [p, v, z], u = [F]"),
+  };
+  return entries;
+}
+
+const SystemEntry* find_system(const std::string& type) {
+  for (const auto& e : system_entries()) {
+    if (e.type == type) return &e;
+  }
+  return nullptr;
+}
+
+const SystemEntry& entry_for(const config::Scenario& scenario) {
+  const SystemEntry* e = find_system(scenario.model);
+  if (e == nullptr) throw std::invalid_argument("no registered system '" + scenario.model + "'");
+  return *e;
+}
+
+std::vector<filter::NamedBarrier> named_barriers(const config::Scenario& s) {
+  std::vector<filter::NamedBarrier> out;
+  const model::System& sys = s.system_model();
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const auto& o = s.obstacles[i];
+    out.push_back({barrier::CircleBarrier(o.center, o.radius, sys.position_x(), sys.position_y()),
+                   "obstacles." + std::to_string(i), "obstacle " + std::to_string(i)});
+  }
+  for (std::size_t i = 0; i < s.barriers.size(); ++i) {
+    barrier::AnyBarrier b;
+    if (auto error = barrier::make_barrier(s.barriers[i], sys, b)) {
+      throw std::invalid_argument("barriers." + std::to_string(i) + "." + error->field + ": " +
+                                  error->what);
+    }
+    out.push_back({b, "barriers." + std::to_string(i),
+                   "barrier " + std::to_string(i) + " (" + s.barriers[i].type + ")"});
+  }
+  return out;
+}
+
+std::vector<barrier::AnyBarrier> scenario_barriers(const config::Scenario& s) {
+  std::vector<barrier::AnyBarrier> out;
+  for (auto& nb : named_barriers(s)) out.push_back(std::move(nb.barrier));
+  return out;
+}
+
+std::unique_ptr<filter::FilterProblem> make_filter_problem(const config::Scenario& s) {
+  return entry_for(s).make_filter_problem(s);
+}
+std::unique_ptr<filter::SafetyFilter> make_safety_filter(const config::Scenario& s) {
+  return entry_for(s).make_safety_filter(s);
+}
+std::unique_ptr<control::PerformanceController> make_performance_controller(
+    const config::Scenario& s) {
+  return entry_for(s).make_controller(s);
+}
+std::unique_ptr<sensing::SensingModel> make_sensing_model(const config::Scenario& s) {
+  return sensing::make_sensing_model(s.sensing, scenario_barriers(s));
+}
+void validate_filter(const config::Scenario& s, Diagnostics& d) {
+  entry_for(s).validate_filter(s, d);
+}
+int barrier_relative_degree(const config::Scenario& s, int i) {
+  return entry_for(s).relative_degree(s, i);
+}
+
+void validate_controller(const config::Scenario& s, Diagnostics& d) {
+  const SystemEntry& e = entry_for(s);
+  control::validate_controller(s.controller, s.system_model(), d);
+  if (s.controller.type == control::ControllerType::kGoToGoal && !e.has_go_to_goal) {
+    d.error("controller.type", "go_to_goal has no law for model " + e.type, "mpc or clf_qp");
+  }
+  if (s.controller.type == control::ControllerType::kClfQp && !e.has_speed) {
+    d.error("controller.type", "clf_qp tracks a speed, and model " + e.type + " has none",
+            "mpc or go_to_goal");
+  }
+}
+
+}  // namespace hocbf::systems

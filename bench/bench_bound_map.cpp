@@ -16,7 +16,6 @@
 #include "hocbf/systems/system_registry.hpp"
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
-#include "hocbf/sim/obstacle_metrics.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
 
 namespace {
@@ -30,10 +29,16 @@ std::vector<hocbf::State> cells(const hocbf::config::Scenario& s, int count) {
   std::vector<hocbf::State> out;
   for (int j = 0; j < count; ++j) {
     for (int i = 0; i < count; ++i) {
-      const double x = g.x.min + (g.x.max - g.x.min) * i / (count - 1);
-      const double y = g.y.min + (g.y.max - g.y.min) * j / (count - 1);
-      if (hocbf::sim::min_barrier(s.obstacles, hocbf::Vec2(x, y)) < 0.0) continue;
-      out.emplace_back(x, y, g.v, g.theta);
+      const auto& gx = g.axes[0];
+      const auto& gy = g.axes[1];
+      const double x = gx.min + (gx.max - gx.min) * i / (count - 1);
+      const double y = gy.min + (gy.max - gy.min) * j / (count - 1);
+      bool inside = false;
+      for (const auto& o : s.obstacles) {
+        inside = inside || (hocbf::Vec2(x, y) - o.center).squaredNorm() < o.radius * o.radius;
+      }
+      if (inside) continue;
+      out.emplace_back(x, y, g.fixed(2), g.fixed(3));
     }
   }
   return out;

@@ -12,6 +12,7 @@
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
+#include "hocbf/model/unicycle.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
 
 namespace {
@@ -19,9 +20,14 @@ namespace {
 using hocbf::Input;
 using hocbf::State;
 
+const hocbf::model::System& unicycle() {
+  static const hocbf::model::SystemModel<hocbf::model::Unicycle> system(std::vector<double>{});
+  return system;
+}
+
 void BM_AdvanceOnePeriod(benchmark::State& state) {
-  hocbf::sim::CvodeIntegrator integ(hocbf::config::SimulationConfig{},
-                                    {hocbf::config::Obstacle{{10.0, 12.0}, 2.0}});
+  hocbf::sim::CvodeIntegrator integ(hocbf::config::SimulationConfig{}, unicycle(),
+                                    {hocbf::barrier::CircleBarrier({10.0, 12.0}, 2.0)});
   const State x0(0.0, 0.0, 2.0, 0.7853981633974483);
   const Input u(0.5, 0.1);
   long steps = 0;
@@ -37,8 +43,8 @@ BENCHMARK(BM_AdvanceOnePeriod);
 
 // The same period passing the obstacle's closest point, so a root return happens.
 void BM_AdvanceOnePeriodWithRoot(benchmark::State& state) {
-  hocbf::sim::CvodeIntegrator integ(hocbf::config::SimulationConfig{},
-                                    {hocbf::config::Obstacle{{5.0, 3.0}, 2.0}});
+  hocbf::sim::CvodeIntegrator integ(hocbf::config::SimulationConfig{}, unicycle(),
+                                    {hocbf::barrier::CircleBarrier({5.0, 3.0}, 2.0)});
   const State x0(4.95, 0.0, 2.0, 0.0);  // closest approach at t = 0.025
   const Input u = Input::Zero();
   for (auto _ : state) {
@@ -68,11 +74,12 @@ double us(Clock::time_point a, Clock::time_point b) {
 void BM_ClosedLoopStepFig2(benchmark::State& state) {
   const hocbf::config::Scenario scenario =
       hocbf::sim::load_scenario(HOCBF_SOURCE_DIR "/configs/paper/fig2_homrcbf.yaml", {}).scenario;
-  auto sensing = hocbf::sensing::make_sensing_model(scenario);
+  auto sensing = hocbf::systems::make_sensing_model(scenario);
   hocbf::sensing::PassThroughEstimator estimator;
   auto controller = hocbf::systems::make_performance_controller(scenario);
   auto filter = hocbf::systems::make_safety_filter(scenario);
-  hocbf::sim::CvodeIntegrator integrator(scenario.simulation, scenario.obstacles);
+  hocbf::sim::CvodeIntegrator integrator(scenario.simulation, scenario.system_model(),
+                                         hocbf::systems::scenario_barriers(scenario));
   const int steps = hocbf::sim::step_count(scenario.simulation);
   const double period = scenario.simulation.control_period;
 

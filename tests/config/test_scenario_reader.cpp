@@ -73,7 +73,7 @@ bound_map: {x: [0, 20, 50], y: [2, 22, 40], v: 10, theta: 3.14}
   EXPECT_EQ(s.obstacles[1].center, Vec2(-3, 4));
   EXPECT_EQ(s.sensing.seed, 42u);
   EXPECT_EQ(s.sensing.type, SensingErrorType::kConstantBias);
-  EXPECT_EQ(s.sensing.bias, Vec2(1, -0.5));
+  EXPECT_EQ(s.sensing.bias, (std::vector<std::pair<int, double>>{{0, 1.0}, {1, -0.5}}));
   EXPECT_EQ(s.controller.goal, Vec2(20, 25));
   EXPECT_EQ(s.controller.horizon, 15);
   EXPECT_EQ(s.controller.weights.goal, 2);
@@ -82,7 +82,7 @@ bound_map: {x: [0, 20, 50], y: [2, 22, 40], v: 10, theta: 3.14}
   EXPECT_EQ(s.filter.class_k.penalty, (std::vector<double>{1.5, 2}));
   EXPECT_EQ(s.filter.lipschitz.mode, LipschitzMode::kManual);
   EXPECT_EQ(s.filter.on_infeasible, OnInfeasible::kBrake);
-  EXPECT_EQ(s.bound_map.y.count, 40);
+  EXPECT_EQ(s.bound_map.axes[1].count, 40);
 }
 
 // Each bad-input class: the message must carry the key path and a location.
@@ -166,7 +166,7 @@ TEST(Overrides, SetAnyKeyWithTheSameValidation) {
   ASSERT_TRUE(r.ok) << r.errors;
   EXPECT_EQ(r.scenario.filter.class_k.penalty, std::vector<double>{2.0});
   EXPECT_EQ(r.scenario.obstacles[0].center, Vec2(5, 6));
-  EXPECT_EQ(r.scenario.sensing.bias.y(), -1.0);
+  EXPECT_EQ(r.scenario.sensing.bias[1], (std::pair<int, double>{1, -1.0}));
 
   r = read(base, {"obstacles.0.radius=-3"});
   EXPECT_FALSE(r.ok);

@@ -74,15 +74,15 @@ TEST(MpcAlgorithmNames, OnlyLocalGradientAlgorithmsWithBounds) {
 TEST(ValidateController, NamesTheOffendingKeys) {
   config::Scenario scenario = testing::paper_scenario();
   config::Diagnostics ok;
-  validate_controller(scenario, ok);
+  hocbf::systems::validate_controller(scenario, ok);
   EXPECT_TRUE(ok.ok());
 
   scenario.controller.algorithm = "LN_NELDERMEAD";
   scenario.controller.horizon = 0;
-  scenario.controller.weights.rate_a = -1.0;
+  scenario.controller.weights.rate[0] = -1.0;
   scenario.controller.max_time = 0.0;
   config::Diagnostics d;
-  validate_controller(scenario, d);
+  hocbf::systems::validate_controller(scenario, d);
   std::vector<std::string> paths;
   for (const auto& e : d.errors()) paths.push_back(e.path);
   EXPECT_EQ(paths, (std::vector<std::string>{"controller.algorithm", "controller.horizon",

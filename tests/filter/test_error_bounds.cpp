@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "../support/unicycle_filter.hpp"
 #include "hocbf/systems/system_registry.hpp"
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
@@ -103,7 +104,7 @@ TEST(ErrorBounds, EpsFeasibleSeparatesFeasibleFromInfeasible) {
     EXPECT_FALSE(p.feasibility(x, above).feasible);
     // independent check above the bound: no grid point of the box is feasible
     std::vector<hf::BarrierCondition> c(1);
-    p.conditions(x, above, c.data());
+    hocbf::testing::unicycle_problem(s)->conditions(x, above, c.data());
     double best = -1e300;
     for (int i = 0; i <= 100; ++i)
       for (int j = 0; j <= 100; ++j)

@@ -3,6 +3,8 @@
 // input box, and the MPC's prediction model against CVODE.
 #include <gtest/gtest.h>
 
+#include "../support/unicycle_fixtures.hpp"
+
 #include <cmath>
 
 #include "hocbf/control/rk4.hpp"
@@ -97,7 +99,7 @@ TEST(ClosedLoopMpc, InputsStayInTheBox) {
     const sim::RunResult r =
         run({std::string("filter.type=") + type, "input_bounds={a: [-2, 1], omega: [-0.4, 0.6]}"});
     for (const auto& row : r.trajectory) {
-      for (const Input* u : {&row.u, &row.u_perf}) {
+      for (const hocbf::InputVector* u : {&row.u, &row.u_perf}) {
         ASSERT_GE((*u)(0), -2.0) << type << " t=" << row.t;
         ASSERT_LE((*u)(0), 1.0) << type << " t=" << row.t;
         ASSERT_GE((*u)(1), -0.4) << type << " t=" << row.t;
@@ -114,7 +116,7 @@ TEST(MpcModel, Rk4PredictionAgreesWithCvode) {
   config::SimulationConfig sim;
   sim.rel_tol = 1e-11;
   sim.abs_tol = 1e-12;
-  sim::CvodeIntegrator cvode(sim, {});
+  sim::CvodeIntegrator cvode(sim, hocbf::testing::unicycle(), {});
   State x_rk4(0.0, 0.0, 2.0, 0.3);
   State x_cvode = x_rk4;
   const double dt = 0.1;

@@ -165,7 +165,8 @@ TEST(SensingModel, WorstCaseFollowsTheRobot) {
 }
 
 TEST(SensingModel, WorstCaseAtTheCentreIsDefined) {
-  const std::vector<config::Obstacle> obstacles{config::Obstacle{{1.0, 2.0}, 1.0}};
+  const std::vector<hocbf::barrier::CircleBarrier> obstacles{
+      hocbf::barrier::CircleBarrier({1.0, 2.0}, 1.0)};
   EXPECT_EQ(worst_case_error(Vec2(1.0, 2.0), obstacles, 0.3), Vec2(0.3, 0.0));
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/unicycle_fixtures.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 #include <atomic>
 #include <cstddef>
@@ -89,7 +90,7 @@ TEST(NoAllocation, MeasureDoesNotAllocate) {
     config::Scenario s;
     s.sensing.type = type;
     s.sensing.magnitude = 0.5;
-    auto model = sensing::make_sensing_model(s);
+    auto model = hocbf::systems::make_sensing_model(s);
     const long before = allocations();
     State sum = State::Zero();
     for (int k = 0; k < 1000; ++k) sum += model->measure(State(0.01 * k, 0.0, 1.0, 0.0));

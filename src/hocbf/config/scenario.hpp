@@ -11,6 +11,7 @@
 #include "hocbf/analysis/bound_map_settings.hpp"
 #include "hocbf/barrier/barrier_fields.hpp"
 #include "hocbf/barrier/class_k.hpp"
+#include "hocbf/config/diagnostics.hpp"
 #include "hocbf/control/controller_settings.hpp"
 #include "hocbf/filter/filter_settings.hpp"
 #include "hocbf/model/input_bounds.hpp"

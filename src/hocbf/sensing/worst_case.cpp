@@ -7,6 +7,16 @@
 
 namespace hocbf::sensing {
 
+namespace {
+// Straight away from the circle's centre (+x at the centre itself).
+Vec2 away_from(const Vec2& p, const barrier::CircleBarrier& circle, double magnitude) {
+  const Vec2 away = p - circle.center;
+  const double norm = away.norm();
+  if (norm == 0.0) return Vec2(magnitude, 0.0);
+  return (magnitude / norm) * away;
+}
+}  // namespace
+
 Vec2 worst_case_error(const Vec2& p, const std::vector<barrier::CircleBarrier>& circles,
                       double magnitude) {
   const barrier::CircleBarrier* nearest = nullptr;
@@ -19,10 +29,7 @@ Vec2 worst_case_error(const Vec2& p, const std::vector<barrier::CircleBarrier>& 
     }
   }
   if (nearest == nullptr) return Vec2::Zero();  // no obstacle: nothing to hide from
-  const Vec2 away = p - nearest->center;
-  const double norm = away.norm();
-  if (norm == 0.0) return Vec2(magnitude, 0.0);
-  return (magnitude / norm) * away;
+  return away_from(p, *nearest, magnitude);
 }
 
 namespace {
@@ -55,7 +62,7 @@ ErrorVector worst_case_error(const StateVector& x, const std::vector<barrier::An
   const auto* circle = nearest->get_if<barrier::CircleBarrier>();
   if (circle != nullptr && dim == 2 && components[0] == circle->ix &&
       components[1] == circle->iy) {
-    const Vec2 w = worst_case_error(Vec2(x(circle->ix), x(circle->iy)), {*circle}, magnitude);
+    const Vec2 w = away_from(Vec2(x(circle->ix), x(circle->iy)), *circle, magnitude);
     e(0) = w.x();
     e(1) = w.y();
     return e;
@@ -67,7 +74,9 @@ ErrorVector worst_case_error(const StateVector& x, const std::vector<barrier::An
     for (int i = 0; i < x.size(); ++i) xd(i) = D(x(i), i == components[c] ? 1.0 : 0.0);
     e(c) = nearest->value<D>(xd).d;
   }
-  const double norm = e.norm();
+  double norm_sq = 0.0;  // by hand: GCC 12 misreads Eigen's vectorised norm here
+  for (int c = 0; c < dim; ++c) norm_sq += e(c) * e(c);
+  const double norm = std::sqrt(norm_sq);
   if (!(norm > 0.0) || !std::isfinite(norm)) {
     e.setZero();
     e(0) = magnitude;

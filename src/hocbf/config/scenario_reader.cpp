@@ -347,14 +347,8 @@ void apply_system_defaults(Scenario& s, const model::System& sys) {
   s.sensing.components = components;
   s.sensing.bias.clear();
   for (int c : components) s.sensing.bias.emplace_back(c, 0.0);
-  const int nu = sys.input_dim();
-  s.controller.weights.effort.assign(static_cast<std::size_t>(nu), 0.05);
-  s.controller.weights.rate.assign(static_cast<std::size_t>(nu), 0.1);
-  if (std::string(sys.type()) == "acc") {
-    // Forces in N: weights per N^2 that make 1000 N cost like 0.05 m/s^2.
-    s.controller.weights.effort.assign(1, 1e-8);
-    s.controller.weights.rate.assign(1, 1e-8);
-  }
+  s.controller.weights.effort = sys.default_effort_weights();
+  s.controller.weights.rate = sys.default_rate_weights();
   s.obstacles.clear();  // the paper's obstacle is the unicycle's default only
   s.bound_map.configured = false;
   s.bound_map.fixed = s.initial_state;

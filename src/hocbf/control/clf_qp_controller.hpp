@@ -18,23 +18,29 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "hocbf/barrier/dual.hpp"
 #include "hocbf/control/controller_settings.hpp"
 #include "hocbf/control/performance_controller.hpp"
-#include "hocbf/control/system_traits.hpp"
-#include "hocbf/model/adaptive_cruise.hpp"
+#include "hocbf/model/system_traits.hpp"
 #include "hocbf/model/input_bounds.hpp"
 
 namespace hocbf::control {
 
-/// The input weight w when controller.clf_qp.input_weight is not given:
-/// 2 / m^2 for acc (the demo's choice, which weighs the force in units of the
-/// acceleration it gives), 1 otherwise.
+template <class Sys, class = void>
+struct HasClfInputWeight : std::false_type {};
+template <class Sys>
+struct HasClfInputWeight<Sys,
+                         std::void_t<decltype(std::declval<const Sys&>().default_clf_input_weight())>>
+    : std::true_type {};
+
+/// The input weight w when controller.clf_qp.input_weight is not given: the
+/// system's default_clf_input_weight() (acc: 2 / m^2, the demo's choice), else 1.
 template <class Sys>
 double default_clf_input_weight(const Sys& sys) {
-  if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
-    return 2.0 / (sys.mass * sys.mass);
+  if constexpr (HasClfInputWeight<Sys>::value) {
+    return sys.default_clf_input_weight();
   } else {
     (void)sys;
     return 1.0;
@@ -43,7 +49,7 @@ double default_clf_input_weight(const Sys& sys) {
 
 template <class Sys>
 class ClfQpControllerT final : public PerformanceController {
-  static_assert(kHasSpeed<Sys>, "clf_qp needs a system with a speed");
+  static_assert(model::kHasSpeed<Sys>, "clf_qp needs a system with a speed");
 
  public:
   static constexpr int kN = Sys::kStateDim;

@@ -3,6 +3,7 @@
 // system's law of go_to_goal_law.hpp. A cheap baseline beside the MPC, and a
 // controller with no solver to fail.
 #include <Eigen/Core>
+#include <limits>
 
 #include "hocbf/control/controller_settings.hpp"
 #include "hocbf/control/go_to_goal_law.hpp"
@@ -30,7 +31,11 @@ class GoToGoalControllerT final : public PerformanceController {
 
   ControllerOutput compute(double /*t*/, const StateVector& x_hat) override {
     ControllerOutput out;
-    InputFixed u = go_to_goal_law(sys_, config_, lo_, hi_, approach_distance_, StateFixed(x_hat));
+    const StateFixed x = x_hat;
+    // A non-finite estimate must not reach the law: clipping would hide a NaN
+    // as a bound.
+    InputFixed u = x.allFinite() ? go_to_goal_law(sys_, config_, lo_, hi_, approach_distance_, x)
+                                 : InputFixed::Constant(std::numeric_limits<double>::quiet_NaN());
     if (!u.allFinite()) {
       u = InputFixed::Zero().cwiseMax(lo_).cwiseMin(hi_);
       out.status = ControllerStatus::kFallback;

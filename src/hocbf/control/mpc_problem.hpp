@@ -17,7 +17,7 @@
 #include "hocbf/control/controller_settings.hpp"
 #include "hocbf/control/goal_approach.hpp"
 #include "hocbf/control/rk4.hpp"
-#include "hocbf/control/system_traits.hpp"
+#include "hocbf/model/system_traits.hpp"
 #include "hocbf/model/unicycle.hpp"
 #include "hocbf/types.hpp"
 
@@ -121,11 +121,11 @@ using MpcProblem = MpcProblemT<model::Unicycle>;
 template <class Sys>
 template <class S>
 S MpcProblemT<Sys>::state_cost_rate(const typename Sys::template StateT<S>& x) const {
-  if constexpr (kPlanar<Sys>) {
+  if constexpr (model::kPlanar<Sys>) {
     const S dx = x(Sys::kPositionX) - p_.goal.x();
     const S dy = x(Sys::kPositionY) - p_.goal.y();
     const S d2 = dx * dx + dy * dy;
-    if constexpr (kHasSpeed<Sys>) {
+    if constexpr (model::kHasSpeed<Sys>) {
       // The cost sees a heading only through the dynamics: no wrapping problem.
       const S speed_error =
           sys_.template speed<S>(x) - reference_speed<S>(d2, p_.speed_ref, p_.approach_distance);
@@ -134,7 +134,7 @@ S MpcProblemT<Sys>::state_cost_rate(const typename Sys::template StateT<S>& x) c
     } else {
       return p_.weights.goal * goal_penalty<S>(d2, p_.approach_distance);
     }
-  } else if constexpr (kHasSpeed<Sys>) {
+  } else if constexpr (model::kHasSpeed<Sys>) {
     const S speed_error = sys_.template speed<S>(x) - p_.speed_ref;
     return p_.weights.speed * speed_error * speed_error;
   } else {
@@ -145,11 +145,11 @@ S MpcProblemT<Sys>::state_cost_rate(const typename Sys::template StateT<S>& x) c
 template <class Sys>
 template <class S>
 S MpcProblemT<Sys>::terminal_cost(const typename Sys::template StateT<S>& x) const {
-  if constexpr (kPlanar<Sys>) {
+  if constexpr (model::kPlanar<Sys>) {
     const S dx = x(Sys::kPositionX) - p_.goal.x();
     const S dy = x(Sys::kPositionY) - p_.goal.y();
     return p_.weights.terminal * goal_penalty<S>(dx * dx + dy * dy, p_.approach_distance);
-  } else if constexpr (kHasSpeed<Sys>) {
+  } else if constexpr (model::kHasSpeed<Sys>) {
     const S speed_error = sys_.template speed<S>(x) - p_.speed_ref;
     return p_.weights.terminal * speed_error * speed_error;
   } else {

@@ -21,6 +21,7 @@
 #include "hocbf/filter/filter_settings.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/filter/system_filter_problem.hpp"
+#include "hocbf/model/system_traits.hpp"
 
 namespace hocbf::filter {
 
@@ -38,7 +39,8 @@ class BarrierSafetyFilterT final : public SafetyFilter {
   BarrierSafetyFilterT(const Sys& sys, const std::vector<barrier::AnyBarrier>& barriers,
                        const FilterSettings& settings, const model::InputBounds& bounds,
                        const StateVector& probe_center, double control_period)
-      : problem_(sys, barriers, settings, bounds, probe_center),
+      : sys_(sys),
+        problem_(sys, barriers, settings, bounds, probe_center),
         solver_(problem_.barrier_count(), problem_.lower(), problem_.upper(), settings.tolerance,
                 settings.max_iterations),
         conditions_(static_cast<size_t>(problem_.barrier_count())),
@@ -60,6 +62,7 @@ class BarrierSafetyFilterT final : public SafetyFilter {
   InputFixed fallback(const StateFixed& x_hat, const InputFixed& u_box,
                       const InputFixed& least_violation) const;
 
+  Sys sys_;
   Problem problem_;
   Solver solver_;
   std::vector<Condition> conditions_;
@@ -78,13 +81,28 @@ typename BarrierSafetyFilterT<Sys>::InputFixed BarrierSafetyFilterT<Sys>::fallba
     case OnInfeasible::kPerformance:
       return u_box;
     case OnInfeasible::kBrake:
-      if constexpr (std::is_same_v<Sys, model::Unicycle>) {
-        // Decelerate towards v = 0 within one control period, hold the heading.
-        const double v = std::isfinite(x_hat(2)) ? x_hat(2) : 0.0;
+      if constexpr (model::kHasSpeed<Sys>) {
+        // Bring the speed s to 0 within one control period with the least
+        // input: s' = Lf s + Lg s u = -s / period (the unicycle: a = -v /
+        // period, omega = 0), clipped to the box.
+        if (!x_hat.allFinite()) return solver_.clip(InputFixed::Zero());
+        using D = barrier::Dual<double>;
+        const auto directional = [&](const StateFixed& dir) {
+          typename Sys::template StateT<D> xd;
+          for (int i = 0; i < Sys::kStateDim; ++i) xd(i) = D(x_hat(i), dir(i));
+          return sys_.template speed<D>(xd).d;
+        };
+        const double s = sys_.template speed<double>(x_hat);
+        const double lf = directional(sys_.template drift<double>(x_hat));
+        const auto g = sys_.template input_matrix<double>(x_hat);
+        InputFixed lg;
+        for (int j = 0; j < Sys::kInputDim; ++j) lg(j) = directional(StateFixed(g.col(j)));
         const double period = control_period_ > 0.0 ? control_period_ : 1.0;
-        return solver_.clip(InputFixed(-v / period, 0.0));
+        const double n2 = lg.squaredNorm();
+        if (!(n2 > 0.0)) return solver_.clip(InputFixed::Zero());
+        return solver_.clip(InputFixed(-lg * ((s / period + lf) / n2)));
       } else {
-        // No generic braking law: the input nearest zero in the box.
+        // No speed to bring down: the input nearest zero in the box.
         (void)x_hat;
         return solver_.clip(InputFixed::Zero());
       }

@@ -59,6 +59,13 @@ struct AdaptiveCruise {
   std::vector<double> default_input_upper() const { return {0.3 * mass * gravity}; }
   /// The radar's gap measurement is what an error corrupts.
   std::vector<int> default_error_components() const { return {2}; }
+  /// The force is in N: weights per N^2 that make 1000 N cost what 0.1 m/s^2 of
+  /// the point-mass systems does (docs/mpc.md).
+  std::vector<double> default_effort_weights() const { return {1e-8}; }
+  std::vector<double> default_rate_weights() const { return {1e-8}; }
+  /// clf_qp's input weight w = 2 / m^2 (the CBF-CLF-Helper demo): the force
+  /// weighed in units of the acceleration it gives.
+  double default_clf_input_weight() const { return 2.0 / (mass * mass); }
 
   /// Fr(v) in N.
   template <class S>

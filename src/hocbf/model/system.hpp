@@ -21,14 +21,19 @@
 //   std::vector<int> default_error_components() const;       // what sensing errors touch
 //   std::vector<double> parameters() const;                  // as given
 //
-// and optionally `template <class S> S speed(const StateT<S>& x) const` (the
-// MPC's speed term) when the speed is a function of the state.
+// and optionally
+//   template <class S> S speed(const StateT<S>& x) const;  // the MPC's speed term, clf_qp
+//   std::vector<double> default_effort_weights() const;    // the MPC's, one per input
+//   std::vector<double> default_rate_weights() const;      //   (default 0.05 and 0.1)
+//   double default_clf_input_weight() const;               // clf_qp's w (default 1)
 //
 // Everything else in the simulator reaches a system through the runtime
 // interface below, which SystemModel<Sys> implements once for every
 // registered system (systems/system_registry.cpp).
 #include <Eigen/Core>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -68,6 +73,9 @@ class System {
   virtual InputVector default_input_lower() const = 0;
   virtual InputVector default_input_upper() const = 0;
   virtual std::vector<int> default_error_components() const = 0;
+  /// The MPC's effort and rate weights when the scenario gives none.
+  virtual std::vector<double> default_effort_weights() const = 0;
+  virtual std::vector<double> default_rate_weights() const = 0;
 
   int state_index(const std::string& name) const { return index_of(states(), name); }
   int input_index(const std::string& name) const { return index_of(inputs(), name); }
@@ -78,6 +86,19 @@ class System {
     return dx;
   }
 };
+
+namespace detail {
+template <class Sys, class = void>
+struct HasEffortWeights : std::false_type {};
+template <class Sys>
+struct HasEffortWeights<Sys, std::void_t<decltype(std::declval<const Sys&>().default_effort_weights())>>
+    : std::true_type {};
+template <class Sys, class = void>
+struct HasRateWeights : std::false_type {};
+template <class Sys>
+struct HasRateWeights<Sys, std::void_t<decltype(std::declval<const Sys&>().default_rate_weights())>>
+    : std::true_type {};
+}  // namespace detail
 
 /// System for one registered system struct Sys.
 template <class Sys>
@@ -134,6 +155,20 @@ class SystemModel final : public System {
   }
   std::vector<int> default_error_components() const override {
     return sys_.default_error_components();
+  }
+  std::vector<double> default_effort_weights() const override {
+    if constexpr (detail::HasEffortWeights<Sys>::value) {
+      return sys_.default_effort_weights();
+    } else {
+      return std::vector<double>(static_cast<std::size_t>(Sys::kInputDim), 0.05);
+    }
+  }
+  std::vector<double> default_rate_weights() const override {
+    if constexpr (detail::HasRateWeights<Sys>::value) {
+      return sys_.default_rate_weights();
+    } else {
+      return std::vector<double>(static_cast<std::size_t>(Sys::kInputDim), 0.1);
+    }
   }
 
  private:

@@ -49,6 +49,9 @@ struct Unicycle {
   std::vector<double> default_input_upper() const { return {5.0, 1.0}; }
   /// The paper's error: position only.
   std::vector<int> default_error_components() const { return {0, 1}; }
+  /// The MPC weights of docs/mpc.md (effort_a, effort_omega; rate_a, rate_omega).
+  std::vector<double> default_effort_weights() const { return {0.05, 0.1}; }
+  std::vector<double> default_rate_weights() const { return {0.1, 0.5}; }
 
   /// Drift f(x).
   template <class S>

@@ -8,7 +8,7 @@
 #include "hocbf/control/clf_qp_controller.hpp"
 #include "hocbf/control/go_to_goal_controller.hpp"
 #include "hocbf/control/mpc_controller.hpp"
-#include "hocbf/control/system_traits.hpp"
+#include "hocbf/model/system_traits.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/filter/barrier_safety_filter.hpp"
 #include "hocbf/filter/system_filter_problem.hpp"
@@ -36,7 +36,7 @@ SystemEntry make_entry(std::string summary) {
   e.inputs = Sys::input_info();
   e.parameters = Sys::parameter_info();
   e.has_go_to_goal = control::kHasGoToGoalLaw<Sys>;
-  e.has_speed = control::kHasSpeed<Sys>;
+  e.has_speed = model::kHasSpeed<Sys>;
 
   e.make_model = [](const std::vector<double>& p) -> std::shared_ptr<const model::System> {
     return std::make_shared<const model::SystemModel<Sys>>(p);
@@ -68,7 +68,7 @@ SystemEntry make_entry(std::string summary) {
                            Sys::kType);
         }
       case control::ControllerType::kClfQp:
-        if constexpr (control::kHasSpeed<Sys>) {
+        if constexpr (model::kHasSpeed<Sys>) {
           return std::make_unique<control::ClfQpControllerT<Sys>>(sys, c, s.input_bounds);
         } else {
           throw InputError(std::string("controller.type: clf_qp needs a speed, and model ") +

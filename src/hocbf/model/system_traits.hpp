@@ -1,9 +1,9 @@
 #pragma once
-// What a controller may ask of a system struct beyond f and g (model/system.hpp).
+// What components may ask of a system struct beyond f and g (system.hpp).
 #include <type_traits>
 #include <utility>
 
-namespace hocbf::control {
+namespace hocbf::model {
 
 /// True when Sys has `template <class S> S speed(const StateT<S>&) const`.
 template <class Sys, class = void>
@@ -19,4 +19,4 @@ inline constexpr bool kHasSpeed = HasSpeed<Sys>::value;
 template <class Sys>
 inline constexpr bool kPlanar = Sys::kPositionX >= 0 && Sys::kPositionY >= 0;
 
-}  // namespace hocbf::control
+}  // namespace hocbf::model

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs exactly the Debian packages hocbf-sim needs; does nothing when they are present.
+#   scripts/setup.sh           the build, test and plot packages
+#   scripts/setup.sh --slurm   also Slurm and munge, for scripts/slurm_local.sh (ctest -L slurm)
 set -euo pipefail
 PACKAGES=(
   cmake g++ make pkg-config
@@ -7,6 +9,12 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy python3-yaml parallel
 )
+for arg in "$@"; do
+  case "$arg" in
+    --slurm) PACKAGES+=(slurm-wlm munge) ;;
+    *) echo "setup: unknown option '$arg' (expected --slurm)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -19,6 +20,7 @@
 
 #include "hocbf/errors.hpp"
 #include "hocbf/model/unicycle.hpp"
+#include "hocbf/sim/obstacle_metrics.hpp"
 
 // Method choice. The unicycle with a held input is not stiff: its Jacobian
 //   J = [[0,0,cos th,-v sin th],[0,0,sin th,v cos th],[0,0,0,0],[0,0,0,0]]
@@ -60,11 +62,15 @@ std::string flag_name(int flag) {
 // Number of root functions per obstacle: h_i and dh_i/dt.
 constexpr int kRootsPerObstacle = 2;
 
+// Restarts allowed in one control period after CVODE stopped at a root that
+// stays exactly zero just after it (see advance()); each needs progress in t.
+constexpr int kMaxCloseRootRestarts = 100;
+
 }  // namespace
 
 struct CvodeIntegrator::Impl {
   struct Circle {
-    double cx, cy, radius, radius_sq;
+    double cx, cy, radius;
   };
 
   // Declaration order is the reverse of destruction order: CVODE memory goes
@@ -85,6 +91,9 @@ struct CvodeIntegrator::Impl {
   // Filled by the C callbacks instead of letting anything escape them.
   std::exception_ptr callback_error;
   std::array<char, 512> cvode_message{};  // last error reported by CVODE's handler
+  // Set by the handler when CVODE refused to go on from a root because some
+  // root function is exactly 0 at it and just after it (cvRcheck2's CLOSERT).
+  bool close_roots = false;
 
   // --- C callbacks -------------------------------------------------------
   static int rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) noexcept {
@@ -113,7 +122,8 @@ struct CvodeIntegrator::Impl {
         const Circle& c = self->circles[i];
         const double dx = x(0) - c.cx;
         const double dy = x(1) - c.cy;
-        g[kRootsPerObstacle * i] = dx * dx + dy * dy - c.radius_sq;
+        // Without cancellation: exactly 0 only on the boundary (obstacle_metrics.hpp).
+        g[kRootsPerObstacle * i] = circle_barrier(dx, dy, c.radius);
         g[kRootsPerObstacle * i + 1] = 2.0 * (dx * vx + dy * vy);
         // CVODE's sign tests silently misbehave on inf/NaN; say what happened.
         if (!std::isfinite(g[kRootsPerObstacle * i]) ||
@@ -133,6 +143,10 @@ struct CvodeIntegrator::Impl {
                             void* user_data) noexcept {
     if (error_code == CV_WARNING) return;  // warnings are not failures; keep stderr quiet
     auto* self = static_cast<Impl*>(user_data);
+    if (error_code == CV_ILL_INPUT && function != nullptr &&
+        std::strcmp(function, "cvRcheck2") == 0) {
+      self->close_roots = true;
+    }
     std::snprintf(self->cvode_message.data(), self->cvode_message.size(), "%s in %s: %s",
                   module ? module : "CVODE", function ? function : "?", msg ? msg : "");
   }
@@ -168,17 +182,40 @@ struct CvodeIntegrator::Impl {
 
   // --- segment bookkeeping -----------------------------------------------
   // Folds the state at time t into min_distance / min_h; returns min_i h_i.
+  // The distance has the sign of h, so min_distance < 0 exactly when min_h < 0.
   double record(const double* x) {
     double h_min = std::numeric_limits<double>::infinity();
     for (const Circle& c : circles) {
       const double dx = x[0] - c.cx;
       const double dy = x[1] - c.cy;
-      const double r_sq = dx * dx + dy * dy;
-      h_min = std::min(h_min, r_sq - c.radius_sq);
-      result.min_distance = std::min(result.min_distance, std::sqrt(r_sq) - c.radius);
+      h_min = std::min(h_min, circle_barrier(dx, dy, c.radius));
+      result.min_distance = std::min(result.min_distance, boundary_distance(dx, dy, c.radius));
     }
     result.min_h = std::min(result.min_h, h_min);
     return h_min;
+  }
+
+  // True when the state x goes strictly inside obstacle C right after this
+  // instant under the held input: h < 0, or h = 0 with the first nonzero time
+  // derivative of h (up to the second) negative. A touch (h = 0, dh/dt = 0,
+  // d2h/dt2 >= 0) is not an entry: the obstacle is the open set h < 0.
+  bool enters(const double* x, const Circle& c) const {
+    const double dx = x[0] - c.cx;
+    const double dy = x[1] - c.cy;
+    const double h = circle_barrier(dx, dy, c.radius);
+    if (h != 0.0) return h < 0.0;
+    const double cos_th = std::cos(x[3]), sin_th = std::sin(x[3]);
+    const double vx = x[2] * cos_th, vy = x[2] * sin_th;  // p'
+    const double dh_half = dx * vx + dy * vy;
+    if (dh_half != 0.0) return dh_half < 0.0;
+    const double ax = u(0) * cos_th - x[2] * u(1) * sin_th;  // p''
+    const double ay = u(0) * sin_th + x[2] * u(1) * cos_th;
+    return vx * vx + vy * vy + dx * ax + dy * ay < 0.0;  // d2h/dt2 / 2
+  }
+  bool enters_any(const double* x) const {
+    for (const Circle& c : circles)
+      if (enters(x, c)) return true;
+    return false;
   }
 
   void mark_entry(double t) {
@@ -200,7 +237,7 @@ CvodeIntegrator::CvodeIntegrator(const config::SimulationConfig& sim,
   }
   m.circles.reserve(obstacles.size());
   for (const config::Obstacle& o : obstacles) {
-    m.circles.push_back({o.center.x(), o.center.y(), o.radius, o.radius * o.radius});
+    m.circles.push_back({o.center.x(), o.center.y(), o.radius});
   }
   const int n_roots = static_cast<int>(kRootsPerObstacle * m.circles.size());
   m.roots_found.assign(n_roots, 0);
@@ -266,17 +303,9 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1,
 
   // Starting inside, or on the boundary heading in, is an entry at t0: CVODE
   // does not report a root at the initial time.
+  m.close_roots = false;
   m.record(y);
-  {
-    const Eigen::Map<const State> x(y);
-    for (const Impl::Circle& c : m.circles) {
-      const double dx = x(0) - c.cx;
-      const double dy = x(1) - c.cy;
-      const double h = dx * dx + dy * dy - c.radius_sq;
-      const double dh = 2.0 * x(2) * (dx * std::cos(x(3)) + dy * std::sin(x(3)));
-      if (h < 0.0 || (h == 0.0 && dh < 0.0)) m.mark_entry(t0);
-    }
-  }
+  if (m.enters_any(y)) m.mark_entry(t0);
   if (t1 == t0) {
     m.result.x_end = x0;
     return m.result;
@@ -289,8 +318,11 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1,
   // max_internal_steps is a budget for the whole period; CVODE counts per
   // CVode call, and every root return starts a new call.
   const long budget = m.sim.max_internal_steps;
-  long steps = 0;
+  long steps = 0;         // this period's CVODE steps so far
+  long steps_before = 0;  // those taken before the last restart
+  int restarts = 0;
   double t = t0;
+  double restarted_at = t0;
   while (t < t1) {
     const long remaining = budget - steps;
     if (remaining <= 0) {
@@ -299,6 +331,24 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1,
     m.check(CVodeSetMaxNumSteps(mem, remaining), "CVodeSetMaxNumSteps", t);
     realtype t_out = t;
     const int flag = CVode(mem, t1, m.y.get(), &t_out, CV_NORMAL);
+    if (flag == CV_ILL_INPUT && m.close_roots && !m.callback_error && t > restarted_at &&
+        restarts < kMaxCloseRootRestarts) {
+      // CVODE stops when, after a root at t, some root function is exactly 0
+      // at t and still exactly 0 just after it (a touch that the state does
+      // not leave within round-off, e.g. far from the origin where a step of
+      // 1e-13 s does not change the position's doubles). That is a result,
+      // not a failure: restart at t. The restart's initial-point check
+      // deactivates root functions that are 0 there until they move away.
+      m.close_roots = false;
+      m.cvode_message[0] = '\0';
+      m.check(CVodeGetDky(mem, t, 0, m.y.get()), "CVodeGetDky", t);  // the state at the root
+      steps_before = steps;
+      m.check(CVodeReInit(mem, t, m.y.get()), "CVodeReInit", t);
+      m.check(CVodeSetStopTime(mem, t1), "CVodeSetStopTime", t);
+      restarted_at = t;
+      ++restarts;
+      continue;
+    }
     if (flag < 0) m.fail("CVode", flag, t_out);
     // CVODE 6.4 can return CV_SUCCESS at tout without having stepped there: when
     // its step size underflows to 0 (huge states), the final CVodeGetDky fails,
@@ -309,13 +359,17 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1,
                            " at t = " + Impl::format_time(t_out) +
                            " but reported an error: " + m.cvode_message.data());
     }
-    m.check(CVodeGetNumSteps(mem, &steps), "CVodeGetNumSteps", t_out);
+    long steps_now = 0;
+    m.check(CVodeGetNumSteps(mem, &steps_now), "CVodeGetNumSteps", t_out);
+    steps = steps_before + steps_now;
     t = t_out;
 
     if (flag == CV_ROOT_RETURN) {
       m.check(CVodeGetRootInfo(mem, m.roots_found.data()), "CVodeGetRootInfo", t);
-      for (std::size_t i = 0; i < m.roots_found.size(); i += kRootsPerObstacle) {
-        if (m.roots_found[i] < 0) m.mark_entry(t);
+      // A root of h reported as decreasing is an entry unless h only reached
+      // 0 exactly and turns back (a touch): judge by h and its derivatives.
+      for (std::size_t i = 0; i < m.circles.size(); ++i) {
+        if (m.roots_found[kRootsPerObstacle * i] < 0 && m.enters(y, m.circles[i])) m.mark_entry(t);
       }
     }
     // An entry shows up as a root of h. When a step jumps over a shallow chord,

@@ -18,14 +18,18 @@ namespace hocbf::sim {
 struct SegmentResult {
   State x_end = State::Zero();
   /// Smallest distance to the nearest obstacle boundary, |p - c_i| - D_i, over
-  /// [t0, t1] (continuous time; negative inside an obstacle). +inf without obstacles.
+  /// [t0, t1] (continuous time; negative inside an obstacle, with the sign of
+  /// min_h). +inf without obstacles.
   double min_distance = std::numeric_limits<double>::infinity();
   /// Smallest barrier value h_i = |p - c_i|^2 - D_i^2 over all obstacles over
   /// [t0, t1] (continuous time). +inf without obstacles.
   double min_h = std::numeric_limits<double>::infinity();
-  /// Time of the first entry into any obstacle within [t0, t1]; NaN when
-  /// `entered` is false. A segment that starts inside an obstacle (h < 0), or on
-  /// its boundary moving inwards (h = 0, dh/dt < 0), counts as entered at t0.
+  /// Time of the first entry into any obstacle (the open set h < 0) within
+  /// [t0, t1]; NaN when `entered` is false. An entry is a state inside (h < 0)
+  /// or on the boundary moving in (h = 0 and the first nonzero of dh/dt,
+  /// d2h/dt2 negative); a segment that starts so counts as entered at t0. A
+  /// touch (h reaches 0 and turns back) is not an entry. min_distance < 0
+  /// implies entered, and entered implies min_distance <= 0.
   double entry_time = std::numeric_limits<double>::quiet_NaN();
   bool entered = false;
   /// CVODE internal steps taken in this segment.
@@ -43,7 +47,10 @@ class CvodeIntegrator {
 
   /// Integrates from (t0, x0) to t1 >= t0 under constant u. Throws
   /// hocbf::RuntimeFailure with the CVODE function, flag name and message on any
-  /// failed return code (the integrator stays usable afterwards). Allocates no
+  /// failed return code (the integrator stays usable afterwards). A root at
+  /// which some root function stays exactly 0 (CVODE's "root found at and very
+  /// near t", e.g. a touch far from the origin) is stepped past by restarting
+  /// CVODE there, not reported as a failure. Allocates no
   /// heap memory on success. The reference stays valid until the next call.
   const SegmentResult& advance(double t0, double t1, const Eigen::Ref<const State>& x0,
                                const Eigen::Ref<const Input>& u);

@@ -14,15 +14,24 @@ bool inside_some_obstacle(const filter::FilterProblem& problem, const State& x) 
   return false;
 }
 
+// Halvings after which any bracket of doubles has closed (the widest, DBL_MAX,
+// reaches the smallest subnormal after about 2098): a cap that cannot bind
+// before the bracket stops shrinking, so it changes no result.
+constexpr int kMaxHalvings = 2200;
+
 /// Largest eps in [0, eps_max] with holds(eps), for a predicate that is true
-/// up to some point and false after it.
+/// up to some point and false after it. Stops when the bracket is at most
+/// s.tolerance wide, or when it cannot shrink any more (lo and hi adjacent
+/// doubles: the midpoint rounds to an end), so a tolerance below the spacing
+/// of doubles ends too (the reader refuses such tolerances up front).
 template <class Pred>
 double bisect(Pred holds, const BisectionSettings& s) {
   if (!holds(0.0)) return 0.0;
   if (holds(s.eps_max)) return s.eps_max;
   double lo = 0.0, hi = s.eps_max;
-  while (hi - lo > s.tolerance) {
+  for (int i = 0; i < kMaxHalvings && hi - lo > s.tolerance; ++i) {
     const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
     (holds(mid) ? lo : hi) = mid;
   }
   return lo;

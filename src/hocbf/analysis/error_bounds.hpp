@@ -16,8 +16,10 @@
 namespace hocbf::analysis {
 
 struct BisectionSettings {
-  double eps_max = 10.0;    ///< m, upper end of the search (returned when still feasible there)
-  double tolerance = 1e-6;  ///< m, the bracket width at which bisection stops
+  double eps_max = 10.0;  ///< m, upper end of the search (returned when still feasible there)
+  /// m, the bracket width at which bisection stops (it also stops when the
+  /// bracket is two adjacent doubles, so any tolerance, even 0, ends)
+  double tolerance = 1e-6;
 };
 
 /// Proposition 2 for barrier i at the true state x: the largest eps with

@@ -22,8 +22,17 @@
 
 #include "hocbf/barrier/class_k.hpp"
 #include "hocbf/barrier/dual.hpp"
+#include "hocbf/barrier/uncertain.hpp"
 
 namespace hocbf::barrier {
+
+/// What the relative-degree search found.
+struct RelativeDegree {
+  int degree = 0;  ///< 1..kMaxRelativeDegree; 0 when none was found (or not_finite)
+  /// The chain overflowed (inf or NaN) at a probe state before a degree was
+  /// found: the numbers are too large for doubles, and nothing was judged.
+  bool not_finite = false;
+};
 
 namespace detail {
 
@@ -146,12 +155,22 @@ class DerivativeChain {
   const Barrier& barrier() const { return barrier_; }
   const ClassK& class_k() const { return class_k_; }
 
-  /// The relative degree: the smallest m with Lg Lf^{m-1} h not identically 0,
-  /// judged at the probe states (|Lg psi_{m-1}| above tol at one of them).
-  /// Returns 0 when Lg psi_i vanishes at every probe for every i < 4.
+  /// The relative degree: the smallest m with Lg psi_{m-1} (= Lg Lf^{m-1} h)
+  /// not identically 0, judged at the probe states: Lg psi_i is evaluated with
+  /// a bound on its rounding error (Uncertain), and counts as nonzero at a
+  /// probe where it exceeds that bound. So the test scales with the numbers
+  /// that make up Lg psi_i (a penalty of 1e12 does not hide it), while a
+  /// cancellation to round-off level still counts as 0, and a structural 0
+  /// is exactly 0 with bound 0. degree 0 when Lg psi_i vanishes at every probe
+  /// for every i < kMaxRelativeDegree; not_finite when a probe overflowed first.
+  static RelativeDegree relative_degree(const Barrier& barrier, const ClassK& class_k,
+                                        const std::vector<StateVec>& probes) {
+    return find_from<0>(barrier, class_k, probes);
+  }
+  /// The degree alone (0 when not found or not finite).
   static int find_relative_degree(const Barrier& barrier, const ClassK& class_k,
-                                  const std::vector<StateVec>& probes, double tol = 1e-10) {
-    return find_from<0>(barrier, class_k, probes, tol);
+                                  const std::vector<StateVec>& probes) {
+    return relative_degree(barrier, class_k, probes).degree;
   }
 
   /// x0 and deterministic states around it (a Halton set in x0 +- 5 per
@@ -210,21 +229,25 @@ class DerivativeChain {
   }
 
   template <int I>
-  static int find_from(const Barrier& barrier, const ClassK& class_k,
-                       const std::vector<StateVec>& probes, double tol) {
+  static RelativeDegree find_from(const Barrier& barrier, const ClassK& class_k,
+                                  const std::vector<StateVec>& probes) {
     if constexpr (I >= kMaxRelativeDegree) {
-      return 0;
+      return {};
     } else {
       const detail::Psi<Model, Barrier, I> psi{&barrier, &class_k};
-      for (const StateVec& x : probes) {
-        const auto g = Model::template input_matrix<double>(x);
+      bool nonzero = false;
+      for (const StateVec& probe : probes) {
+        const StateT<Uncertain> x = probe.template cast<Uncertain>();
+        const auto g = Model::template input_matrix<Uncertain>(x);
         for (int k = 0; k < kU; ++k) {
-          const StateVec dir = g.col(k);
-          const auto r = detail::seeded(psi, x, dir);
-          if (!(std::abs(r.d) <= tol * (1.0 + std::abs(r.v)))) return I + 1;
+          const StateT<Uncertain> dir = g.col(k);
+          const auto r = detail::seeded(psi, x, dir);  // r.v = psi_I, r.d = (Lg psi_I)_k
+          if (!r.v.finite() || !r.d.finite()) return {0, true};
+          nonzero = nonzero || r.d.surely_nonzero();
         }
       }
-      return find_from<I + 1>(barrier, class_k, probes, tol);
+      if (nonzero) return {I + 1, false};
+      return find_from<I + 1>(barrier, class_k, probes);
     }
   }
 

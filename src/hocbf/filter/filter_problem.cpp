@@ -11,10 +11,10 @@ bool is_position_only(const std::vector<int>& c) {
 
 }  // namespace
 
-int barrier_relative_degree(const config::Scenario& scenario, int obstacle) {
+barrier::RelativeDegree barrier_relative_degree(const config::Scenario& scenario, int obstacle) {
   const barrier::CircleBarrier circle(scenario.obstacles[static_cast<size_t>(obstacle)]);
   const barrier::ClassK k(scenario.filter.class_k);
-  return UnicycleCircleChain::find_relative_degree(
+  return UnicycleCircleChain::relative_degree(
       circle, k, UnicycleCircleChain::default_probes(scenario.initial_state));
 }
 
@@ -27,7 +27,7 @@ FilterProblem::FilterProblem(const config::Scenario& scenario)
   filter_eps_ = robust_ ? f.epsilon : 0.0;
   const barrier::ClassK k(f.class_k);
   for (int i = 0; i < static_cast<int>(scenario.obstacles.size()); ++i) {
-    const int m = barrier_relative_degree(scenario, i);
+    const int m = barrier_relative_degree(scenario, i).degree;
     if (m == 0) throw std::invalid_argument("FilterProblem: barrier without a relative degree");
     chains_.emplace_back(barrier::CircleBarrier(scenario.obstacles[static_cast<size_t>(i)]), k, m);
     centers_.push_back(scenario.obstacles[static_cast<size_t>(i)].center);

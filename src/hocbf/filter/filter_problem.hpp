@@ -97,7 +97,8 @@ class FilterProblem {
 };
 
 /// The relative degree of obstacle i's barrier with the scenario's model, found
-/// at probes around the initial state (0 if not found up to kMaxRelativeDegree).
-int barrier_relative_degree(const config::Scenario& scenario, int obstacle);
+/// at probes around the initial state (degree 0 if not found up to
+/// kMaxRelativeDegree, or if the chain overflowed there: not_finite).
+barrier::RelativeDegree barrier_relative_degree(const config::Scenario& scenario, int obstacle);
 
 }  // namespace hocbf::filter

@@ -1,10 +1,12 @@
 // validate_filter: the checks that need the math (safety_filter.hpp).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <set>
 #include <sstream>
 #include <string>
 
+#include "hocbf/config/value_rules.hpp"
 #include "hocbf/filter/filter_problem.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 
@@ -34,6 +36,8 @@ std::string num(double x) {
   return s.str();
 }
 
+namespace rules = config::rules;
+
 bool check_class_k(const config::ClassKConfig& k, config::Diagnostics& d) {
   bool ok = true;
   if (k.penalty.empty()) {
@@ -42,20 +46,18 @@ bool check_class_k(const config::ClassKConfig& k, config::Diagnostics& d) {
     ok = false;
   }
   for (size_t j = 0; j < k.penalty.size(); ++j) {
-    if (!(std::isfinite(k.penalty[j]) && k.penalty[j] > 0.0)) {
+    if (!rules::kPenalty.accepts(k.penalty[j])) {
       const std::string path = k.penalty.size() == 1
                                    ? std::string("filter.class_k.penalty")
                                    : "filter.class_k.penalty." + std::to_string(j);
       d.error(path, "penalty " + num(k.penalty[j]) + " does not make a class-K function",
-              "a finite number > 0");
+              rules::kPenalty.expected);
       ok = false;
     }
   }
-  if (k.type == config::ClassKType::kPower && !(std::isfinite(k.exponent) && k.exponent >= 1.0)) {
-    d.error("filter.class_k.exponent",
-            "exponent " + num(k.exponent) +
-                ": below 1 the chain's derivatives of alpha are unbounded at psi = 0",
-            "a finite number >= 1");
+  if (k.type == config::ClassKType::kPower && !rules::kClassKExponent.accepts(k.exponent)) {
+    d.error("filter.class_k.exponent", "exponent " + num(k.exponent) + " is out of range",
+            rules::kClassKExponent.expected);
     ok = false;
   }
   return ok;
@@ -66,7 +68,8 @@ bool check_robust_settings(const config::FilterConfig& f, config::Diagnostics& d
   const auto& c = f.error_components;
   std::set<int> seen;
   bool components_ok = !c.empty() && c.size() <= 4;
-  for (int i : c) components_ok = components_ok && i >= 0 && i < kStateDim && seen.insert(i).second;
+  for (int i : c)
+    components_ok = components_ok && rules::kStateIndex.accepts(i) && seen.insert(i).second;
   if (!components_ok) {
     d.error("filter.error_components", "not a list of distinct state indices",
             "1 to 4 distinct indices in 0..3 of [x, y, v, theta]");
@@ -92,14 +95,14 @@ bool check_robust_settings(const config::FilterConfig& f, config::Diagnostics& d
       }
       break;
     case config::LipschitzMode::kManual:
-      if (!(std::isfinite(l.l_sum) && l.l_sum >= 0.0)) {
+      if (!rules::kNonNegative.accepts(l.l_sum)) {
         d.error("filter.lipschitz.l_sum", "L_sum " + num(l.l_sum) + " is not a Lipschitz constant",
-                "a finite number >= 0");
+                rules::kNonNegative.expected);
         ok = false;
       }
-      if (!(std::isfinite(l.l_g) && l.l_g >= 0.0)) {
+      if (!rules::kNonNegative.accepts(l.l_g)) {
         d.error("filter.lipschitz.l_g", "L_g " + num(l.l_g) + " is not a Lipschitz constant",
-                "a finite number >= 0");
+                rules::kNonNegative.expected);
         ok = false;
       }
       break;
@@ -107,18 +110,34 @@ bool check_robust_settings(const config::FilterConfig& f, config::Diagnostics& d
       break;
   }
   // The samples also serve the start check in manual mode.
-  if (l.samples < 1) {
-    d.error("filter.lipschitz.samples", "need at least one sample of the eps-ball",
-            "an integer >= 1");
+  if (!rules::kBallSamples.accepts(l.samples)) {
+    d.error("filter.lipschitz.samples",
+            std::to_string(l.samples) + " samples of the eps-ball is out of range",
+            rules::kBallSamples.expected());
     ok = false;
   }
-  if (!(std::isfinite(l.safety_factor) && l.safety_factor >= 1.0)) {
+  if (!rules::kAtLeastOne.accepts(l.safety_factor)) {
     d.error("filter.lipschitz.safety_factor",
             "safety factor " + num(l.safety_factor) + " would shrink the sampled estimate",
-            "a finite number >= 1");
+            rules::kAtLeastOne.expected);
     ok = false;
   }
   return ok;
+}
+
+// Why the chain of obstacle i overflowed near the start: the numbers it is
+// made of, the largest first (h grows like the squared distance, psi_k like
+// the penalties times that).
+std::string overflow_reason(const config::Scenario& scenario, int i) {
+  const config::Obstacle& o = scenario.obstacles[static_cast<std::size_t>(i)];
+  const Vec2 d = scenario.initial_state.head<2>() - o.center;
+  const double distance = std::hypot(d.x(), d.y());  // no overflow of the squares
+  double penalty = 0.0;
+  for (double p : scenario.filter.class_k.penalty) penalty = std::max(penalty, p);
+  return "the barrier's derivatives overflow (not finite) near the initial state: the start is " +
+         num(distance) + " m from the centre [" + num(o.center.x()) + ", " + num(o.center.y()) +
+         "], radius " + num(o.radius) + ", speed " + num(scenario.initial_state(2)) +
+         ", largest penalty " + num(penalty) + "; the relative degree cannot be judged";
 }
 
 }  // namespace
@@ -137,28 +156,37 @@ void validate_filter(const config::Scenario& scenario, config::Diagnostics& d) {
     return;
   }
   bool ok = check_class_k(f.class_k, d);
-  if (!(std::isfinite(f.epsilon) && f.epsilon >= 0.0)) {
+  if (!rules::kNonNegative.accepts(f.epsilon)) {
     d.error("filter.epsilon", "error bound " + num(f.epsilon) + " is not a distance",
-            "a finite number >= 0 (m)");
+            rules::kNonNegative.expected);
     ok = false;
   } else if (!robust && f.epsilon > 0.0) {
     d.warning("filter.epsilon", "ignored by `" + type + "`: only mr-cbf and ho-mr-cbf use it");
   }
-  if (!(std::isfinite(f.tolerance) && f.tolerance > 0.0)) {
+  if (!rules::kPositive.accepts(f.tolerance)) {
     d.error("filter.tolerance", "SLSQP tolerance " + num(f.tolerance) + " cannot be met",
-            "a finite number > 0");
+            rules::kPositive.expected);
     ok = false;
   }
-  if (f.max_iterations < 1) {
-    d.error("filter.max_iterations", "SLSQP needs at least one evaluation", "an integer >= 1");
+  if (!rules::kSolverIterations.accepts(f.max_iterations)) {
+    d.error("filter.max_iterations",
+            std::to_string(f.max_iterations) + " SLSQP evaluations is out of range",
+            rules::kSolverIterations.expected());
     ok = false;
   }
   if (robust) ok = check_robust_settings(f, d) && ok;
   if (!ok) return;  // the chain needs valid class-K functions
 
   for (int i = 0; i < static_cast<int>(scenario.obstacles.size()); ++i) {
-    const int m = barrier_relative_degree(scenario, i);
+    const barrier::RelativeDegree found = barrier_relative_degree(scenario, i);
+    const int m = found.degree;
     const std::string obstacle = "obstacles." + std::to_string(i);
+    if (found.not_finite) {
+      d.error(obstacle, overflow_reason(scenario, i),
+              "positions, radius and penalties small enough for h and its derivatives to be "
+              "finite doubles");
+      return;
+    }
     if (m == 0) {
       d.error(obstacle, "the input never reaches this barrier (Lg Lf^k h = 0 for every k < 4)",
               "a barrier of relative degree 1 to 4");
@@ -196,6 +224,18 @@ void validate_filter(const config::Scenario& scenario, config::Diagnostics& d) {
                                           : std::array<double, barrier::kMaxRelativeDegree>{};
     for (int k = 0; k < t.relative_degree; ++k) {
       const double worst = t.psi[k] - eps * lpsi[k];
+      if (!std::isfinite(worst)) {
+        // Never print a NaN as if it were a value: say what overflowed.
+        const std::string psi_k = "psi_" + std::to_string(k);
+        const std::string what = std::isfinite(t.psi[k])
+                                     ? "the Lipschitz bound of " + psi_k + " over the eps-ball"
+                                     : psi_k + "(x0)";
+        d.error("initial_state",
+                what + " of obstacle " + std::to_string(i) +
+                    " overflows (not finite): the numbers are too large for doubles",
+                "a scenario whose barrier values are finite doubles");
+        return;
+      }
       if (worst >= 0.0) continue;
       std::string what = "the start is outside S_" + std::to_string(k) + " of obstacle " +
                          std::to_string(i) + ": psi_" + std::to_string(k) +

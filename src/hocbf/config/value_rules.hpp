@@ -1,0 +1,59 @@
+#pragma once
+// The domain of each scenario value, written once. The reader checks a value
+// against its rule as it reads it (and reports FILE:LINE:COL); the math-side
+// checks (filter::validate_filter, control::validate_controller), which also
+// see scenarios built in code, test the same rule, so the two cannot disagree.
+// The README's key table states these rules; keep it in step.
+#include <cmath>
+#include <string>
+
+namespace hocbf::config {
+
+/// A rule on a finite number: the predicate and the words for what it expects.
+struct NumberRule {
+  bool (*holds)(double);  ///< true when the value is in the domain (finiteness is separate)
+  const char* expected;   ///< e.g. "a finite number > 0"
+  bool accepts(double v) const { return std::isfinite(v) && holds(v); }
+};
+
+/// An integer in [lo, hi].
+struct IntegerRule {
+  long lo;
+  long hi;
+  bool accepts(long v) const { return v >= lo && v <= hi; }
+  std::string expected() const {
+    return "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  }
+};
+
+namespace rules {
+
+inline constexpr NumberRule kFinite{[](double) { return true; }, "a finite number"};
+inline constexpr NumberRule kPositive{[](double v) { return v > 0.0; }, "a finite number > 0"};
+inline constexpr NumberRule kNonNegative{[](double v) { return v >= 0.0; }, "a finite number >= 0"};
+inline constexpr NumberRule kAtLeastOne{[](double v) { return v >= 1.0; }, "a finite number >= 1"};
+
+/// filter.class_k.penalty, each entry.
+inline constexpr NumberRule kPenalty{[](double v) { return v > 0.0; },
+                                     "a finite number > 0, or a list of them, one per order"};
+/// filter.class_k.exponent: below 1, d/ds |s|^k is unbounded at s = 0, and the
+/// chain differentiates alpha at psi = 0 (the boundary of each S_i).
+inline constexpr NumberRule kClassKExponent{
+    [](double v) { return v >= 1.0; },
+    "a finite number >= 1: below 1 the chain's derivatives of alpha are unbounded at psi = 0"};
+
+/// controller.horizon (steps of the MPC).
+inline constexpr IntegerRule kHorizon{1, 1000};
+/// controller.max_iterations and filter.max_iterations (NLopt evaluations per solve).
+inline constexpr IntegerRule kSolverIterations{1, 1000000};
+/// filter.lipschitz.samples (points of the eps-ball).
+inline constexpr IntegerRule kBallSamples{1, 1000000};
+/// simulation.max_internal_steps (CVODE steps per control period).
+inline constexpr IntegerRule kMaxInternalSteps{1, 100000000};
+/// The count of a bound_map axis.
+inline constexpr IntegerRule kGridCount{1, 100000};
+/// An entry of filter.error_components: a state index of [x, y, v, theta].
+inline constexpr IntegerRule kStateIndex{0, 3};
+
+}  // namespace rules
+}  // namespace hocbf::config

@@ -1,10 +1,11 @@
 #include "hocbf/config/scenario_reader.hpp"
 
 #include <cmath>
-#include <functional>
+#include <limits>
 #include <set>
 #include <string>
 
+#include "hocbf/config/value_rules.hpp"
 #include "hocbf/io/number_format.hpp"
 
 namespace hocbf::config {
@@ -14,21 +15,26 @@ std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
+// A plain scalar is one written without quotes or a tag: only those are read
+// as numbers and booleans. (yaml-cpp 0.7 tags a plain scalar "?" and a quoted
+// or block one "!"; `'1'` is a string, whatever its characters.)
+bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
+
 std::string describe(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsScalar()) {
+    if (node.Tag() == "!") return "the quoted string '" + node.Scalar() + "'";
+    if (node.Tag() != "?") return "'" + node.Scalar() + "' tagged " + node.Tag();
+    return "'" + node.Scalar() + "'";
+  }
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a map";
-  return "nothing";
+  return "nothing (null)";
 }
 
-// A rule on a number: the predicate and the words for what it expects.
-struct Rule {
-  std::function<bool(double)> holds;
-  std::string expected;
-};
-const Rule kAny{[](double) { return true; }, "a finite number"};
-const Rule kPositive{[](double v) { return v > 0.0; }, "a finite number > 0"};
-const Rule kNonNegative{[](double v) { return v >= 0.0; }, "a finite number >= 0"};
+using Rule = NumberRule;
+constexpr const Rule& kAny = rules::kFinite;
+constexpr const Rule& kPositive = rules::kPositive;
+constexpr const Rule& kNonNegative = rules::kNonNegative;
 
 // Reads one YAML map, remembering which keys were asked for, so that every
 // other key is reported as unknown when the reader is done.
@@ -67,16 +73,16 @@ class MapReader {
     YAML::Node n;
     if (get(key, n)) read_number(n, join(path_, key), out, rule);
   }
-  void integer(const std::string& key, int& out, long lo, long hi) {
+  void integer(const std::string& key, int& out, const IntegerRule& rule) {
     YAML::Node n;
-    if (get(key, n)) read_integer(n, join(path_, key), out, lo, hi);
+    if (get(key, n)) read_integer(n, join(path_, key), out, rule);
   }
   void seed(const std::string& key, std::uint64_t& out) {
     YAML::Node n;
     if (!get(key, n)) return;
     const std::string p = join(path_, key);
     try {
-      if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-')
+      if (!is_plain_scalar(n) || n.Scalar().empty() || n.Scalar()[0] == '-')
         throw YAML::Exception({}, "");
       out = n.as<std::uint64_t>();
     } catch (const YAML::Exception&) {
@@ -87,7 +93,7 @@ class MapReader {
     YAML::Node n;
     if (!get(key, n)) return;
     try {
-      if (!n.IsScalar()) throw YAML::Exception({}, "");
+      if (!is_plain_scalar(n)) throw YAML::Exception({}, "");
       out = n.as<bool>();
     } catch (const YAML::Exception&) {
       diag_.error(join(path_, key), "expected true or false, found " + describe(n),
@@ -143,7 +149,7 @@ class MapReader {
   bool read_number(const YAML::Node& n, const std::string& p, double& out, const Rule& rule) {
     double v = 0.0;
     try {
-      if (!n.IsScalar()) throw YAML::Exception({}, "");
+      if (!is_plain_scalar(n)) throw YAML::Exception({}, "");
       v = n.as<double>();
     } catch (const YAML::Exception&) {
       diag_.error(p, "expected a number, found " + describe(n), rule.expected);
@@ -160,18 +166,17 @@ class MapReader {
     out = v;
     return true;
   }
-  bool read_integer(const YAML::Node& n, const std::string& p, int& out, long lo, long hi) {
-    const std::string expected =
-        "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  bool read_integer(const YAML::Node& n, const std::string& p, int& out, const IntegerRule& rule) {
+    const std::string expected = rule.expected();
     long v = 0;
     try {
-      if (!n.IsScalar()) throw YAML::Exception({}, "");
+      if (!is_plain_scalar(n)) throw YAML::Exception({}, "");
       v = n.as<long>();
     } catch (const YAML::Exception&) {
       diag_.error(p, "expected an integer, found " + describe(n), expected);
       return false;
     }
-    if (v < lo || v > hi) {
+    if (!rule.accepts(v)) {
       diag_.error(p, "out of range, found " + describe(n), expected);
       return false;
     }
@@ -251,7 +256,7 @@ void read_grid_axis(MapReader& r, const std::string& key, GridAxis& axis) {
   r.doc().record(p + ".2", n[2]);
   bool ok = r.read_number(n[0], p + ".0", mn, kAny);
   ok = r.read_number(n[1], p + ".1", mx, kAny) && ok;
-  ok = r.read_integer(n[2], p + ".2", count, 1, 100000) && ok;
+  ok = r.read_integer(n[2], p + ".2", count, rules::kGridCount) && ok;
   if (!ok) return;
   if (count > 1 && !(mn < mx)) {
     r.diag().error(p, "min >= max", "[min, max, count] with min < max");
@@ -265,7 +270,7 @@ void read_simulation(MapReader& r, SimulationConfig& s) {
   r.number("control_period", s.control_period, kPositive);
   r.number("rel_tol", s.rel_tol, kPositive);
   r.number("abs_tol", s.abs_tol, kPositive);
-  r.integer("max_internal_steps", s.max_internal_steps, 1, 100000000);
+  r.integer("max_internal_steps", s.max_internal_steps, rules::kMaxInternalSteps);
   // The run keeps one row a step in memory: bound the count (10^7 rows, a
   // few GB) rather than fail on allocation after validation said yes.
   if (s.duration / s.control_period > 1e7) {
@@ -361,7 +366,7 @@ void read_controller(MapReader& r, ControllerConfig& c) {
   r.number("approach_distance", c.approach_distance, kPositive);
   r.number("k_speed", c.k_speed, kPositive);
   r.number("k_heading", c.k_heading, kPositive);
-  r.integer("horizon", c.horizon, 1, 1000);
+  r.integer("horizon", c.horizon, rules::kHorizon);
   r.number("step", c.step, kPositive);
   sub_map(r, "weights", [&](MapReader& w) {
     w.number("goal", c.weights.goal, kNonNegative);
@@ -373,7 +378,7 @@ void read_controller(MapReader& r, ControllerConfig& c) {
     w.number("terminal", c.weights.terminal, kNonNegative);
   });
   r.text("algorithm", c.algorithm);
-  r.integer("max_iterations", c.max_iterations, 1, 1000000);
+  r.integer("max_iterations", c.max_iterations, rules::kSolverIterations);
   r.number("max_time", c.max_time, kPositive);
   r.number("tolerance", c.tolerance, kPositive);
 }
@@ -384,7 +389,7 @@ void read_filter(MapReader& r, FilterConfig& f) {
   r.number("epsilon", f.epsilon, kNonNegative);
   r.boolean("allow_unsafe_start", f.allow_unsafe_start);
   r.number("tolerance", f.tolerance, kPositive);
-  r.integer("max_iterations", f.max_iterations, 1, 1000000);
+  r.integer("max_iterations", f.max_iterations, rules::kSolverIterations);
   const int inf = r.choice("on_infeasible", {"least_violation", "performance", "brake"});
   if (inf >= 0) f.on_infeasible = static_cast<OnInfeasible>(inf);
   sub_map(r, "class_k", [&](MapReader& k) {
@@ -393,8 +398,7 @@ void read_filter(MapReader& r, FilterConfig& f) {
     YAML::Node p;
     if (k.get("penalty", p)) {
       const std::string path = join(k.path(), "penalty");
-      const Rule rule{[](double v) { return v > 0.0; },
-                      "a number > 0, or a list of them, one per order"};
+      const Rule& rule = rules::kPenalty;
       if (p.IsSequence()) {
         if (p.size() == 0) {
           k.diag().error(path, "empty list", rule.expected);
@@ -412,7 +416,7 @@ void read_filter(MapReader& r, FilterConfig& f) {
         if (k.read_number(p, path, v, rule)) f.class_k.penalty = {v};
       }
     }
-    k.number("exponent", f.class_k.exponent, kPositive);
+    k.number("exponent", f.class_k.exponent, rules::kClassKExponent);
   });
   YAML::Node comps;
   if (r.get("error_components", comps)) {
@@ -425,7 +429,7 @@ void read_filter(MapReader& r, FilterConfig& f) {
       bool ok = true;
       for (std::size_t i = 0; i < comps.size(); ++i) {
         int v = 0;
-        if (!r.read_integer(comps[i], path + "." + std::to_string(i), v, 0, 3)) {
+        if (!r.read_integer(comps[i], path + "." + std::to_string(i), v, rules::kStateIndex)) {
           ok = false;
           continue;
         }
@@ -444,9 +448,8 @@ void read_filter(MapReader& r, FilterConfig& f) {
     if (m >= 0) f.lipschitz.mode = static_cast<LipschitzMode>(m);
     l.number("l_sum", f.lipschitz.l_sum, kNonNegative);
     l.number("l_g", f.lipschitz.l_g, kNonNegative);
-    l.integer("samples", f.lipschitz.samples, 1, 1000000);
-    l.number("safety_factor", f.lipschitz.safety_factor,
-             Rule{[](double v) { return v >= 1.0; }, "a number >= 1"});
+    l.integer("samples", f.lipschitz.samples, rules::kBallSamples);
+    l.number("safety_factor", f.lipschitz.safety_factor, rules::kAtLeastOne);
     if (f.lipschitz.mode == LipschitzMode::kManual && !(l.has("l_sum") && l.has("l_g"))) {
       l.diag().error(join(l.path(), "mode"), "manual needs both l_sum and l_g",
                      "filter.lipschitz.l_sum and filter.lipschitz.l_g");
@@ -467,6 +470,15 @@ void read_bound_map(MapReader& r, BoundMapConfig& b) {
   }
   r.number("eps_max", b.eps_max, kPositive);
   r.number("eps_tolerance", b.eps_tolerance, kPositive);
+  // The bisection halves a bracket inside [0, eps_max]; near eps_max doubles
+  // are up to eps_max * DBL_EPSILON apart, so a narrower bracket may not exist.
+  const double finest = b.eps_max * std::numeric_limits<double>::epsilon();
+  if (b.eps_tolerance < finest) {
+    r.diag().error(join(r.path(), "eps_tolerance"),
+                   "below the spacing of doubles near eps_max (eps_max * 2^-52 = " +
+                       io::format_number(finest) + "): no bracket can be that narrow",
+                   "eps_tolerance >= eps_max * 2^-52");
+  }
 }
 
 }  // namespace

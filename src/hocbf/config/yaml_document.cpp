@@ -12,12 +12,18 @@
 namespace hocbf::config {
 namespace {
 
+// Every component, empty ones included: "a.b." is ["a", "b", ""], so that a
+// stray dot is an error rather than silently dropped (std::getline would drop
+// the trailing empty part).
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(path);
-  while (std::getline(in, part, '.')) parts.push_back(part);
-  return parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) return parts;
+    start = dot + 1;
+  }
 }
 
 bool parse_index(const std::string& s, std::size_t& index) {
@@ -38,33 +44,49 @@ bool is_prefix_path(const std::string& prefix, const std::string& path) {
 
 namespace {
 
-// Finds what the node tree cannot show: a second document, and aliases
+// Finds what the node tree cannot show: a second document, aliases
 // (yaml-cpp shares one node between an anchor and its aliases, so an
-// override of one would silently change all of them).
+// override of one would silently change all of them) and anchors (useless
+// without aliases, and a sign that the file was meant for a reader that has them).
 class StructureCheck : public YAML::EventHandler {
  public:
   int documents = 0;
   bool alias = false;
   YAML::Mark alias_mark;
+  bool anchor = false;
+  YAML::Mark anchor_mark;
   YAML::Mark second_document_mark;
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (++documents == 2) second_document_mark = mark;
   }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t a) override { note_anchor(mark, a); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
     if (!alias) alias_mark = mark;
     alias = true;
   }
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t a,
+                const std::string&) override {
+    note_anchor(mark, a);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t a,
+                       YAML::EmitterStyle::value) override {
+    note_anchor(mark, a);
+  }
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t a,
+                  YAML::EmitterStyle::value) override {
+    note_anchor(mark, a);
+  }
   void OnMapEnd() override {}
+
+ private:
+  void note_anchor(const YAML::Mark& mark, YAML::anchor_t a) {
+    if (a == YAML::NullAnchor || anchor) return;
+    anchor = true;
+    anchor_mark = mark;
+  }
 };
 
 std::string at(const std::string& name, const YAML::Mark& mark) {
@@ -73,7 +95,7 @@ std::string at(const std::string& name, const YAML::Mark& mark) {
 
 }  // namespace
 
-YAML::Node load_yaml(const std::string& text, const std::string& name) {
+YAML::Node load_yaml_value(const std::string& text, const std::string& name) {
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
@@ -88,13 +110,23 @@ YAML::Node load_yaml(const std::string& text, const std::string& name) {
       throw InputError(at(name, check.alias_mark) +
                        ": (document): YAML aliases are not supported (write the value out)");
     }
-    YAML::Node root = YAML::Load(text);
-    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    return root;
+    if (check.anchor) {
+      throw InputError(at(name, check.anchor_mark) +
+                       ": (document): YAML anchors are not supported (remove the &name)");
+    }
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(at(name, e.mark) + ": (document): malformed YAML: " + e.msg +
                      " (a YAML mapping)");
   }
+}
+
+YAML::Node load_yaml(const std::string& text, const std::string& name) {
+  YAML::Node root = load_yaml_value(text, name);
+  // Only a text without content (empty, blanks, comments) has no mark: that is
+  // the empty map. A document that says null (`~`, `null`) is not a map.
+  if (root.IsNull() && root.Mark().is_null()) root = YAML::Node(YAML::NodeType::Map);
+  return root;
 }
 
 std::string read_text_file(const std::string& file, const std::string& what) {
@@ -135,24 +167,28 @@ void YamlDocument::apply_override(const std::string& assignment, Diagnostics& di
     diagnostics.error(path, "empty value", "KEY.PATH=VALUE with a YAML value");
     return;
   }
+  const std::vector<std::string> parts = split_path(path);
+  for (const std::string& key : parts) {
+    if (key.empty()) {
+      diagnostics.error(path, "empty component in the key path", "dotted keys like a.b.0.c");
+      return;
+    }
+  }
   YAML::Node value;
   try {
-    value = load_yaml(text, "--set");
+    // null stays null (the reader then says what the key expects); it must not
+    // become an empty map, which would silently reset a block to its defaults.
+    value = load_yaml_value(text, "--set");
   } catch (const InputError& e) {
     diagnostics.error(path, "the value '" + text + "' is not valid YAML: " + e.what(),
                       "a YAML scalar, list or map");
     return;
   }
-  const std::vector<std::string> parts = split_path(path);
   YAML::Node current;
   current.reset(root_);
   std::string walked;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string& key = parts[i];
-    if (key.empty()) {
-      diagnostics.error(path, "empty component in the key path", "dotted keys like a.b.0.c");
-      return;
-    }
     const std::string parent = walked;
     walked += (walked.empty() ? "" : ".") + key;
     const bool last = i + 1 == parts.size();

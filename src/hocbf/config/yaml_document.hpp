@@ -53,8 +53,13 @@ class YamlDocument {
 };
 
 /// Parses TEXT (named NAME in messages) as one YAML document without
-/// aliases; InputError with FILE:LINE:COL otherwise. An empty text is an empty map.
+/// aliases or anchors; InputError with FILE:LINE:COL otherwise. A text without
+/// content (empty, blank or comments only) is an empty map; a document that is
+/// null (`~`) stays null.
 YAML::Node load_yaml(const std::string& text, const std::string& name);
+
+/// The same for a value (a --set VALUE): a null value stays null, whatever the text.
+YAML::Node load_yaml_value(const std::string& text, const std::string& name);
 
 /// The whole of FILE (a regular file); InputError naming it otherwise.
 std::string read_text_file(const std::string& file, const std::string& what);

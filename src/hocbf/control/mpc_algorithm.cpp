@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "hocbf/config/value_rules.hpp"
+
 namespace hocbf::control {
 
 bool is_supported_mpc_algorithm(const std::string& name) {
@@ -37,21 +39,28 @@ std::string str(double value) {
   return out.str();
 }
 
-void require(bool ok, config::Diagnostics& diagnostics, const std::string& path, double value,
-             const std::string& expected) {
-  if (!ok) diagnostics.error(path, "value " + str(value) + " is out of range", expected);
+// The reader checks the same rules (config/value_rules.hpp); these repeat them
+// for scenarios built in code.
+void require(const config::NumberRule& rule, config::Diagnostics& diagnostics,
+             const std::string& path, double value) {
+  if (!rule.accepts(value)) {
+    diagnostics.error(path, "value " + str(value) + " is out of range", rule.expected);
+  }
+}
+void require(const config::IntegerRule& rule, config::Diagnostics& diagnostics,
+             const std::string& path, long value) {
+  if (!rule.accepts(value)) {
+    diagnostics.error(path, "value " + std::to_string(value) + " is out of range", rule.expected());
+  }
 }
 }  // namespace
 
 void validate_controller(const config::Scenario& scenario, config::Diagnostics& diagnostics) {
+  namespace rules = config::rules;
   const config::ControllerConfig& c = scenario.controller;
-  const auto finite_nonneg = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  require(finite_nonneg(c.speed_ref), diagnostics, "controller.speed_ref", c.speed_ref,
-          "a finite number >= 0");
-  require(finite_nonneg(c.k_speed), diagnostics, "controller.k_speed", c.k_speed,
-          "a finite number >= 0");
-  require(finite_nonneg(c.k_heading), diagnostics, "controller.k_heading", c.k_heading,
-          "a finite number >= 0");
+  require(rules::kNonNegative, diagnostics, "controller.speed_ref", c.speed_ref);
+  require(rules::kPositive, diagnostics, "controller.k_speed", c.k_speed);
+  require(rules::kPositive, diagnostics, "controller.k_heading", c.k_heading);
   if (c.type != config::ControllerType::kMpc) return;
   if (!is_supported_mpc_algorithm(c.algorithm)) {
     diagnostics.error("controller.algorithm",
@@ -60,15 +69,11 @@ void validate_controller(const config::Scenario& scenario, config::Diagnostics& 
                       "LD_MMA, LD_CCSAQ, LD_LBFGS, LD_TNEWTON, LD_TNEWTON_RESTART, "
                       "LD_TNEWTON_PRECOND, LD_TNEWTON_PRECOND_RESTART, LD_VAR1 or LD_VAR2");
   }
-  require(c.horizon >= 1, diagnostics, "controller.horizon", c.horizon, "an integer >= 1");
-  require(std::isfinite(c.step) && c.step > 0.0, diagnostics, "controller.step", c.step,
-          "a finite number > 0");
-  require(c.max_iterations >= 1, diagnostics, "controller.max_iterations", c.max_iterations,
-          "an integer >= 1");
-  require(std::isfinite(c.max_time) && c.max_time > 0.0, diagnostics, "controller.max_time",
-          c.max_time, "a finite number > 0 (seconds)");
-  require(finite_nonneg(c.tolerance), diagnostics, "controller.tolerance", c.tolerance,
-          "a finite number >= 0");
+  require(rules::kHorizon, diagnostics, "controller.horizon", c.horizon);
+  require(rules::kPositive, diagnostics, "controller.step", c.step);
+  require(rules::kSolverIterations, diagnostics, "controller.max_iterations", c.max_iterations);
+  require(rules::kPositive, diagnostics, "controller.max_time", c.max_time);
+  require(rules::kPositive, diagnostics, "controller.tolerance", c.tolerance);
   const config::MpcWeights& w = c.weights;
   const std::pair<const char*, double> weights[] = {
       {"goal", w.goal},         {"speed", w.speed},
@@ -76,8 +81,7 @@ void validate_controller(const config::Scenario& scenario, config::Diagnostics& 
       {"rate_a", w.rate_a},     {"rate_omega", w.rate_omega},
       {"terminal", w.terminal}};
   for (const auto& [name, value] : weights) {
-    require(finite_nonneg(value), diagnostics, std::string("controller.weights.") + name, value,
-            "a finite number >= 0");
+    require(rules::kNonNegative, diagnostics, std::string("controller.weights.") + name, value);
   }
 }
 

@@ -20,12 +20,41 @@ std::string location_of(const std::string& file, const YAML::Node& node) {
   return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
+// Emits NODE as flow YAML, keeping a quoted (or otherwise non-plain) scalar
+// quoted: read back as an override, '1' must stay the string it was, not
+// become the number 1 (yaml-cpp's emitter drops the quotes of such scalars).
+void emit_flow(YAML::Emitter& e, const YAML::Node& node) {
+  if (node.IsSequence()) {
+    e << YAML::BeginSeq;
+    for (const auto& item : node) emit_flow(e, item);
+    e << YAML::EndSeq;
+  } else if (node.IsMap()) {
+    e << YAML::BeginMap;
+    for (const auto& kv : node) {
+      e << YAML::Key;
+      emit_flow(e, kv.first);
+      e << YAML::Value;
+      emit_flow(e, kv.second);
+    }
+    e << YAML::EndMap;
+  } else if (node.IsScalar()) {
+    if (node.Tag() != "?") e << YAML::DoubleQuoted;
+    e << node.Scalar();
+  } else {
+    e << YAML::Null;
+  }
+}
+
 std::string flow_text(const YAML::Node& node) {
-  if (node.IsScalar()) return node.Scalar();
+  if (node.IsScalar() && node.Tag() == "?") return node.Scalar();
   YAML::Emitter e;
-  e << YAML::Flow << node;
+  e << YAML::Flow;
+  emit_flow(e, node);
   return e.c_str();
 }
+
+// Sweep-level numbers and booleans are plain scalars, like the scenario's.
+bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
 
 std::string read_text(const std::string& file) { return config::read_text_file(file, "file"); }
 
@@ -124,6 +153,7 @@ SweepFile read_sweep_file(const std::string& file) {
   }
   if (const YAML::Node s = root["seeds"]) {
     try {
+      if (!is_plain_scalar(s)) throw YAML::Exception({}, "");
       sweep.seeds = s.as<int>();
     } catch (const YAML::Exception&) {
       sweep.seeds = 0;
@@ -132,7 +162,7 @@ SweepFile read_sweep_file(const std::string& file) {
   }
   if (const YAML::Node s = root["seed"]) {
     try {
-      if (!s.IsScalar() || s.Scalar().empty() || s.Scalar()[0] == '-')
+      if (!is_plain_scalar(s) || s.Scalar().empty() || s.Scalar()[0] == '-')
         throw YAML::Exception({}, "");
       sweep.seed = s.as<std::uint64_t>();
     } catch (const YAML::Exception&) {
@@ -141,6 +171,7 @@ SweepFile read_sweep_file(const std::string& file) {
   }
   if (const YAML::Node s = root["keep_trajectories"]) {
     try {
+      if (!is_plain_scalar(s)) throw YAML::Exception({}, "");
       sweep.keep_trajectories = s.as<bool>();
     } catch (const YAML::Exception&) {
       error(s, "keep_trajectories", "expected true or false");

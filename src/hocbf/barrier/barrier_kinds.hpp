@@ -29,6 +29,14 @@ struct KindList {
 using BarrierKinds = KindList<CircleBarrier, EllipseBarrier, HalfPlaneBarrier, StateBoundBarrier,
                               AccHeadwayBarrier>;
 
+namespace detail {
+template <class K, class = void>
+struct HasValueAt : std::false_type {};
+template <class K>
+struct HasValueAt<K, std::void_t<decltype(std::declval<const K&>().value_at(
+                         std::declval<const double*>()))>> : std::true_type {};
+}  // namespace detail
+
 /// One barrier of any kind; a barrier for DerivativeChain like each kind.
 class AnyBarrier {
  public:
@@ -40,8 +48,19 @@ class AnyBarrier {
   S value(const X& x) const {
     return std::visit([&](const auto& b) { return b.template value<S>(x); }, kind_);
   }
-  /// h at a plain array of state values.
-  double value_at(const double* x) const { return value<double>(RawState{x}); }
+  /// h at a plain array of state values: the kind's value_at() when it has
+  /// one (an accurate form for outputs and root finding), else value().
+  double value_at(const double* x) const {
+    return std::visit(
+        [&](const auto& b) -> double {
+          if constexpr (detail::HasValueAt<std::decay_t<decltype(b)>>::value) {
+            return b.value_at(x);
+          } else {
+            return b.template value<double>(RawState{x});
+          }
+        },
+        kind_);
+  }
   /// The kind's distance to its boundary (see each kind; negative when unsafe).
   double distance(const double* x) const {
     return std::visit([&](const auto& b) { return b.distance(x); }, kind_);

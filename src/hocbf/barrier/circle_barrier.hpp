@@ -18,6 +18,44 @@
 
 namespace hocbf::barrier {
 
+namespace detail {
+/// a + b = s + err exactly (Knuth's TwoSum); returns s.
+inline double two_sum(double a, double b, double& err) {
+  const double s = a + b;
+  const double b_virtual = s - a;
+  err = (a - (s - b_virtual)) + (b - b_virtual);
+  return s;
+}
+}  // namespace detail
+
+/// h = dx^2 + dy^2 - radius^2 for the offset (dx, dy) from the centre,
+/// accurate to about one rounding of the result (no cancellation): near the
+/// boundary the naive formula loses every digit (on a line tangent to the
+/// circle, dx^2 + dy^2 rounds to D^2 and h is exactly 0 over a whole stretch),
+/// which made CVODE's root finding stop with "root found at and very near t"
+/// and could give a distance of -4e-16 where h = 0. This is the exactly
+/// rounded value for the given dx, dy, D (error-free products by fma,
+/// error-free sums), exactly 0 only on the boundary.
+inline double circle_barrier_value(double dx, double dy, double radius) {
+  const double xx = dx * dx;
+  const double yy = dy * dy;
+  const double rr = radius * radius;
+  const double xx_err = std::fma(dx, dx, -xx);  // xx + xx_err = dx^2 exactly
+  const double yy_err = std::fma(dy, dy, -yy);
+  const double rr_err = std::fma(radius, radius, -rr);
+  double sum_err = 0.0, diff_err = 0.0;
+  const double sum = detail::two_sum(xx, yy, sum_err);
+  const double diff = detail::two_sum(sum, -rr, diff_err);
+  return diff + (((sum_err + diff_err) + (xx_err + yy_err)) - rr_err);
+}
+
+/// |(dx, dy)| - radius, with the sign of circle_barrier_value (h = dist (|d| + D)).
+inline double circle_boundary_distance(double dx, double dy, double radius) {
+  const double norm = std::hypot(dx, dy);
+  const double h = circle_barrier_value(dx, dy, radius);
+  return std::isfinite(h) ? h / (norm + radius) : norm - radius;
+}
+
 struct CircleBarrier {
   static constexpr const char* kType = "circle";
   Vec2 center{0.0, 0.0};
@@ -36,11 +74,16 @@ struct CircleBarrier {
     return dx * dx + dy * dy - S(radius * radius);
   }
 
-  /// |p - c| - D (m), negative inside.
+  /// h at a plain array, without cancellation (circle_barrier_value): the
+  /// outputs, the summaries and the integrator's root functions use it; the
+  /// filter's chain differentiates value().
+  double value_at(const double* x) const {
+    return circle_barrier_value(x[ix] - center.x(), x[iy] - center.y(), radius);
+  }
+
+  /// |p - c| - D (m), negative inside, with the sign of value_at.
   double distance(const double* x) const {
-    const double dx = x[ix] - center.x();
-    const double dy = x[iy] - center.y();
-    return std::sqrt(dx * dx + dy * dy) - radius;
+    return circle_boundary_distance(x[ix] - center.x(), x[iy] - center.y(), radius);
   }
 
   static std::vector<FieldInfo> fields() {

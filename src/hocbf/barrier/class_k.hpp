@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "hocbf/barrier/dual.hpp"
+#include "hocbf/math/dual.hpp"
 
 namespace hocbf::barrier {
 

@@ -20,7 +20,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "hocbf/barrier/dual.hpp"
+#include "hocbf/math/dual.hpp"
 #include "hocbf/control/controller_settings.hpp"
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/model/system_traits.hpp"

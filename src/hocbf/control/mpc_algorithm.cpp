@@ -1,12 +1,16 @@
 #include "hocbf/control/mpc_algorithm.hpp"
 
+#include "hocbf/value_rules.hpp"
+
 #include <nlopt.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
+
 
 namespace hocbf::control {
 
@@ -38,28 +42,35 @@ std::string str(double value) {
   return out.str();
 }
 
-void require(bool ok, Diagnostics& diagnostics, const std::string& path, double value,
-             const std::string& expected) {
-  if (!ok) diagnostics.error(path, "value " + str(value) + " is out of range", expected);
+// The reader checks the same rules (value_rules.hpp); these repeat them for
+// settings built in code.
+void require(const NumberRule& rule, Diagnostics& diagnostics, const std::string& path,
+             double value) {
+  if (!rule.accepts(value)) {
+    diagnostics.error(path, "value " + str(value) + " is out of range", rule.expected);
+  }
+}
+void require(const IntegerRule& rule, Diagnostics& diagnostics, const std::string& path,
+             long value) {
+  if (!rule.accepts(value)) {
+    diagnostics.error(path, "value " + std::to_string(value) + " is out of range", rule.expected());
+  }
 }
 }  // namespace
 
 void validate_controller(const ControllerSettings& c, const model::System& system,
                          Diagnostics& diagnostics) {
-  const auto finite_nonneg = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  require(finite_nonneg(c.speed_ref), diagnostics, "controller.speed_ref", c.speed_ref,
-          "a finite number >= 0");
-  require(finite_nonneg(c.k_speed), diagnostics, "controller.k_speed", c.k_speed,
-          "a finite number >= 0");
-  require(finite_nonneg(c.k_heading), diagnostics, "controller.k_heading", c.k_heading,
-          "a finite number >= 0");
+  require(rules::kNonNegative, diagnostics, "controller.speed_ref", c.speed_ref);
+  require(rules::kPositive, diagnostics, "controller.k_speed", c.k_speed);
+  require(rules::kPositive, diagnostics, "controller.k_heading", c.k_heading);
   if (c.type == ControllerType::kClfQp) {
-    require(std::isfinite(c.clf_qp.rate) && c.clf_qp.rate > 0.0, diagnostics,
-            "controller.clf_qp.rate", c.clf_qp.rate, "a finite number > 0 (1/s)");
-    require(finite_nonneg(c.clf_qp.slack_weight) && c.clf_qp.slack_weight > 0.0, diagnostics,
-            "controller.clf_qp.slack_weight", c.clf_qp.slack_weight, "a finite number > 0");
-    require(std::isfinite(c.clf_qp.input_weight), diagnostics, "controller.clf_qp.input_weight",
-            c.clf_qp.input_weight, "a finite number > 0");
+    require(rules::kClfRate, diagnostics, "controller.clf_qp.rate", c.clf_qp.rate);
+    require(rules::kPositive, diagnostics, "controller.clf_qp.slack_weight", c.clf_qp.slack_weight);
+    // < 0 means the system's default (ClfQpSettings)
+    if (c.clf_qp.input_weight >= 0.0 || !std::isfinite(c.clf_qp.input_weight)) {
+      require(rules::kPositive, diagnostics, "controller.clf_qp.input_weight",
+              c.clf_qp.input_weight);
+    }
   }
   if (c.type != ControllerType::kMpc) return;
   if (!is_supported_mpc_algorithm(c.algorithm)) {
@@ -69,15 +80,11 @@ void validate_controller(const ControllerSettings& c, const model::System& syste
                       "LD_MMA, LD_CCSAQ, LD_LBFGS, LD_TNEWTON, LD_TNEWTON_RESTART, "
                       "LD_TNEWTON_PRECOND, LD_TNEWTON_PRECOND_RESTART, LD_VAR1 or LD_VAR2");
   }
-  require(c.horizon >= 1, diagnostics, "controller.horizon", c.horizon, "an integer >= 1");
-  require(std::isfinite(c.step) && c.step > 0.0, diagnostics, "controller.step", c.step,
-          "a finite number > 0");
-  require(c.max_iterations >= 1, diagnostics, "controller.max_iterations", c.max_iterations,
-          "an integer >= 1");
-  require(std::isfinite(c.max_time) && c.max_time > 0.0, diagnostics, "controller.max_time",
-          c.max_time, "a finite number > 0 (seconds)");
-  require(finite_nonneg(c.tolerance), diagnostics, "controller.tolerance", c.tolerance,
-          "a finite number >= 0");
+  require(rules::kHorizon, diagnostics, "controller.horizon", c.horizon);
+  require(rules::kPositive, diagnostics, "controller.step", c.step);
+  require(rules::kSolverIterations, diagnostics, "controller.max_iterations", c.max_iterations);
+  require(rules::kPositive, diagnostics, "controller.max_time", c.max_time);
+  require(rules::kPositive, diagnostics, "controller.tolerance", c.tolerance);
   const MpcWeights& w = c.weights;
   std::vector<std::pair<std::string, double>> weights = {
       {"goal", w.goal}, {"speed", w.speed}, {"terminal", w.terminal}};
@@ -94,8 +101,7 @@ void validate_controller(const ControllerSettings& c, const model::System& syste
     weights.emplace_back("rate_" + inputs[j].name, w.rate[j]);
   }
   for (const auto& [name, value] : weights) {
-    require(finite_nonneg(value), diagnostics, "controller.weights." + name, value,
-            "a finite number >= 0");
+    require(rules::kNonNegative, diagnostics, "controller.weights." + name, value);
   }
 }
 

@@ -4,6 +4,8 @@
 #include <set>
 #include <sstream>
 
+#include "hocbf/value_rules.hpp"
+
 namespace hocbf::filter {
 namespace {
 
@@ -22,20 +24,18 @@ bool check_class_k(const barrier::ClassKSettings& k, Diagnostics& d) {
     ok = false;
   }
   for (size_t j = 0; j < k.penalty.size(); ++j) {
-    if (!(std::isfinite(k.penalty[j]) && k.penalty[j] > 0.0)) {
+    if (!rules::kPenalty.accepts(k.penalty[j])) {
       const std::string path = k.penalty.size() == 1
                                    ? std::string("filter.class_k.penalty")
                                    : "filter.class_k.penalty." + std::to_string(j);
       d.error(path, "penalty " + num(k.penalty[j]) + " does not make a class-K function",
-              "a finite number > 0");
+              rules::kPenalty.expected);
       ok = false;
     }
   }
-  if (k.type == barrier::ClassKType::kPower && !(std::isfinite(k.exponent) && k.exponent >= 1.0)) {
-    d.error("filter.class_k.exponent",
-            "exponent " + num(k.exponent) +
-                ": below 1 the chain's derivatives of alpha are unbounded at psi = 0",
-            "a finite number >= 1");
+  if (k.type == barrier::ClassKType::kPower && !rules::kClassKExponent.accepts(k.exponent)) {
+    d.error("filter.class_k.exponent", "exponent " + num(k.exponent) + " is out of range",
+            rules::kClassKExponent.expected);
     ok = false;
   }
   return ok;
@@ -54,27 +54,28 @@ bool check_robust_settings(const FilterSettings& f, int state_dim, Diagnostics& 
   }
   const auto& l = f.lipschitz;
   if (l.mode == robust::LipschitzMode::kManual) {
-    if (!(std::isfinite(l.l_sum) && l.l_sum >= 0.0)) {
+    if (!rules::kNonNegative.accepts(l.l_sum)) {
       d.error("filter.lipschitz.l_sum", "L_sum " + num(l.l_sum) + " is not a Lipschitz constant",
-              "a finite number >= 0");
+              rules::kNonNegative.expected);
       ok = false;
     }
-    if (!(std::isfinite(l.l_g) && l.l_g >= 0.0)) {
+    if (!rules::kNonNegative.accepts(l.l_g)) {
       d.error("filter.lipschitz.l_g", "L_g " + num(l.l_g) + " is not a Lipschitz constant",
-              "a finite number >= 0");
+              rules::kNonNegative.expected);
       ok = false;
     }
   }
   // The samples also serve the start check in manual mode.
-  if (l.samples < 1) {
-    d.error("filter.lipschitz.samples", "need at least one sample of the eps-ball",
-            "an integer >= 1");
+  if (!rules::kBallSamples.accepts(l.samples)) {
+    d.error("filter.lipschitz.samples",
+            std::to_string(l.samples) + " samples of the eps-ball is out of range",
+            rules::kBallSamples.expected());
     ok = false;
   }
-  if (!(std::isfinite(l.safety_factor) && l.safety_factor >= 1.0)) {
+  if (!rules::kAtLeastOne.accepts(l.safety_factor)) {
     d.error("filter.lipschitz.safety_factor",
             "safety factor " + num(l.safety_factor) + " would shrink the sampled estimate",
-            "a finite number >= 1");
+            rules::kAtLeastOne.expected);
     ok = false;
   }
   return ok;
@@ -102,20 +103,22 @@ bool check_filter_settings(const FilterSettings& f, int state_dim, Diagnostics& 
   const bool robust = is_robust(f.type);
   const std::string type = filter_type_name(f.type);
   bool ok = check_class_k(f.class_k, d);
-  if (!(std::isfinite(f.epsilon) && f.epsilon >= 0.0)) {
+  if (!rules::kNonNegative.accepts(f.epsilon)) {
     d.error("filter.epsilon", "error bound " + num(f.epsilon) + " is not a distance",
-            "a finite number >= 0 (m)");
+            rules::kNonNegative.expected);
     ok = false;
   } else if (!robust && f.epsilon > 0.0) {
     d.warning("filter.epsilon", "ignored by `" + type + "`: only mr-cbf and ho-mr-cbf use it");
   }
-  if (!(std::isfinite(f.tolerance) && f.tolerance > 0.0)) {
+  if (!rules::kPositive.accepts(f.tolerance)) {
     d.error("filter.tolerance", "SLSQP tolerance " + num(f.tolerance) + " cannot be met",
-            "a finite number > 0");
+            rules::kPositive.expected);
     ok = false;
   }
-  if (f.max_iterations < 1) {
-    d.error("filter.max_iterations", "SLSQP needs at least one evaluation", "an integer >= 1");
+  if (!rules::kSolverIterations.accepts(f.max_iterations)) {
+    d.error("filter.max_iterations",
+            std::to_string(f.max_iterations) + " SLSQP evaluations is out of range",
+            rules::kSolverIterations.expected());
     ok = false;
   }
   if (robust) ok = check_robust_settings(f, state_dim, d) && ok;

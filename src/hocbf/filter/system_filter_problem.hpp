@@ -32,10 +32,17 @@ class SystemFilterProblem final : public FilterProblem {
   using Solver = ConditionSolverT<kU>;
 
   /// The relative degree of BARRIER along SYS with CLASS_K, judged at probes
-  /// around x0 (0 when not found up to kMaxRelativeDegree).
+  /// around x0 (degree 0 when not found up to kMaxRelativeDegree, or when the
+  /// chain overflowed there: not_finite).
+  static barrier::RelativeDegree relative_degree_of(const Sys& sys,
+                                                    const barrier::AnyBarrier& barrier,
+                                                    const barrier::ClassK& class_k,
+                                                    const StateFixed& x0) {
+    return Chain::relative_degree(sys, barrier, class_k, Chain::default_probes(x0));
+  }
   static int find_relative_degree(const Sys& sys, const barrier::AnyBarrier& barrier,
                                   const barrier::ClassK& class_k, const StateFixed& x0) {
-    return Chain::find_relative_degree(sys, barrier, class_k, Chain::default_probes(x0));
+    return relative_degree_of(sys, barrier, class_k, x0).degree;
   }
 
   /// The settings must be valid (validate_filter) and every barrier must have

@@ -5,6 +5,7 @@
 // every S_i (an error unless filter.allow_unsafe_start, then a warning).
 // Errors name the key path. The rules on single settings (ranges) are
 // FilterSettings' own (filter_settings_check.hpp) and run first.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -32,6 +33,25 @@ inline std::string num(double x) {
 inline std::string kind_words(const barrier::AnyBarrier& b) {
   return std::string("the ") + b.type() + " barrier";
 }
+// Why the chain of a barrier overflowed near the start: the numbers it is made
+// of, the largest first (h grows like the squared distance, psi_k like the
+// penalties times that).
+inline std::string overflow_reason(const NamedBarrier& nb, const StateVector& x0,
+                                   const FilterSettings& f) {
+  double penalty = 0.0;
+  for (double p : f.class_k.penalty) penalty = std::max(penalty, p);
+  std::string what = "the barrier's derivatives overflow (not finite) near the initial state: ";
+  if (const auto* c = nb.barrier.get_if<barrier::CircleBarrier>()) {
+    const double distance = std::hypot(x0(c->ix) - c->center.x(), x0(c->iy) - c->center.y());
+    what += "the start is " + num(distance) + " m from the centre [" + num(c->center.x()) + ", " +
+            num(c->center.y()) + "], radius " + num(c->radius);
+  } else {
+    double largest = 0.0;
+    for (int i = 0; i < x0.size(); ++i) largest = std::max(largest, std::abs(x0(i)));
+    what += "the largest start component is " + num(largest);
+  }
+  return what + ", largest penalty " + num(penalty) + "; the relative degree cannot be judged";
+}
 }  // namespace detail
 
 template <class Sys>
@@ -49,7 +69,14 @@ void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
   const typename Problem::StateFixed x0 = x0_in;
   std::vector<barrier::AnyBarrier> plain;
   for (const NamedBarrier& nb : barriers) {
-    const int m = Problem::find_relative_degree(sys, nb.barrier, k, x0);
+    const barrier::RelativeDegree found = Problem::relative_degree_of(sys, nb.barrier, k, x0);
+    const int m = found.degree;
+    if (found.not_finite) {
+      d.error(nb.path, detail::overflow_reason(nb, x0_in, f),
+              "positions, sizes and penalties small enough for h and its derivatives to be "
+              "finite doubles");
+      return;
+    }
     if (m == 0) {
       d.error(nb.path,
               "the input never reaches this barrier (Lg Lf^k h = 0 for every k < " +
@@ -97,6 +124,18 @@ void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
                                           : std::array<double, barrier::kMaxRelativeDegree>{};
     for (int kk = 0; kk < t.relative_degree; ++kk) {
       const double worst = t.psi[kk] - eps * lpsi[kk];
+      if (!std::isfinite(worst)) {
+        // Never print a NaN as if it were a value: say what overflowed.
+        const std::string psi_k = "psi_" + std::to_string(kk);
+        const std::string what = std::isfinite(t.psi[kk])
+                                     ? "the Lipschitz bound of " + psi_k + " over the eps-ball"
+                                     : psi_k + "(x0)";
+        d.error("initial_state",
+                what + " of " + barriers[static_cast<size_t>(i)].label +
+                    " overflows (not finite): the numbers are too large for doubles",
+                "a scenario whose barrier values are finite doubles");
+        return;
+      }
       if (worst >= 0.0) continue;
       std::string what = "the start is outside S_" + std::to_string(kk) + " of " +
                          barriers[static_cast<size_t>(i)].label + ": psi_" + std::to_string(kk) +

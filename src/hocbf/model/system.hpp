@@ -37,6 +37,7 @@
 #include <string>
 #include <vector>
 
+#include "hocbf/math/dual.hpp"
 #include "hocbf/model/variable_info.hpp"
 #include "hocbf/types.hpp"
 
@@ -68,6 +69,10 @@ class System {
   /// f(x) (state_dim() values) and g(x) (state_dim() x input_dim(), column-major).
   virtual void drift(const double* x, double* f) const = 0;
   virtual void input_matrix(const double* x, double* g) const = 0;
+  /// The derivative of the vector field along v at (x, u): d/ds (f + g u)(x + s v)
+  /// at s = 0 (exact, by dual numbers).
+  virtual void dynamics_jvp(const double* x, const double* u, const double* v,
+                            double* out) const = 0;
 
   virtual StateVector default_initial_state() const = 0;
   virtual InputVector default_input_lower() const = 0;
@@ -142,6 +147,17 @@ class SystemModel final : public System {
     const Eigen::Map<const StateFixed> xs(x);
     Eigen::Map<typename Sys::template InputMatrixT<double>> out(g);
     out = sys_.template input_matrix<double>(xs);
+  }
+
+  void dynamics_jvp(const double* x, const double* u, const double* v,
+                    double* out) const override {
+    using D = math::Dual<double>;
+    typename Sys::template StateT<D> xd;
+    typename Sys::template InputT<D> ud;
+    for (int i = 0; i < Sys::kStateDim; ++i) xd(i) = D(x[i], v[i]);
+    for (int j = 0; j < Sys::kInputDim; ++j) ud(j) = D(u[j], 0.0);
+    const auto fd = sys_.template dynamics<D>(xd, ud);
+    for (int i = 0; i < Sys::kStateDim; ++i) out[i] = fd(i).d;
   }
 
   StateVector default_initial_state() const override {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "hocbf/barrier/dual.hpp"
+#include "hocbf/math/dual.hpp"
 
 namespace hocbf::sensing {
 

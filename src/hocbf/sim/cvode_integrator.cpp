@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -18,7 +19,7 @@
 #include <vector>
 
 #include "hocbf/errors.hpp"
-#include "hocbf/barrier/dual.hpp"
+#include "hocbf/math/dual.hpp"
 
 // Method choice. The systems shipped are not stiff with a held input. The
 // unicycle's Jacobian
@@ -64,6 +65,10 @@ std::string flag_name(int flag) {
 // Number of root functions per barrier: h_i and dh_i/dt.
 constexpr int kRootsPerObstacle = 2;
 
+// Restarts allowed in one control period after CVODE stopped at a root that
+// stays exactly zero just after it (see advance()); each needs progress in t.
+constexpr int kMaxCloseRootRestarts = 100;
+
 }  // namespace
 
 struct CvodeIntegrator::Impl {
@@ -88,6 +93,9 @@ struct CvodeIntegrator::Impl {
   // Filled by the C callbacks instead of letting anything escape them.
   std::exception_ptr callback_error;
   std::array<char, 512> cvode_message{};  // last error reported by CVODE's handler
+  // Set by the handler when CVODE refused to go on from a root because some
+  // root function is exactly 0 at it and just after it (cvRcheck2's CLOSERT).
+  bool close_roots = false;
 
   // --- C callbacks -------------------------------------------------------
   static int rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) noexcept {
@@ -127,22 +135,60 @@ struct CvodeIntegrator::Impl {
     }
   }
 
-  // h_i(x) and dh_i/dt = grad h_i . (f(x) + g(x) u) under the held input: one
-  // evaluation of h on dual numbers seeded with the vector field.
+  // h_i(x) and dh_i/dt = grad h_i . (f(x) + g(x) u) under the held input. h is
+  // the kind's accurate value (a circle's without cancellation: exactly 0 only
+  // on the boundary, which CVODE's root finding needs when a path grazes it);
+  // its rate is one evaluation of h on dual numbers seeded with the field.
   std::pair<double, double> value_and_rate(std::size_t i, const double* x) const {
     std::array<double, kMaxStateDim> x_dot{};
     system->dynamics(x, u.data(), x_dot.data());
-    using D = barrier::Dual<double>;
+    using D = math::Dual<double>;
     Eigen::Matrix<D, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStateDim, 1> xd(n);
     for (int k = 0; k < n; ++k) xd(k) = D(x[k], x_dot[static_cast<std::size_t>(k)]);
     const D h = barriers[i].value<D>(xd);
-    return {h.v, h.d};
+    return {barriers[i].value_at(x), h.d};
+  }
+
+  // True when the state x goes strictly inside barrier i's unsafe set right
+  // after this instant under the held input: h < 0, or h = 0 with the first
+  // nonzero time derivative of h (up to the second) negative. A touch (h = 0,
+  // dh/dt = 0, d2h/dt2 >= 0) is not an entry: the unsafe set is open, h < 0.
+  bool enters(std::size_t i, const double* x) const {
+    const auto [h, dh] = value_and_rate(i, x);
+    if (h != 0.0) return h < 0.0;
+    if (dh != 0.0) return dh < 0.0;
+    // d2h/dt2 = F' H F + grad h . (J_F F), F the held field: nested duals for
+    // the first term, the system's exact directional derivative for the second.
+    std::array<double, kMaxStateDim> field{}, field_rate{};
+    system->dynamics(x, u.data(), field.data());
+    system->dynamics_jvp(x, u.data(), field.data(), field_rate.data());
+    using D = math::Dual<double>;
+    using DD = math::Dual<D>;
+    Eigen::Matrix<DD, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStateDim, 1> xdd(n);
+    Eigen::Matrix<D, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStateDim, 1> xd(n);
+    for (int k = 0; k < n; ++k) {
+      const double fk = field[static_cast<std::size_t>(k)];
+      xdd(k) = DD(D(x[k], fk), D(fk, 0.0));
+      xd(k) = D(x[k], field_rate[static_cast<std::size_t>(k)]);
+    }
+    const double curvature = barriers[i].value<DD>(xdd).d.d;
+    const double along_rate = barriers[i].value<D>(xd).d;
+    return curvature + along_rate < 0.0;
+  }
+  bool enters_any(const double* x) const {
+    for (std::size_t i = 0; i < barriers.size(); ++i)
+      if (enters(i, x)) return true;
+    return false;
   }
 
   static void error_handler(int error_code, const char* module, const char* function, char* msg,
                             void* user_data) noexcept {
     if (error_code == CV_WARNING) return;  // warnings are not failures; keep stderr quiet
     auto* self = static_cast<Impl*>(user_data);
+    if (error_code == CV_ILL_INPUT && function != nullptr &&
+        std::strcmp(function, "cvRcheck2") == 0) {
+      self->close_roots = true;
+    }
     std::snprintf(self->cvode_message.data(), self->cvode_message.size(), "%s in %s: %s",
                   module ? module : "CVODE", function ? function : "?", msg ? msg : "");
   }
@@ -275,10 +321,8 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateV
   // Starting inside, or on the boundary heading in, is an entry at t0: CVODE
   // does not report a root at the initial time.
   m.record(y);
-  for (std::size_t i = 0; i < m.barriers.size(); ++i) {
-    const auto [h, dh] = m.value_and_rate(i, y);
-    if (h < 0.0 || (h == 0.0 && dh < 0.0)) m.mark_entry(t0);
-  }
+  m.close_roots = false;
+  if (m.enters_any(y)) m.mark_entry(t0);
   if (t1 == t0) {
     m.result.x_end = x0;
     return m.result;
@@ -291,8 +335,11 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateV
   // max_internal_steps is a budget for the whole period; CVODE counts per
   // CVode call, and every root return starts a new call.
   const long budget = m.sim.max_internal_steps;
-  long steps = 0;
+  long steps = 0;         // this period's CVODE steps so far
+  long steps_before = 0;  // those taken before the last restart
+  int restarts = 0;
   double t = t0;
+  double restarted_at = t0;
   while (t < t1) {
     const long remaining = budget - steps;
     if (remaining <= 0) {
@@ -301,6 +348,24 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateV
     m.check(CVodeSetMaxNumSteps(mem, remaining), "CVodeSetMaxNumSteps", t);
     realtype t_out = t;
     const int flag = CVode(mem, t1, m.y.get(), &t_out, CV_NORMAL);
+    if (flag == CV_ILL_INPUT && m.close_roots && !m.callback_error && t > restarted_at &&
+        restarts < kMaxCloseRootRestarts) {
+      // CVODE stops when, after a root at t, some root function is exactly 0
+      // at t and still exactly 0 just after it (a touch that the state does
+      // not leave within round-off, e.g. far from the origin where a step of
+      // 1e-13 s does not change the position's doubles). That is a result,
+      // not a failure: restart at t. The restart's initial-point check
+      // deactivates root functions that are 0 there until they move away.
+      m.close_roots = false;
+      m.cvode_message[0] = '\0';
+      m.check(CVodeGetDky(mem, t, 0, m.y.get()), "CVodeGetDky", t);  // the state at the root
+      steps_before = steps;
+      m.check(CVodeReInit(mem, t, m.y.get()), "CVodeReInit", t);
+      m.check(CVodeSetStopTime(mem, t1), "CVodeSetStopTime", t);
+      restarted_at = t;
+      ++restarts;
+      continue;
+    }
     if (flag < 0) m.fail("CVode", flag, t_out);
     // CVODE 6.4 can return CV_SUCCESS at tout without having stepped there: when
     // its step size underflows to 0 (huge states), the final CVodeGetDky fails,
@@ -311,13 +376,17 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateV
                            " at t = " + Impl::format_time(t_out) +
                            " but reported an error: " + m.cvode_message.data());
     }
-    m.check(CVodeGetNumSteps(mem, &steps), "CVodeGetNumSteps", t_out);
+    long steps_now = 0;
+    m.check(CVodeGetNumSteps(mem, &steps_now), "CVodeGetNumSteps", t_out);
+    steps = steps_before + steps_now;
     t = t_out;
 
     if (flag == CV_ROOT_RETURN) {
       m.check(CVodeGetRootInfo(mem, m.roots_found.data()), "CVodeGetRootInfo", t);
-      for (std::size_t i = 0; i < m.roots_found.size(); i += kRootsPerObstacle) {
-        if (m.roots_found[i] < 0) m.mark_entry(t);
+      // A root of h reported as decreasing is an entry unless h only reached
+      // 0 exactly and turns back (a touch): judge by h and its derivatives.
+      for (std::size_t i = 0; i < m.barriers.size(); ++i) {
+        if (m.roots_found[kRootsPerObstacle * i] < 0 && m.enters(i, y)) m.mark_entry(t);
       }
     }
     // An entry shows up as a root of h. When a step jumps over a shallow chord,

@@ -86,7 +86,7 @@ SystemEntry make_entry(std::string summary) {
   };
   e.relative_degree = [](const config::Scenario& s, int i) {
     const auto barriers = scenario_barriers(s);
-    return filter::SystemFilterProblem<Sys>::find_relative_degree(
+    return filter::SystemFilterProblem<Sys>::relative_degree_of(
         typed_system<Sys>(s), barriers.at(static_cast<std::size_t>(i)),
         barrier::ClassK(s.filter.class_k), s.initial_state);
   };

@@ -81,7 +81,7 @@ std::unique_ptr<sensing::SensingModel> make_sensing_model(const config::Scenario
 void validate_filter(const config::Scenario& s, Diagnostics& d) {
   entry_for(s).validate_filter(s, d);
 }
-int barrier_relative_degree(const config::Scenario& s, int i) {
+barrier::RelativeDegree barrier_relative_degree(const config::Scenario& s, int i) {
   return entry_for(s).relative_degree(s, i);
 }
 

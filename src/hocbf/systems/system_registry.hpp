@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hocbf/barrier/barrier_kinds.hpp"
+#include "hocbf/barrier/derivative_chain.hpp"
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/diagnostics.hpp"
@@ -40,8 +41,8 @@ struct SystemEntry {
       make_controller;
   /// The filter checks that need the math (filter/validate_filter.hpp).
   std::function<void(const config::Scenario&, Diagnostics&)> validate_filter;
-  /// The relative degree of the scenario's barrier i (0 when none is found).
-  std::function<int(const config::Scenario&, int)> relative_degree;
+  /// The relative degree of the scenario's barrier i (degree 0 when none is found).
+  std::function<barrier::RelativeDegree(const config::Scenario&, int)> relative_degree;
 };
 
 /// Every registered system, in registration order.
@@ -71,6 +72,6 @@ void validate_filter(const config::Scenario& scenario, Diagnostics& diagnostics)
 void validate_controller(const config::Scenario& scenario, Diagnostics& diagnostics);
 
 /// The relative degree of the scenario's barrier i with its system.
-int barrier_relative_degree(const config::Scenario& scenario, int barrier);
+barrier::RelativeDegree barrier_relative_degree(const config::Scenario& scenario, int barrier);
 
 }  // namespace hocbf::systems

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <type_traits>
 
-namespace hocbf::barrier {
+namespace hocbf::math {
 
 template <class T>
 struct Dual {
@@ -105,16 +105,24 @@ Dual<T> abs_power(const Dual<T>& s, double k) {
   return {abs_power(s.v, k), T(k) * signed_power(s.v, k - 1.0) * s.d};
 }
 
+}  // namespace hocbf::math
+
+// The barrier chain's historical names.
+namespace hocbf::barrier {
+using math::Dual;
+using math::value_of;
+using math::signed_power;
+using math::abs_power;
 }  // namespace hocbf::barrier
 
 namespace Eigen {
 // Lets Eigen's fixed-size matrices hold dual numbers (products, sums).
 template <class T>
-struct NumTraits<hocbf::barrier::Dual<T>> : NumTraits<T> {
-  using Real = hocbf::barrier::Dual<T>;
-  using NonInteger = hocbf::barrier::Dual<T>;
-  using Nested = hocbf::barrier::Dual<T>;
-  using Literal = hocbf::barrier::Dual<T>;
+struct NumTraits<hocbf::math::Dual<T>> : NumTraits<T> {
+  using Real = hocbf::math::Dual<T>;
+  using NonInteger = hocbf::math::Dual<T>;
+  using Nested = hocbf::math::Dual<T>;
+  using Literal = hocbf::math::Dual<T>;
   enum {
     IsComplex = 0,
     IsInteger = 0,

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/config/scenario_reader.hpp"
 #include "hocbf/config/value_rules.hpp"
 #include "hocbf/config/yaml_document.hpp"
@@ -301,8 +302,8 @@ TEST(OneRule, ReaderAndValidationsAgreeOnEveryValue) {
     Scenario s;
     c.set(s);
     Diagnostics d;
-    control::validate_controller(s, d);
-    filter::validate_filter(s, d);
+    hocbf::systems::validate_controller(s, d);
+    hocbf::systems::validate_filter(s, d);
     bool validation_refuses = false;
     for (const auto& e : d.errors()) validation_refuses = validation_refuses || e.path == c.key;
     EXPECT_EQ(reader_refuses, validation_refuses) << "reader: " << r.errors;

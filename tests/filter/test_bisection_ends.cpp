@@ -16,7 +16,9 @@
 #include <thread>
 
 #include "hocbf/analysis/error_bounds.hpp"
+#include "hocbf/config/scenario.hpp"
 #include "hocbf/filter/filter_problem.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace ha = hocbf::analysis;
 namespace hf = hocbf::filter;
@@ -60,7 +62,8 @@ TEST(BisectionEnds, ToleranceBelowTheSpacingOfDoublesStillEnds) {
     SCOPED_TRACE(tolerance);
     const ha::BisectionSettings fine{10.0, tolerance};
     EXPECT_TRUE(finishes_within(20.0, [&] {
-      hf::FilterProblem p(paper_map());
+      const auto p_owner = hocbf::systems::make_filter_problem(paper_map());
+  hf::FilterProblem& p = *p_owner;
       (void)ha::eps_feasible(p, kCell, fine);
       (void)ha::eps_prop2(p, kCell, fine);
     })) << "the bisection did not end";
@@ -68,7 +71,8 @@ TEST(BisectionEnds, ToleranceBelowTheSpacingOfDoublesStillEnds) {
 }
 
 TEST(BisectionEnds, TheFinestBracketIsTwoAdjacentDoubles) {
-  hf::FilterProblem problem(paper_map());
+  const auto problem_owner = hocbf::systems::make_filter_problem(paper_map());
+  hf::FilterProblem& problem = *problem_owner;
   const ha::BisectionSettings finest{10.0, 0.0};
   ASSERT_TRUE(finishes_within(20.0, [&] { (void)ha::eps_feasible(problem, kCell, finest); }));
   const double lo = *ha::eps_feasible(problem, kCell, finest);

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "hocbf/config/scenario.hpp"
 #include "hocbf/filter/filter_problem.hpp"
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 
 namespace hf = hocbf::filter;
@@ -39,14 +41,14 @@ TEST(RelativeDegreeScale, LargeAndSmallPenaltiesKeepDegreeTwo) {
   for (const auto& p : penalties) {
     SCOPED_TRACE(std::to_string(p.front()) + (p.size() > 1 ? ", " + std::to_string(p[1]) : ""));
     const cfg::Scenario s = fig2(p);
-    const auto found = hf::barrier_relative_degree(s, 0);
+    const auto found = hocbf::systems::barrier_relative_degree(s, 0);
     EXPECT_EQ(found.degree, 2);
     EXPECT_FALSE(found.not_finite);
     // The filter's validation has no relative-degree complaint (what it said
     // before: "the input never reaches this barrier" for 1e11, "2 penalties
     // for relative degree 3" for [1e12, 1.5]).
     cfg::Diagnostics d;
-    hf::validate_filter(s, d);
+    hocbf::systems::validate_filter(s, d);
     for (const auto& e : d.errors()) {
       EXPECT_NE(e.path, "obstacles.0") << all_errors(d);
       EXPECT_NE(e.path, "filter.class_k.penalty") << all_errors(d);
@@ -60,10 +62,10 @@ TEST(RelativeDegreeScale, FarObstaclesAndFastStartsKeepDegreeTwo) {
     SCOPED_TRACE(far);
     cfg::Scenario s = fig2({1.5});
     s.obstacles[0].center << far, 12.0;
-    EXPECT_EQ(hf::barrier_relative_degree(s, 0).degree, 2);
+    EXPECT_EQ(hocbf::systems::barrier_relative_degree(s, 0).degree, 2);
     s.obstacles[0].center << 10.0, 12.0;
     s.initial_state(2) = far;  // speed
-    EXPECT_EQ(hf::barrier_relative_degree(s, 0).degree, 2);
+    EXPECT_EQ(hocbf::systems::barrier_relative_degree(s, 0).degree, 2);
   }
 }
 
@@ -72,11 +74,11 @@ TEST(RelativeDegreeScale, OverflowIsReportedAsOverflowNeverAsNan) {
     SCOPED_TRACE(far);
     cfg::Scenario s = fig2({1.5});
     s.obstacles[0].center << far, 12.0;
-    const auto found = hf::barrier_relative_degree(s, 0);
+    const auto found = hocbf::systems::barrier_relative_degree(s, 0);
     EXPECT_TRUE(found.not_finite);
     EXPECT_EQ(found.degree, 0);
     cfg::Diagnostics d;
-    hf::validate_filter(s, d);
+    hocbf::systems::validate_filter(s, d);
     ASSERT_EQ(d.errors().size(), 1u) << all_errors(d);
     const cfg::Diagnostic& e = d.errors()[0];
     EXPECT_EQ(e.path, "obstacles.0");
@@ -92,7 +94,7 @@ TEST(RelativeDegreeScale, OverflowIsReportedAsOverflowNeverAsNan) {
   cfg::Scenario s = fig2({1e300});
   s.obstacles[0].center << 1e10, 12.0;
   cfg::Diagnostics d;
-  hf::validate_filter(s, d);
+  hocbf::systems::validate_filter(s, d);
   const std::string text = all_errors(d);
   EXPECT_NE(text.find("obstacles.0: the barrier's derivatives overflow"), std::string::npos)
       << text;

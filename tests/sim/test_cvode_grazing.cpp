@@ -11,7 +11,8 @@
 #include <vector>
 
 #include "hocbf/sim/cvode_integrator.hpp"
-#include "hocbf/sim/obstacle_metrics.hpp"
+#include "hocbf/barrier/circle_barrier.hpp"
+#include "../support/unicycle_fixtures.hpp"
 
 namespace hocbf::sim {
 namespace {
@@ -50,7 +51,7 @@ TEST(CvodeGrazing, ExactTangentLinesAreTouchesNotFailures) {
   };
   for (const Tangent& c : cases) {
     SCOPED_TRACE(describe(c));
-    CvodeIntegrator integ(config::SimulationConfig{}, {Obstacle{{c.cx, c.cy}, c.radius}});
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{c.cx, c.cy}, c.radius}}));
     const double v = 2.0;
     const State x0(c.cx - 8.0, c.cy - c.radius, v, 0.0);
     SegmentResult r;
@@ -67,7 +68,7 @@ TEST(CvodeGrazing, ExactTangentLinesAreTouchesNotFailures) {
 TEST(CvodeGrazing, ExactTangentOverManyControlPeriods) {
   for (double period : {0.05, 0.0437, 0.1}) {
     SCOPED_TRACE("period " + std::to_string(period));
-    CvodeIntegrator integ(config::SimulationConfig{}, {Obstacle{{10.0, 12.0}, 2.0}});
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{10.0, 12.0}, 2.0}}));
     State x(0.0, 10.0, 2.5, 0.0);
     double min_distance = INFINITY;
     for (int k = 0; k < 160; ++k) {
@@ -87,7 +88,7 @@ TEST(CvodeGrazing, ExactTangentOverManyControlPeriods) {
 // tangent point x = 10 is reached at t = 5 = 100 periods of 0.05 s, so one
 // segment ends on the boundary and the next starts there.
 TEST(CvodeGrazing, TouchAtAPeriodBoundary) {
-  CvodeIntegrator integ(config::SimulationConfig{}, {Obstacle{{10.0, 12.0}, 2.0}});
+  CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{10.0, 12.0}, 2.0}}));
   State x(0.0, 10.0, 2.0, 0.0);
   double min_distance = INFINITY;
   for (int k = 0; k < 200; ++k) {
@@ -109,7 +110,7 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
   const Obstacle o{{10.0, 12.0}, 2.0};
   const State at_touch(10.0, 10.0, 2.0, 0.0);  // heading +x, the centre is 2 m to its left
   {
-    CvodeIntegrator integ(config::SimulationConfig{}, {o});
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({o}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(1.0, 2.0, at_touch, Input::Zero()));
     EXPECT_FALSE(r.entered);
@@ -117,7 +118,7 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
     EXPECT_EQ(r.min_h, 0.0);
   }
   {
-    CvodeIntegrator integ(config::SimulationConfig{}, {o});
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({o}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(1.0, 2.0, at_touch, Input(0.0, -0.5)));  // right: away
     EXPECT_FALSE(r.entered);
@@ -126,7 +127,7 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
   {
     // Left at 0.5 rad/s, 2 m/s: a turning circle of radius 4 about (10, 14),
     // which holds the obstacle and touches it here: still a touch.
-    CvodeIntegrator integ(config::SimulationConfig{}, {o});
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({o}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(1.0, 2.0, at_touch, Input(0.0, 0.5)));
     EXPECT_FALSE(r.entered);
@@ -135,7 +136,7 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
   {
     // Left at 2 rad/s: a turning circle of radius 1, tighter than the
     // obstacle's (d2h/dt2 < 0): inside at once, an entry at t0.
-    CvodeIntegrator integ(config::SimulationConfig{}, {o});
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({o}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(1.0, 2.0, at_touch, Input(0.0, 2.0)));
     ASSERT_TRUE(r.entered);
@@ -146,7 +147,7 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
   {
     // Left at 1 rad/s: the turning circle is the obstacle's boundary (h = 0
     // all along in exact arithmetic). The run finishes within round-off.
-    CvodeIntegrator integ(config::SimulationConfig{}, {o});
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({o}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(1.0, 8.0, at_touch, Input(0.0, 1.0)));
     EXPECT_LT(std::abs(r.min_distance), 1e-8);
@@ -157,7 +158,7 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
 // A robot that stops exactly on the tangent point and stays there.
 TEST(CvodeGrazing, ComingToRestAtTheTouchPoint) {
   // From x = 6 at 2 m/s braking at 0.5 m/s^2: stops after 4 s at x = 10.
-  CvodeIntegrator integ(config::SimulationConfig{}, {Obstacle{{10.0, 12.0}, 2.0}});
+  CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{10.0, 12.0}, 2.0}}));
   SegmentResult r;
   ASSERT_NO_THROW(r = integ.advance(0.0, 4.0, State(6.0, 10.0, 2.0, 0.0), Input(-0.5, 0.0)));
   EXPECT_FALSE(r.entered);
@@ -175,7 +176,7 @@ TEST(CvodeGrazing, ComingToRestAtTheTouchPoint) {
 TEST(CvodeGrazing, TangentFarFromTheOrigin) {
   for (double cx : {1.0e4, 1.0e6, -3.0e5}) {
     SCOPED_TRACE("cx " + std::to_string(cx));
-    CvodeIntegrator integ(config::SimulationConfig{}, {Obstacle{{cx, 12.0}, 2.0}});
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{cx, 12.0}, 2.0}}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(0.0, 10.0, State(cx - 10.0, 10.0, 2.0, 0.0), Input::Zero()));
     EXPECT_FALSE(r.entered);
@@ -201,7 +202,7 @@ TEST(CvodeGrazing, ObliqueTangentsFinishAndAgreeWithThemselves) {
         const Vec2 start(1.5, -2.0);
         const Vec2 touch = start + 7.0 * n;  // reached at t = 3.5 at 2 m/s
         const Vec2 centre = touch + side * radius * normal;
-        CvodeIntegrator integ(config::SimulationConfig{}, {Obstacle{centre, radius}});
+        CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{centre, radius}}));
         SegmentResult r;
         ASSERT_NO_THROW(
             r = integ.advance(0.0, 7.0, State(start.x(), start.y(), 2.0, heading), Input::Zero()));
@@ -219,7 +220,7 @@ TEST(CvodeGrazing, ObliqueTangentsFinishAndAgreeWithThemselves) {
 // unicycle at v = 1, omega = 0.5 drives a circle of radius 2 about (0, 2),
 // which touches a circle of radius 1 about (0, 5) at (0, 4) from outside.
 TEST(CvodeGrazing, CurvedPathTouchingACircle) {
-  CvodeIntegrator integ(config::SimulationConfig{}, {Obstacle{{0.0, 5.0}, 1.0}});
+  CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{0.0, 5.0}, 1.0}}));
   SegmentResult r;
   ASSERT_NO_THROW(r = integ.advance(0.0, 9.0, State(0.0, 0.0, 1.0, 0.0), Input(0.0, 0.5)));
   EXPECT_LT(std::abs(r.min_distance), 1e-8);
@@ -232,18 +233,18 @@ TEST(ObstacleMetrics, BarrierHasNoCancellationNearTheBoundary) {
   // dx^2 + dy^2 - D^2 gives 0.
   const double dx = 1e-9;
   EXPECT_EQ(dx * dx + 4.0 - 4.0, 0.0);  // what the old formula computed
-  EXPECT_NEAR(circle_barrier(dx, -2.0, 2.0), 1e-18, 1e-33);
-  EXPECT_GT(boundary_distance(dx, -2.0, 2.0), 0.0);
-  EXPECT_EQ(circle_barrier(0.0, -2.0, 2.0), 0.0);
-  EXPECT_EQ(boundary_distance(0.0, -2.0, 2.0), 0.0);
+  EXPECT_NEAR(hocbf::barrier::circle_barrier_value(dx, -2.0, 2.0), 1e-18, 1e-33);
+  EXPECT_GT(hocbf::barrier::circle_boundary_distance(dx, -2.0, 2.0), 0.0);
+  EXPECT_EQ(hocbf::barrier::circle_barrier_value(0.0, -2.0, 2.0), 0.0);
+  EXPECT_EQ(hocbf::barrier::circle_boundary_distance(0.0, -2.0, 2.0), 0.0);
   // Away from the boundary they agree with the textbook formulas.
-  EXPECT_DOUBLE_EQ(circle_barrier(3.0, 4.0, 2.0), 21.0);
-  EXPECT_DOUBLE_EQ(boundary_distance(3.0, 4.0, 2.0), 3.0);
-  EXPECT_DOUBLE_EQ(boundary_distance(0.3, 0.4, 2.0), -1.5);
+  EXPECT_DOUBLE_EQ(hocbf::barrier::circle_barrier_value(3.0, 4.0, 2.0), 21.0);
+  EXPECT_DOUBLE_EQ(hocbf::barrier::circle_boundary_distance(3.0, 4.0, 2.0), 3.0);
+  EXPECT_DOUBLE_EQ(hocbf::barrier::circle_boundary_distance(0.3, 0.4, 2.0), -1.5);
   // A point inside by 1e-12 m is inside (negative), not rounded onto the boundary.
   const double inside = 2.0 - 1e-12;  // |d| - D = inside - 2 exactly (Sterbenz)
-  EXPECT_LT(circle_barrier(0.0, inside, 2.0), 0.0);
-  EXPECT_NEAR(boundary_distance(0.0, inside, 2.0), inside - 2.0, 1e-27);
+  EXPECT_LT(hocbf::barrier::circle_barrier_value(0.0, inside, 2.0), 0.0);
+  EXPECT_NEAR(hocbf::barrier::circle_boundary_distance(0.0, inside, 2.0), inside - 2.0, 1e-27);
 }
 
 }  // namespace

@@ -164,7 +164,7 @@ TEST(Conformance, ChainMatchesNestedFiniteDifferencesAndRelativeDegree) {
                                          (declared == 2 ? ", " + std::to_string(p2) : "") + "]",
                 "filter.allow_unsafe_start=true"});
       const std::string what = c.type + " " + barrier;
-      ASSERT_EQ(sys::barrier_relative_degree(s, 0), declared) << what;
+      ASSERT_EQ(sys::barrier_relative_degree(s, 0).degree, declared) << what;
       const auto problem = sys::make_filter_problem(s);
       const hocbf::model::System& system = s.system_model();
       const int n = system.state_dim(), m = system.input_dim();

@@ -1,6 +1,7 @@
 # hocbf::core, the library. Each concern keeps its explicit source list in its
 # own folder's sources.cmake, which appends to HOCBF_CORE_SOURCES.
-set(HOCBF_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hocbf/version.cpp)
+set(HOCBF_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hocbf/version.cpp
+                       ${CMAKE_CURRENT_SOURCE_DIR}/hocbf/interrupt.cpp)
 set(HOCBF_SRC ${CMAKE_CURRENT_SOURCE_DIR}/hocbf)
 foreach(concern model barrier robust sensing control filter sim config io analysis sweep)
   include(${HOCBF_SRC}/${concern}/sources.cmake)

@@ -6,6 +6,7 @@ add_executable(hocbf-sim
   cmd_filter.cpp
   cmd_bound_map.cpp
   cmd_sweep.cpp
-  progress.cpp)
+  progress.cpp
+  stop_on_signals.cpp)
 target_link_libraries(hocbf-sim PRIVATE hocbf::core CLI11::CLI11)
 target_compile_options(hocbf-sim PRIVATE -Wall -Wextra -Wpedantic)

@@ -6,8 +6,10 @@
 
 #include "commands.hpp"
 #include "hocbf/analysis/bound_map.hpp"
-#include "hocbf/io/atomic_output.hpp"
+#include "hocbf/interrupt.hpp"
+#include "hocbf/io/output_folder.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
+#include "stop_on_signals.hpp"
 
 namespace hocbf::app {
 namespace {
@@ -27,7 +29,8 @@ void register_bound_map(CLI::App& app, Action& action) {
       "Error-bound map over the scenario's bound_map grid: DIR/bound_map.csv with "
       "x,y,eps_prop2,eps_feasible (Proposition 2 as the paper states it, and the exact largest "
       "eps for which the filter problem has a solution in the input box; both empty inside an "
-      "obstacle) and DIR/bound_map.yaml (setting and statistics).");
+      "obstacle) and DIR/bound_map.yaml (setting and statistics), replaced as a unit when the "
+      "map is done. SIGINT / SIGTERM abandon the map (exit 130 / 143), writing nothing.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("-o,--output", args->output, "Output directory (default out/<scenario name>)");
   cmd->add_option("--set", args->sets, "Override a scenario key, KEY.PATH=VALUE (repeatable)")
@@ -38,17 +41,26 @@ void register_bound_map(CLI::App& app, Action& action) {
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   cmd->callback([args, &action] {
     action = [args] {
+      const StopOnSignals stop_on_signals;
       const sim::LoadedScenario loaded = sim::load_scenario(args->scenario, args->sets);
       print_warnings(loaded.warnings);
       int threads =
           args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
-      const analysis::BoundMap map =
-          analysis::compute_bound_map(loaded.scenario, std::max(1, threads));
       const std::string dir =
           args->output.empty() ? default_output_dir(args->scenario) : args->output;
-      io::AtomicOutput out(dir);
-      out.add("bound_map.csv", analysis::bound_map_csv(map));
-      out.add("bound_map.yaml", analysis::bound_map_yaml(map, loaded.scenario));
+      io::OutputFolder out(dir, {"bound_map.csv", "bound_map.yaml"});
+      analysis::BoundMap map;
+      try {
+        map = analysis::compute_bound_map(loaded.scenario, std::max(1, threads));
+      } catch (const Interrupted& e) {
+        throw Interrupted(std::string(e.what()) + "; nothing written");
+      }
+      out.write("bound_map.csv", analysis::bound_map_csv(map));
+      out.write("bound_map.yaml", analysis::bound_map_yaml(map, loaded.scenario));
+      if (stop_requested()) {
+        throw Interrupted("bound-map abandoned after its last cell, before " + dir +
+                          " was replaced; nothing written");
+      }
       out.commit();
       if (!args->quiet) {
         std::cout << "wrote " << dir << "/bound_map.csv and " << dir << "/bound_map.yaml ("

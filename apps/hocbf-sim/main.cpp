@@ -1,11 +1,14 @@
 // hocbf-sim: batch simulator for safe control under state-measurement error.
-// Exit codes (DESIGN.md section 2): 0 done, 2 bad input, 1 failure while running.
+// Exit codes (DESIGN.md section 2): 0 done, 2 bad input, 1 failure while running;
+// 130 / 143 interrupted by SIGINT / SIGTERM (128 + the signal, as a shell reports it).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "commands.hpp"
 #include "hocbf/errors.hpp"
+#include "hocbf/interrupt.hpp"
 #include "hocbf/version.hpp"
+#include "stop_on_signals.hpp"
 
 namespace {
 
@@ -13,7 +16,9 @@ int run_command_line(int argc, char** argv) {
   CLI::App app{
       "hocbf-sim: closed-loop simulation of a unicycle robot whose controller sees only a biased "
       "or noisy state estimate, with HOCBF / MR-CBF / HO-MR-CBF safety filters.\n"
-      "Exit codes: 0 done (a collision is a result), 2 bad input, 1 failure while running."};
+      "Exit codes: 0 done (a collision is a result), 2 bad input, 1 failure while running, "
+      "130 / 143 interrupted by SIGINT / SIGTERM (run, sweep, bound-map: temporaries removed, "
+      "nothing partial written)."};
   app.set_version_flag("--version", std::string("hocbf-sim ") + hocbf::version());
   app.require_subcommand(1);
   hocbf::app::Action action;
@@ -37,6 +42,11 @@ int run_command_line(int argc, char** argv) {
   }
   try {
     return action();
+  } catch (const hocbf::Interrupted& e) {
+    const int signal = hocbf::stop_signal();
+    std::cerr << "hocbf-sim: interrupted (" << hocbf::app::signal_name(signal) << "): " << e.what()
+              << '\n';
+    return signal > 0 ? 128 + signal : 1;
   } catch (const hocbf::InputError& e) {
     std::cerr << e.what() << '\n';
     return 2;

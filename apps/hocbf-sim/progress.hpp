@@ -8,15 +8,20 @@ namespace hocbf::app {
 
 class Progress {
  public:
-  Progress(std::string what, int total);
-  void update(int done);
+  /// WHAT names the work ("sweep"), NOUN what a count is ("done"). Nothing is
+  /// shown before SILENT_SECONDS have passed (short phases stay quiet).
+  Progress(std::string what, long total, std::string noun = "done", double silent_seconds = 0.0);
+  void update(long done);
   void finish();
 
  private:
   std::string what_;
-  int total_;
+  long total_;
+  std::string noun_;
+  double silent_seconds_;
   bool terminal_;
-  int last_decile_ = -1;
+  bool shown_ = false;
+  long last_decile_ = -1;
   std::chrono::steady_clock::time_point start_, last_line_;
 };
 

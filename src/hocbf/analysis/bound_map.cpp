@@ -7,6 +7,7 @@
 
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
+#include "hocbf/interrupt.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/io/yaml_format.hpp"
 
@@ -46,9 +47,10 @@ BoundMap compute_bound_map(const config::Scenario& scenario, int threads) {
   const BisectionSettings settings{g.eps_max, g.eps_tolerance};
   // Rows are handed out one at a time: cells near an obstacle cost more.
   std::atomic<int> next_row{0};
+  std::atomic<int> rows_done{0};
   const auto worker = [&] {
     filter::FilterProblem problem(scenario);
-    while (true) {
+    while (!stop_requested()) {  // a stop abandons the map between rows
       const int j = next_row.fetch_add(1);
       if (j >= g.y.count) return;
       for (int i = 0; i < g.x.count; ++i) {
@@ -61,6 +63,7 @@ BoundMap compute_bound_map(const config::Scenario& scenario, int threads) {
         cell.eps_prop2 = eps_prop2(problem, x, settings);
         cell.eps_feasible = eps_feasible(problem, x, settings);
       }
+      rows_done.fetch_add(1);
     }
   };
   const int n = std::max(1, std::min(threads, g.y.count));
@@ -68,6 +71,10 @@ BoundMap compute_bound_map(const config::Scenario& scenario, int threads) {
   for (int t = 1; t < n; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (stop_requested()) {
+    throw Interrupted("bound-map abandoned after " + std::to_string(rows_done.load()) + " of " +
+                      std::to_string(g.y.count) + " rows of cells");
+  }
   map.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return map;
 }

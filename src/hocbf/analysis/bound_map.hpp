@@ -24,7 +24,8 @@ struct BoundMap {
   double wall_s = 0.0;
 };
 
-/// Evaluates the map on THREADS threads (>= 1).
+/// Evaluates the map on THREADS threads (>= 1). Interrupted when a stop is
+/// requested (checked before each row of cells).
 BoundMap compute_bound_map(const config::Scenario& scenario, int threads);
 
 /// bound_map.csv: x,y,eps_prop2,eps_feasible (both empty inside an obstacle).

@@ -1,33 +1,17 @@
 #pragma once
-// Writes a command's output files so that a failed command leaves nothing
-// partial: every file goes to a temporary name beside its target, and only
-// when all are written are they renamed into place.
+// One output file written atomically (the `filter` command's OUT.csv): the
+// contents go to a temporary file beside the target, created exclusively
+// with a random name (PARENT/.NAME.hocbf-tmp-<pid>-<random>, O_EXCL |
+// O_NOFOLLOW: never an existing file, never through a planted link), and
+// are renamed over the target only when completely written. Temporaries of
+// dead processes beside the same target are removed. Output folders of
+// several files are committed as a unit by io::OutputFolder instead.
 #include <string>
-#include <vector>
 
 namespace hocbf::io {
 
-class AtomicOutput {
- public:
-  /// DIRECTORY is created (with parents) when commit() runs.
-  explicit AtomicOutput(std::string directory);
-  ~AtomicOutput();  ///< removes any temporary file not committed
-  AtomicOutput(const AtomicOutput&) = delete;
-  AtomicOutput& operator=(const AtomicOutput&) = delete;
-
-  /// Queues NAME (a path relative to the directory; parents are created) with CONTENTS.
-  void add(const std::string& name, std::string contents);
-  /// Writes every file to a temporary name, then renames them all. Throws
-  /// RuntimeFailure (and removes what it wrote) on any I/O error.
-  void commit();
-
- private:
-  std::string directory_;
-  std::vector<std::pair<std::string, std::string>> files_;
-  std::vector<std::string> temporaries_;
-};
-
-/// Writes one file atomically (temporary name + rename), creating parents.
+/// Writes PATH atomically, creating its parents. RuntimeFailure naming the
+/// OS reason on any I/O error; then nothing is left behind.
 void write_file_atomically(const std::string& path, const std::string& contents);
 
 }  // namespace hocbf::io

@@ -13,25 +13,42 @@ const char* trajectory_header() {
          "feasible,mpc_fallback";
 }
 
+int format_trajectory_row(char* out, const sim::StepRecord& r) {
+  const double values[] = {r.t,         r.x(0),     r.x(1),     r.x(2),     r.x(3),
+                           r.x_hat(0),  r.x_hat(1), r.x_hat(2), r.x_hat(3), r.u_perf(0),
+                           r.u_perf(1), r.u(0),     r.u(1),     r.h,        r.h_hat};
+  int n = 0;
+  for (double v : values) {
+    // h and h_hat are +inf without obstacles: an empty cell, not "inf".
+    if (std::isfinite(v)) n += format_number_to(out + n, v);
+    out[n++] = ',';
+  }
+  out[n++] = r.feasible ? '1' : '0';
+  out[n++] = ',';
+  out[n++] = r.mpc_fallback ? '1' : '0';
+  out[n++] = '\n';
+  return n;
+}
+
 std::string trajectory_csv(const sim::RunResult& result) {
   std::string out = trajectory_header();
   out += '\n';
   out.reserve(out.size() + result.trajectory.size() * 200);
+  char line[kTrajectoryRowBuffer];
   for (const auto& r : result.trajectory) {
-    const double values[] = {r.t,         r.x(0),     r.x(1),     r.x(2),     r.x(3),
-                             r.x_hat(0),  r.x_hat(1), r.x_hat(2), r.x_hat(3), r.u_perf(0),
-                             r.u_perf(1), r.u(0),     r.u(1),     r.h,        r.h_hat};
-    for (double v : values) {
-      // h and h_hat are +inf without obstacles: an empty cell, not "inf".
-      if (std::isfinite(v)) out += format_number(v);
-      out += ',';
-    }
-    out += r.feasible ? '1' : '0';
-    out += ',';
-    out += r.mpc_fallback ? '1' : '0';
-    out += '\n';
+    out.append(line, static_cast<std::size_t>(format_trajectory_row(line, r)));
   }
   return out;
+}
+
+void TrajectoryWriter::begin(int) {
+  file_.write(trajectory_header());
+  file_.write("\n");
+}
+
+void TrajectoryWriter::on_step(const sim::StepRecord& row) {
+  char line[kTrajectoryRowBuffer];
+  file_.write(std::string_view(line, static_cast<std::size_t>(format_trajectory_row(line, row))));
 }
 
 std::string summary_yaml(const sim::RunSummary& s, const config::Scenario& scenario) {

@@ -8,11 +8,13 @@
 
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/errors.hpp"
+#include "hocbf/interrupt.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/sensing/estimator.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
 #include "hocbf/sim/obstacle_metrics.hpp"
+#include "hocbf/sim/timing_histogram.hpp"
 
 namespace hocbf::sim {
 namespace {
@@ -21,21 +23,6 @@ using Clock = std::chrono::steady_clock;
 
 double microseconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
-}
-
-// Median and 99th percentile (nearest rank) of SAMPLES, which it reorders.
-void percentiles(std::vector<double>& samples, double& median, double& p99) {
-  if (samples.empty()) {
-    median = p99 = 0.0;
-    return;
-  }
-  std::sort(samples.begin(), samples.end());
-  const auto rank = [&](double q) {
-    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(samples.size())));
-    return samples[std::min(samples.size() - 1, k == 0 ? 0 : k - 1)];
-  };
-  median = rank(0.5);
-  p99 = rank(0.99);
 }
 
 void require_finite(const State& x, const char* what, double t) {
@@ -58,8 +45,16 @@ struct ClosedLoop::Components {
   std::unique_ptr<CvodeIntegrator> integrator;
 };
 
+// Built once per ClosedLoop, cleared per run: the per-step loop only counts.
+struct ClosedLoop::Timers {
+  TimingHistogram filter_us;
+  TimingHistogram mpc_us;
+};
+
 ClosedLoop::ClosedLoop(const config::Scenario& scenario)
-    : scenario_(scenario), components_(std::make_unique<Components>()) {
+    : scenario_(scenario),
+      components_(std::make_unique<Components>()),
+      timers_(std::make_unique<Timers>()) {
   components_->sensing = sensing::make_sensing_model(scenario_);
   components_->estimator = std::make_unique<sensing::PassThroughEstimator>();
   components_->controller = control::make_performance_controller(scenario_);
@@ -71,6 +66,14 @@ ClosedLoop::ClosedLoop(const config::Scenario& scenario)
 ClosedLoop::~ClosedLoop() = default;
 
 RunResult ClosedLoop::run() {
+  CollectingSink rows;
+  RunResult result;
+  result.summary = run(rows);
+  result.trajectory = std::move(rows.rows);
+  return result;
+}
+
+RunSummary ClosedLoop::run(StepSink& sink) {
   const auto wall_start = Clock::now();
   Components& c = *components_;
   c.sensing->reset();
@@ -83,18 +86,22 @@ RunResult ClosedLoop::run() {
   const auto& obstacles = scenario_.obstacles;
   const Vec2 goal = scenario_.controller.goal;
 
-  RunResult result;
-  result.trajectory.reserve(static_cast<std::size_t>(steps));
-  std::vector<double> filter_us, mpc_us;
-  filter_us.reserve(static_cast<std::size_t>(steps));
-  mpc_us.reserve(static_cast<std::size_t>(steps));
+  TimingHistogram& filter_us = timers_->filter_us;
+  TimingHistogram& mpc_us = timers_->mpc_us;
+  filter_us.clear();
+  mpc_us.clear();
+  sink.begin(steps);
 
-  RunSummary& s = result.summary;
+  RunSummary s;
   const double inf = std::numeric_limits<double>::infinity();
   s.min_h = s.min_h_hat = s.min_distance = s.min_distance_hat = inf;
 
   State x = scenario_.initial_state;
   for (int k = 0; k < steps; ++k) {
+    if (stop_requested()) {
+      throw Interrupted("run abandoned at step " + std::to_string(k) + " of " +
+                        std::to_string(steps));
+    }
     const double t = k * period;
     StepRecord row;
     row.t = t;
@@ -108,8 +115,8 @@ RunResult ClosedLoop::run() {
     const auto t1 = Clock::now();
     const filter::FilterResult& filtered = c.safety_filter->filter(row.x_hat, perf.u);
     const auto t2 = Clock::now();
-    mpc_us.push_back(microseconds(t0, t1));
-    filter_us.push_back(microseconds(t1, t2));
+    mpc_us.add(microseconds(t0, t1));
+    filter_us.add(microseconds(t1, t2));
 
     row.u_perf = perf.u;
     row.u = filtered.u;
@@ -140,7 +147,7 @@ RunResult ClosedLoop::run() {
     }
     x = segment.x_end;
     require_finite(x, "true state", t + period);
-    result.trajectory.push_back(row);
+    sink.on_step(row);
   }
 
   s.steps = steps;
@@ -148,10 +155,12 @@ RunResult ClosedLoop::run() {
   s.final_goal_distance = (x.head<2>() - goal).norm();
   s.reached_goal = s.final_goal_distance <= scenario_.controller.goal_tolerance;
   if (s.time_to_goal < 0.0 && s.reached_goal) s.time_to_goal = steps * period;
-  percentiles(filter_us, s.timing.filter_us_median, s.timing.filter_us_p99);
-  percentiles(mpc_us, s.timing.mpc_us_median, s.timing.mpc_us_p99);
+  s.timing.filter_us_median = filter_us.percentile(0.5);
+  s.timing.filter_us_p99 = filter_us.percentile(0.99);
+  s.timing.mpc_us_median = mpc_us.percentile(0.5);
+  s.timing.mpc_us_p99 = mpc_us.percentile(0.99);
   s.timing.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  return result;
+  return s;
 }
 
 }  // namespace hocbf::sim

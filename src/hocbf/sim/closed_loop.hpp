@@ -2,29 +2,21 @@
 // The closed loop of one run: each control period, measure the true state
 // through the sensing error model, estimate, ask the performance controller,
 // filter, hold the input for the period and integrate the true state with
-// CVODE. Components are built once per ClosedLoop; run() allocates its
-// output up front, so the per-step loop does not allocate.
+// CVODE. Components are built once per ClosedLoop; each step's row goes to
+// a StepSink as it is produced and the summary is computed on the fly, so a
+// run's memory does not grow with its length and the per-step loop does not
+// allocate.
 #include <memory>
 #include <vector>
 
 #include "hocbf/config/scenario.hpp"
+#include "hocbf/sim/step_sink.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::sim {
 
-/// One row of trajectory.csv: the state at t and the input held over [t, t + period).
-struct StepRecord {
-  double t = 0.0;
-  State x = State::Zero();
-  State x_hat = State::Zero();
-  Input u_perf = Input::Zero();
-  Input u = Input::Zero();
-  double h = 0.0;      ///< smallest barrier value over the obstacles at x
-  double h_hat = 0.0;  ///< the same at x_hat
-  bool feasible = true;
-  bool mpc_fallback = false;
-};
-
+/// Per-step solve times (us) and the run's wall time. The percentiles are
+/// nearest-rank, read from a TimingHistogram: within 0.5 % of the exact value.
 struct Timing {
   double filter_us_median = 0.0;
   double filter_us_p99 = 0.0;
@@ -51,6 +43,7 @@ struct RunSummary {
   Timing timing;
 };
 
+/// A run with its rows kept in memory (ClosedLoop::run() without a sink).
 struct RunResult {
   std::vector<StepRecord> trajectory;
   RunSummary summary;
@@ -67,14 +60,20 @@ class ClosedLoop {
   ClosedLoop(const ClosedLoop&) = delete;
   ClosedLoop& operator=(const ClosedLoop&) = delete;
 
-  /// One run from the scenario's initial state. Throws RuntimeFailure on an
-  /// integrator failure or a non-finite state.
+  /// One run from the scenario's initial state; each step's row goes to SINK
+  /// as it is produced. Throws RuntimeFailure on an integrator failure or a
+  /// non-finite state, and Interrupted ("run abandoned at step K of N") when
+  /// a stop is requested (checked every step).
+  RunSummary run(StepSink& sink);
+  /// The same, keeping every row in memory.
   RunResult run();
 
  private:
   struct Components;
+  struct Timers;
   config::Scenario scenario_;
   std::unique_ptr<Components> components_;
+  std::unique_ptr<Timers> timers_;
 };
 
 }  // namespace hocbf::sim

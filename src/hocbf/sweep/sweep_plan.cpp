@@ -2,13 +2,21 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <atomic>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <mutex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "hocbf/config/yaml_document.hpp"
 #include "hocbf/errors.hpp"
+#include "hocbf/interrupt.hpp"
+#include "hocbf/io/fnv1a.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
 
 namespace hocbf::sweep {
@@ -28,18 +36,6 @@ std::string flow_text(const YAML::Node& node) {
 }
 
 std::string read_text(const std::string& file) { return config::read_text_file(file, "file"); }
-
-// FNV-1a over the text, for the shard fingerprint.
-std::string fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
 
 }  // namespace
 
@@ -122,7 +118,9 @@ SweepFile read_sweep_file(const std::string& file) {
       }
     }
   }
+  sweep.seeds_location = file + ":1:1";
   if (const YAML::Node s = root["seeds"]) {
+    sweep.seeds_location = location_of(file, s);
     try {
       sweep.seeds = s.as<int>();
     } catch (const YAML::Exception&) {
@@ -154,41 +152,28 @@ SweepFile read_sweep_file(const std::string& file) {
   return sweep;
 }
 
-SweepPlan plan_sweep(const SweepFile& sweep) {
-  SweepPlan plan;
-  plan.sweep = sweep;
-  const std::string base_text = read_text(sweep.base);
-
-  std::size_t points = 1;
-  for (const auto& g : sweep.grid) points *= g.values.size();
-  const std::size_t total = points * static_cast<std::size_t>(sweep.seeds);
-  if (total > 10000000) throw InputError(sweep.file + ":1:1: grid: more than 10^7 runs");
-  plan.runs.reserve(total);
-
-  // The fingerprint covers everything that decides the runs.
-  std::string identity =
-      base_text + "\n#seed " + std::to_string(sweep.seed) + " seeds " + std::to_string(sweep.seeds);
-  for (const auto& f : sweep.fixed) identity += "\n#set " + f;
-  for (const auto& g : sweep.grid) {
-    identity += "\n#grid " + g.path;
-    for (const auto& v : g.values) identity += " " + v;
-  }
-  plan.fingerprint = fnv1a(identity);
-
+// What expanding a run needs; shared by the copies of a plan's RunList.
+struct RunList::Expansion {
+  SweepFile sweep;
+  std::string base_text;
   bool grid_sets_seed = false;
-  for (const auto& g : sweep.grid) grid_sets_seed |= g.path == "sensing.seed";
 
-  for (std::size_t r = 0; r < total; ++r) {
-    PlannedRun run;
-    run.index = static_cast<int>(r);
-    std::size_t point = r / static_cast<std::size_t>(sweep.seeds);
+  std::vector<std::string> values(std::size_t run) const {
+    std::vector<std::string> values(sweep.grid.size());
+    std::size_t point = run / static_cast<std::size_t>(sweep.seeds);
     // Last grid key fastest: decompose the point index in mixed radix.
-    run.values.resize(sweep.grid.size());
     for (std::size_t k = sweep.grid.size(); k-- > 0;) {
       const std::size_t n = sweep.grid[k].values.size();
-      run.values[k] = sweep.grid[k].values[point % n];
+      values[k] = sweep.grid[k].values[point % n];
       point /= n;
     }
+    return values;
+  }
+
+  PlannedRun expand(std::size_t index) const {
+    PlannedRun run;
+    run.index = static_cast<int>(index);
+    run.values = values(index);
     config::YamlDocument doc = config::YamlDocument::from_string(base_text, sweep.base);
     config::Diagnostics diagnostics;
     for (std::size_t i = 0; i < sweep.fixed.size(); ++i) {
@@ -203,13 +188,134 @@ SweepPlan plan_sweep(const SweepFile& sweep) {
       doc.apply_override(sweep.grid[k].path + "=" + run.values[k], diagnostics,
                          sweep.grid[k].location);
     }
-    // A bad value fails the whole sweep here, before any run starts; its
-    // message points at the grid key in the sweep file.
+    // A bad value's message points at the grid key in the sweep file.
     run.scenario = sim::validate_document(doc, diagnostics).scenario;
     run.seed = run.scenario.sensing.seed;
-    plan.runs.push_back(std::move(run));
+    return run;
   }
+};
+
+PlannedRun RunList::operator[](std::size_t index) const { return expansion_->expand(index); }
+
+std::vector<std::string> RunList::values(std::size_t index) const {
+  return expansion_->values(index);
+}
+
+// Builds plans; a friend of RunList.
+struct SweepPlanner {
+  static SweepPlan plan(const SweepFile& sweep, const PlanOptions& options);
+};
+
+namespace {
+
+// The number of grid points, checked against the cap before each
+// multiplication (a product that wrapped around would plan 0 runs).
+std::size_t count_points(const SweepFile& sweep) {
+  std::size_t points = 1;
+  for (const auto& g : sweep.grid) {
+    const std::size_t n = g.values.size();
+    if (points > kMaxSweepRuns / n) {
+      throw InputError(g.location + ": grid." + g.path + ": with this key the grid has " +
+                       "more than 10^7 points (a sweep has at most 10^7 runs, grid points x " +
+                       "seeds)");
+    }
+    points *= n;
+  }
+  if (points > kMaxSweepRuns / static_cast<std::size_t>(sweep.seeds)) {
+    throw InputError(sweep.seeds_location + ": seeds: " + std::to_string(points) +
+                     " grid points x " + std::to_string(sweep.seeds) +
+                     " seeds is more than 10^7 runs (at most 10^7 runs, grid points x seeds)");
+  }
+  return points;
+}
+
+// Validates grid points [0, POINTS) on THREADS threads, each point as its
+// first replicate. The error reported is the first bad point's, as a serial
+// check would find it: a thread skips points above the lowest bad one found.
+void check_points(const RunList::Expansion& expansion, std::size_t points, int seeds,
+                  const PlanOptions& options) {
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> first_bad{kNone};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;  // guards the fields below and the progress callback
+  std::string first_bad_message;
+  std::exception_ptr unexpected;
+  std::size_t done = 0;
+
+  const auto worker = [&] {
+    while (!stop.load()) {
+      const std::size_t p = next.fetch_add(1);
+      if (p >= points || p > first_bad.load()) return;
+      if (stop_requested()) {
+        stop = true;
+        return;
+      }
+      try {
+        expansion.expand(p * static_cast<std::size_t>(seeds));
+      } catch (const InputError& e) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (p < first_bad.load()) {
+          first_bad = p;
+          first_bad_message = e.what();
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!unexpected) unexpected = std::current_exception();
+        stop = true;
+        return;
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+      if (options.progress) options.progress(done, points);
+    }
+  };
+  const int n = static_cast<int>(
+      std::max<std::size_t>(1, std::min<std::size_t>(points, std::max(1, options.threads))));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < n; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (unexpected) std::rethrow_exception(unexpected);
+  if (first_bad.load() != kNone) throw InputError(first_bad_message);
+  if (stop_requested()) {
+    throw Interrupted("sweep abandoned while checking its grid points (" + std::to_string(done) +
+                      " of " + std::to_string(points) + " checked)");
+  }
+}
+
+}  // namespace
+
+SweepPlan SweepPlanner::plan(const SweepFile& sweep, const PlanOptions& options) {
+  SweepPlan plan;
+  plan.sweep = sweep;
+  plan.points = count_points(sweep);
+  const std::size_t total = plan.points * static_cast<std::size_t>(sweep.seeds);
+
+  auto expansion = std::make_shared<RunList::Expansion>();
+  expansion->sweep = sweep;
+  expansion->base_text = read_text(sweep.base);
+  for (const auto& g : sweep.grid) expansion->grid_sets_seed |= g.path == "sensing.seed";
+
+  // The fingerprint covers everything that decides the runs.
+  std::string identity = expansion->base_text + "\n#seed " + std::to_string(sweep.seed) +
+                         " seeds " + std::to_string(sweep.seeds);
+  for (const auto& f : sweep.fixed) identity += "\n#set " + f;
+  for (const auto& g : sweep.grid) {
+    identity += "\n#grid " + g.path;
+    for (const auto& v : g.values) identity += " " + v;
+  }
+  plan.fingerprint = io::fnv1a_hex(identity);
+
+  // A bad key or value fails the whole sweep here, before any run starts.
+  check_points(*expansion, plan.points, sweep.seeds, options);
+  plan.runs.expansion_ = std::move(expansion);
+  plan.runs.size_ = total;
   return plan;
+}
+
+SweepPlan plan_sweep(const SweepFile& sweep, const PlanOptions& options) {
+  return SweepPlanner::plan(sweep, options);
 }
 
 std::pair<int, int> shard_range(int total, int shard, int shards) {

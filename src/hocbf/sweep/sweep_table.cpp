@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "hocbf/errors.hpp"
+#include "hocbf/io/fnv1a.hpp"
 #include "hocbf/io/number_format.hpp"
 
 namespace hocbf::sweep {
@@ -51,8 +52,7 @@ std::string sweep_header(const SweepFile& sweep) {
   return h;
 }
 
-std::string sweep_row(const SweepPlan& plan, const RunOutcome& o) {
-  const PlannedRun& run = plan.runs[static_cast<std::size_t>(o.index)];
+std::string sweep_row(const PlannedRun& run, const RunOutcome& o) {
   std::string row = std::to_string(o.index);
   for (const auto& v : run.values) row += "," + csv_cell(v);
   row += "," + std::to_string(run.seed);
@@ -73,7 +73,8 @@ std::string sweep_row(const SweepPlan& plan, const RunOutcome& o) {
   return row + "\n";
 }
 
-std::string shard_manifest(const SweepPlan& plan, int shard, int shards, int begin, int end) {
+std::string shard_manifest(const SweepPlan& plan, int shard, int shards, int begin, int end,
+                           const std::string& csv_hash) {
   std::ostringstream m;
   m << "sweep: " << plan.sweep.file << "\n"
     << "fingerprint: \"" << plan.fingerprint << "\"\n"
@@ -81,7 +82,8 @@ std::string shard_manifest(const SweepPlan& plan, int shard, int shards, int beg
     << "shard: " << shard << "\n"
     << "shards: " << shards << "\n"
     << "begin: " << begin << "\n"
-    << "end: " << end << "\n";
+    << "end: " << end << "\n"
+    << "sweep_csv_fnv1a: \"" << csv_hash << "\"\n";
   return m.str();
 }
 
@@ -106,13 +108,15 @@ std::string merge_shards(const std::vector<std::string>& dirs) {
     }
     Shard s;
     s.dir = dir;
-    std::string fp;
+    std::string fp, csv_hash;
     long runs = 0;
     try {
       fp = m["fingerprint"].as<std::string>();
       runs = m["runs"].as<long>();
       s.begin = m["begin"].as<long>();
       s.end = m["end"].as<long>();
+      // Absent in shards written before it was recorded: the run column still is checked.
+      if (m["sweep_csv_fnv1a"]) csv_hash = m["sweep_csv_fnv1a"].as<std::string>();
     } catch (const YAML::Exception&) {
       throw InputError(manifest_path.string() +
                        ":1:1: (document): not a shard manifest (fingerprint, runs, begin, end)");
@@ -125,15 +129,38 @@ std::string merge_shards(const std::vector<std::string>& dirs) {
                        ":1:1: fingerprint: this shard belongs to another sweep than " +
                        shards.front().dir + " (shards of one sweep file)");
     }
-    const std::string csv = read_text(std::filesystem::path(dir) / "sweep.csv");
+    const std::string csv_path = (std::filesystem::path(dir) / "sweep.csv").string();
+    const std::string csv = read_text(csv_path);
     const auto eol = csv.find('\n');
     s.header = csv.substr(0, eol);
     s.body = eol == std::string::npos ? "" : csv.substr(eol + 1);
     const long rows = static_cast<long>(std::count(s.body.begin(), s.body.end(), '\n'));
     if (rows != s.end - s.begin) {
-      throw InputError((std::filesystem::path(dir) / "sweep.csv").string() +
-                       ":1:1: (rows): " + std::to_string(rows) + " rows, but the manifest says " +
-                       std::to_string(s.end - s.begin) + " (a complete shard)");
+      throw InputError(csv_path + ":1:1: (rows): " + std::to_string(rows) +
+                       " rows, but the manifest says " + std::to_string(s.end - s.begin) +
+                       " (a complete shard)");
+    }
+    // Row i holds run begin + i: a sweep.csv of another shard (or sweep) put
+    // here, even with the same number of rows, is refused.
+    std::size_t at = 0;
+    for (long i = 0; i < rows; ++i) {
+      const std::size_t next = s.body.find('\n', at);
+      const std::size_t comma = s.body.find(',', at);
+      const std::string cell = s.body.substr(at, std::min(next, comma) - at);
+      const std::string expected = std::to_string(s.begin + i);
+      if (cell != expected) {
+        throw InputError(csv_path + ":" + std::to_string(i + 2) + ":1: run: found '" + cell +
+                         "', expected " + expected + " (" + manifest_path.string() +
+                         " says this shard holds runs " + std::to_string(s.begin) + ".." +
+                         std::to_string(s.end - 1) + "; is this another shard's sweep.csv?)");
+      }
+      at = next + 1;
+    }
+    if (!csv_hash.empty() && io::fnv1a_hex(csv) != csv_hash) {
+      throw InputError(csv_path + ":1:1: (file): its content hash " + io::fnv1a_hex(csv) +
+                       " is not the " + csv_hash + " that " + manifest_path.string() +
+                       " records (the file was changed or replaced after the shard wrote it; "
+                       "rerun the shard)");
     }
     shards.push_back(std::move(s));
   }

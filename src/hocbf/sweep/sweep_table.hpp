@@ -11,15 +11,20 @@
 namespace hocbf::sweep {
 
 std::string sweep_header(const SweepFile& sweep);
-/// One CSV row (with newline) for OUTCOME of PLAN.
-std::string sweep_row(const SweepPlan& plan, const RunOutcome& outcome);
+/// One CSV row (with newline) for OUTCOME of RUN.
+std::string sweep_row(const PlannedRun& run, const RunOutcome& outcome);
 
-/// shard.yaml beside a shard's sweep.csv: which slice of which sweep it holds.
-std::string shard_manifest(const SweepPlan& plan, int shard, int shards, int begin, int end);
+/// shard.yaml beside a shard's sweep.csv: which slice of which sweep it
+/// holds, and the FNV-1a of that sweep.csv (CSV_HASH, 16 hex digits), so that
+/// merge can tell the shard's own rows from another file put in their place.
+std::string shard_manifest(const SweepPlan& plan, int shard, int shards, int begin, int end,
+                           const std::string& csv_hash);
 
 /// Combines the shard directories DIRS (each with sweep.csv and shard.yaml)
 /// into the sweep.csv of the whole sweep. InputError if they are not the
-/// complete, non-overlapping shards of one sweep.
+/// complete, non-overlapping shards of one sweep: same fingerprint, each
+/// sweep.csv with the rows of the runs its shard.yaml declares (the `run`
+/// column is checked row by row) and the content hash it records.
 std::string merge_shards(const std::vector<std::string>& dirs);
 
 }  // namespace hocbf::sweep

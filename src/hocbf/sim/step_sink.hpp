@@ -1,0 +1,47 @@
+#pragma once
+// The rows of a run as they are produced: ClosedLoop::run hands each control
+// step's record to a StepSink, so a run never holds its trajectory. The
+// command line's sink writes trajectory.csv as it goes (io::TrajectoryWriter);
+// tests and library users collect the rows in memory (CollectingSink).
+#include <cstddef>
+#include <vector>
+
+#include "hocbf/types.hpp"
+
+namespace hocbf::sim {
+
+/// One row of trajectory.csv: the state at t and the input held over [t, t + period).
+struct StepRecord {
+  double t = 0.0;
+  State x = State::Zero();
+  State x_hat = State::Zero();
+  Input u_perf = Input::Zero();
+  Input u = Input::Zero();
+  double h = 0.0;      ///< smallest barrier value over the obstacles at x
+  double h_hat = 0.0;  ///< the same at x_hat
+  bool feasible = true;
+  bool mpc_fallback = false;
+};
+
+class StepSink {
+ public:
+  virtual ~StepSink() = default;
+  /// Called once before the first step with the run's number of steps.
+  virtual void begin(int steps) { (void)steps; }
+  /// Called once per control step, in order. Called from the per-step loop,
+  /// so it should not allocate (reserve in begin()).
+  virtual void on_step(const StepRecord& row) = 0;
+};
+
+/// Keeps every row in memory (reserved up front in begin()).
+class CollectingSink : public StepSink {
+ public:
+  void begin(int steps) override {
+    rows.clear();
+    rows.reserve(static_cast<std::size_t>(steps));
+  }
+  void on_step(const StepRecord& row) override { rows.push_back(row); }
+  std::vector<StepRecord> rows;
+};
+
+}  // namespace hocbf::sim

@@ -1,6 +1,9 @@
 # Tests of the sim concern.
-hocbf_add_test(test_sim sim/test_cvode_integrator.cpp sim/test_cvode_roots.cpp)
+hocbf_add_test(test_sim sim/test_cvode_integrator.cpp sim/test_cvode_roots.cpp
+               sim/test_timing_histogram.cpp)
 # Own executable: it interposes malloc to count heap allocations.
 hocbf_add_test(test_sim_no_allocation sim/test_no_allocation.cpp)
 # Its own program: it replaces the global operator new.
 hocbf_add_test(test_closed_loop_alloc sim/test_closed_loop_allocation.cpp)
+# Its own program too (operator new replaced): streaming rows allocates nothing per step.
+hocbf_add_test(test_streaming_alloc sim/test_streaming_allocation.cpp)

@@ -28,7 +28,7 @@ std::string os_reason(int errnum) {
 OutputFile OutputFile::create(const std::string& path) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
   if (fd < 0) {
-    throw RuntimeFailure("cannot create " + path + ": " + os_reason(errno));
+    throw WriteFailure("cannot create " + path + ": " + os_reason(errno));
   }
   return OutputFile(fd, path);
 }
@@ -65,7 +65,7 @@ OutputFile::~OutputFile() {
 }
 
 void OutputFile::fail(const char* what, int errnum) const {
-  throw RuntimeFailure(std::string("cannot ") + what + " " + path_ + ": " + os_reason(errnum));
+  throw WriteFailure(std::string("cannot ") + what + " " + path_ + ": " + os_reason(errnum));
 }
 
 void OutputFile::write(std::string_view bytes) {

@@ -9,9 +9,17 @@
 #include <string_view>
 #include <vector>
 
+#include "hocbf/errors.hpp"
 #include "hocbf/io/fnv1a.hpp"
 
 namespace hocbf::io {
+
+/// An output that cannot be written (a RuntimeFailure: exit 1). Its own type
+/// so that a sweep tells it from a run's failure: it stops the sweep.
+class WriteFailure : public RuntimeFailure {
+ public:
+  using RuntimeFailure::RuntimeFailure;
+};
 
 /// strerror_r of ERRNUM ("No space left on device"), thread-safe.
 std::string os_reason(int errnum);
@@ -19,7 +27,7 @@ std::string os_reason(int errnum);
 class OutputFile {
  public:
   /// Creates PATH, which must not exist yet (mode 0666 less the umask).
-  /// RuntimeFailure naming PATH and the OS reason otherwise (EEXIST included).
+  /// WriteFailure naming PATH and the OS reason otherwise (EEXIST included).
   static OutputFile create(const std::string& path);
 
   OutputFile(OutputFile&& other) noexcept;
@@ -31,7 +39,7 @@ class OutputFile {
   void write(std::string_view bytes);
   /// Flushes the buffer and asks the OS to put the data on disk (fdatasync).
   void sync();
-  /// Flushes and closes; RuntimeFailure on any error (a full disk shows here at the latest).
+  /// Flushes and closes; WriteFailure on any error (a full disk shows here at the latest).
   void close();
 
   const std::string& path() const { return path_; }

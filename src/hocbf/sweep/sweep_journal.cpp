@@ -213,6 +213,10 @@ int SweepJournal::failed_count() const {
 std::string SweepJournal::make_run_folder(int run) const {
   const std::string runs = folder_ + "/runs";
   if (::mkdir(runs.c_str(), 0777) != 0 && errno != EEXIST) fail("cannot create " + runs, errno);
+  struct stat st {};
+  if (::lstat(runs.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+    throw RuntimeFailure(runs + ": not a folder (a symbolic link or a file; never followed)");
+  }
   for (int attempt = 0; attempt < 100; ++attempt) {
     const std::string path =
         runs + "/." + run_folder_name(run) + ".tmp-" + io::unique_suffix();

@@ -197,6 +197,21 @@ struct RunList::Expansion {
 
 PlannedRun RunList::operator[](std::size_t index) const { return expansion_->expand(index); }
 
+PlannedRun RunList::at(std::size_t index, const PlannedRun* same_point) const {
+  const auto seeds = static_cast<std::size_t>(expansion_->sweep.seeds);
+  if (!same_point || expansion_->grid_sets_seed ||
+      static_cast<std::size_t>(same_point->index) / seeds != index / seeds) {
+    return expansion_->expand(index);
+  }
+  // What expand() gives: the seed override is the only difference, and the
+  // reader turns "sensing.seed=N" into exactly N.
+  PlannedRun run = *same_point;
+  run.index = static_cast<int>(index);
+  run.seed = run_seed(expansion_->sweep.seed, run.index);
+  run.scenario.sensing.seed = run.seed;
+  return run;
+}
+
 std::vector<std::string> RunList::values(std::size_t index) const {
   return expansion_->values(index);
 }

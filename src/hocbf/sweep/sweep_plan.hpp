@@ -57,6 +57,10 @@ class RunList {
   /// Run INDEX with its validated scenario (parsed, overridden and checked
   /// now: about 0.2 ms). InputError if its scenario is bad.
   PlannedRun operator[](std::size_t index) const;
+  /// The same as (*this)[index], faster when SAME_POINT (may be null) is a
+  /// run of the same grid point: then only the seed differs (see above), so
+  /// the run is SAME_POINT with its index and seed replaced (microseconds).
+  PlannedRun at(std::size_t index, const PlannedRun* same_point) const;
   /// The grid values of run INDEX, one per grid key (cheap).
   std::vector<std::string> values(std::size_t index) const;
 

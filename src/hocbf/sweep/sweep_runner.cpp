@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hocbf/interrupt.hpp"
+#include "hocbf/io/output_file.hpp"
 
 namespace hocbf::sweep {
 namespace {
@@ -25,6 +26,8 @@ int run_sweep(const SweepPlan& plan, int begin, int end, int threads, RunObserve
   for (int i = begin; i < end; ++i) pending += observer.pending(i) ? 1 : 0;
 
   const auto worker = [&] {
+    PlannedRun last;  // the worker's previous run: its grid point is often the next run's
+    bool have_last = false;
     while (!stop.load() && !stop_requested()) {
       const int index = next.fetch_add(1);
       if (index >= end) return;
@@ -34,21 +37,32 @@ int run_sweep(const SweepPlan& plan, int begin, int end, int threads, RunObserve
         RunOutcome outcome;
         outcome.index = index;
         std::unique_ptr<sim::StepSink> sink;
+        bool expanded = false;
         try {
-          run = plan.runs[static_cast<std::size_t>(index)];
-          sink = observer.open(run);
-          sim::ClosedLoop loop(run.scenario);
-          DiscardRows discard;  // without a sink only the summary is wanted
-          outcome.summary = loop.run(sink ? *sink : discard);
-          outcome.ok = true;
-        } catch (const Interrupted&) {
-          return;  // abandoned: this run is not finished
-        } catch (const std::exception& e) {
-          if (stop_requested()) return;
-          outcome.ok = false;
+          run = plan.runs.at(static_cast<std::size_t>(index), have_last ? &last : nullptr);
+          last = run;
+          have_last = expanded = true;
+        } catch (const std::exception& e) {  // validated up front, so not expected
           outcome.error = e.what();
-          if (run.values.empty()) run.values = plan.runs.values(static_cast<std::size_t>(index));
           run.index = index;
+          run.values = plan.runs.values(static_cast<std::size_t>(index));
+        }
+        if (expanded) {
+          // Outside the run's own failures: an output that cannot be written stops the sweep.
+          sink = observer.open(run);
+          try {
+            sim::ClosedLoop loop(run.scenario);
+            DiscardRows discard;  // without a sink only the summary is wanted
+            outcome.summary = loop.run(sink ? *sink : discard);
+            outcome.ok = true;
+          } catch (const Interrupted&) {
+            return;  // abandoned: this run is not finished
+          } catch (const io::WriteFailure&) {
+            throw;  // its kept trajectory cannot be written: not the run's failure
+          } catch (const std::exception& e) {
+            if (stop_requested()) return;
+            outcome.error = e.what();
+          }
         }
         observer.finished(run, outcome, std::move(sink));
         done.fetch_add(1);

@@ -175,8 +175,9 @@ void register_sweep(CLI::App& app, Action& action) {
       plan_options.threads = threads;
       if (!args->quiet) {
         plan_options.progress = [&](std::size_t done, std::size_t total) {
-          if (!planning) planning.emplace("sweep: planning", static_cast<long>(total),
-                                          "grid points checked", 1.0);
+          if (!planning)
+            planning.emplace("sweep: planning", static_cast<long>(total), "grid points checked",
+                             1.0);
           planning->update(static_cast<long>(done));
         };
       }
@@ -259,7 +260,10 @@ void register_merge(CLI::App& app, Action& action) {
   auto args = std::make_shared<MergeArgs>();
   CLI::App* cmd = app.add_subcommand(
       "merge",
-      "Combine the shard directories of one sweep into the sweep.csv the whole sweep gives.");
+      "Combine the shard directories of one sweep into the sweep.csv the whole sweep gives. "
+      "Refused (exit 2) unless they are the complete, non-overlapping shards of one sweep and "
+      "each sweep.csv holds exactly the runs (run column) and content (hash) its shard.yaml "
+      "records.");
   cmd->add_option("dirs", args->dirs, "Shard output directories (each with sweep.csv, shard.yaml)")
       ->required();
   cmd->add_option("-o,--output", args->output, "Output directory")->required();

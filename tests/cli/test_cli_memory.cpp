@@ -17,6 +17,28 @@ namespace {
 
 constexpr long kToleranceKb = 1024;  // "within 1 MB"
 
+// Under a sanitizer the child's resident memory is the sanitizer's (shadow
+// memory; AddressSanitizer's quarantine keeps freed blocks, so it grows with
+// the number of allocations, which is the number of solver calls), and the
+// comparison says nothing about our code: skipped there, by name.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+#define SKIP_WHEN_SANITIZED()                                              \
+  if (kSanitized)                                                          \
+  GTEST_SKIP() << "peak memory under a sanitizer measures the sanitizer; " \
+                  "run this test in a normal build"
+
 struct Measured {
   long peak_kb = -1;
   std::string csv;
@@ -30,17 +52,18 @@ Measured run_steps(const std::filesystem::path& dir, int steps) {
   ChildOptions options;
   options.workdir = dir;
   options.trace_peak_memory = true;
-  ChildProcess child({HOCBF_CLI, "run", scenario, "-o", out, "-q", "--set",
-                      "simulation.duration=" + std::to_string(steps * 0.05), "--set",
-                      "controller.type=go_to_goal", "--set",
-                      "sensing.error={type: uniform_ball, magnitude: 1}"},
-                     options);
+  ChildProcess child(
+      {HOCBF_CLI, "run", scenario, "-o", out, "-q", "--set",
+       "simulation.duration=" + std::to_string(steps * 0.05), "--set", "controller.type=go_to_goal",
+       "--set", "sensing.error={type: uniform_ball, magnitude: 1}"},
+      options);
   const ChildExit exit = child.wait();
   EXPECT_EQ(exit.exit_code, 0) << exit.err;
   return {exit.peak_kb, read_text(dir / out / "trajectory.csv")};
 }
 
 TEST(CliMemory, PeakOfARunIsTheSameForFortyAndFortyThousandSteps) {
+  SKIP_WHEN_SANITIZED();
   const auto dir = fresh_dir("memory-run");
   const Measured short_run = run_steps(dir, 40);
   const Measured long_run = run_steps(dir, 40000);
@@ -51,14 +74,15 @@ TEST(CliMemory, PeakOfARunIsTheSameForFortyAndFortyThousandSteps) {
   EXPECT_EQ(std::count(short_run.csv.begin(), short_run.csv.end(), '\n'), 41);
   RecordProperty("peak_kb_40_steps", std::to_string(short_run.peak_kb));
   RecordProperty("peak_kb_40000_steps", std::to_string(long_run.peak_kb));
-  std::cout << "peak RSS: 40 steps " << short_run.peak_kb << " kB, 40000 steps "
-            << long_run.peak_kb << " kB\n";
+  std::cout << "peak RSS: 40 steps " << short_run.peak_kb << " kB, 40000 steps " << long_run.peak_kb
+            << " kB\n";
   EXPECT_LE(std::abs(long_run.peak_kb - short_run.peak_kb), kToleranceKb)
       << "40 steps: " << short_run.peak_kb << " kB, 40000 steps: " << long_run.peak_kb << " kB";
   std::filesystem::remove_all(dir);
 }
 
 TEST(CliMemory, SweepKeepingTrajectoriesDoesNotHoldThem) {
+  SKIP_WHEN_SANITIZED();
   const auto dir = fresh_dir("memory-sweep");
   write_text(dir / "base.yaml",
              "initial_state: {x: 0, y: 10, v: 2, theta: 0}\n"
@@ -66,15 +90,16 @@ TEST(CliMemory, SweepKeepingTrajectoriesDoesNotHoldThem) {
              "controller: {type: go_to_goal, goal: [20, 10]}\n"
              "filter: {type: hocbf}\n");
   const auto peak = [&](int steps) {
-    write_text(dir / "s.yaml", "base: base.yaml\nseeds: 3\nkeep_trajectories: true\nset:\n"
-                               "  simulation.duration: " +
-                                   std::to_string(steps * 0.05) + "\n");
+    write_text(dir / "s.yaml",
+               "base: base.yaml\nseeds: 3\nkeep_trajectories: true\nset:\n"
+               "  simulation.duration: " +
+                   std::to_string(steps * 0.05) + "\n");
     ChildOptions options;
     options.workdir = dir;
     options.trace_peak_memory = true;
-    ChildProcess child({HOCBF_CLI, "sweep", "s.yaml", "-o", "out" + std::to_string(steps), "-q",
-                        "-j", "1"},
-                       options);
+    ChildProcess child(
+        {HOCBF_CLI, "sweep", "s.yaml", "-o", "out" + std::to_string(steps), "-q", "-j", "1"},
+        options);
     const ChildExit exit = child.wait();
     EXPECT_EQ(exit.exit_code, 0) << exit.err;
     const std::string csv =
@@ -85,8 +110,8 @@ TEST(CliMemory, SweepKeepingTrajectoriesDoesNotHoldThem) {
   const long short_kb = peak(40);
   const long long_kb = peak(20000);
   ASSERT_GT(short_kb, 0);
-  std::cout << "peak RSS: sweep of 3 x 40 steps " << short_kb << " kB, 3 x 20000 steps "
-            << long_kb << " kB\n";
+  std::cout << "peak RSS: sweep of 3 x 40 steps " << short_kb << " kB, 3 x 20000 steps " << long_kb
+            << " kB\n";
   EXPECT_LE(std::abs(long_kb - short_kb), kToleranceKb)
       << "3 x 40 steps: " << short_kb << " kB, 3 x 20000 steps: " << long_kb << " kB";
   std::filesystem::remove_all(dir);

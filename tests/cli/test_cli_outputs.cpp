@@ -85,9 +85,8 @@ class CliOutputs : public ::testing::Test {
 TEST_F(CliOutputs, SecondWriterToTheSameFolderIsRefused) {
   ChildOptions options;
   options.workdir = dir_;
-  ChildProcess first({HOCBF_CLI, "run", kFig2, "-o", "out", "-q", "--set",
-                      "simulation.duration=2000"},
-                     options);
+  ChildProcess first(
+      {HOCBF_CLI, "run", kFig2, "-o", "out", "-q", "--set", "simulation.duration=2000"}, options);
   ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / ".out.hocbf-lock"); }, 60));
   const CliResult second = run_cli("run s.yaml -o out", dir_);
   EXPECT_EQ(second.exit_code, 1) << second.err;
@@ -119,11 +118,11 @@ TEST_F(CliOutputs, KillAtAnyStepOfTheCommitLeavesTheOldOrTheNewOutput) {
       const std::string at = std::string(when) + " rename " + std::to_string(n);
       fs::remove_all(dir_ / "out");
       ASSERT_EQ(run_cli("run s.yaml -o out -q --set sensing.seed=1", dir_).exit_code, 0);
-      const ChildExit killed = run_child(
-          {"run", "s.yaml", "-o", "out", "-q", "--set", "sensing.seed=2"},
-          {"LD_PRELOAD=" + std::string(HOCBF_KILL_AT_RENAME),
-           "HOCBF_TEST_KILL_AT_RENAME=" + std::to_string(n), std::string("HOCBF_TEST_KILL_WHEN=") + when,
-           "ASAN_OPTIONS=verify_asan_link_order=0"});
+      const ChildExit killed =
+          run_child({"run", "s.yaml", "-o", "out", "-q", "--set", "sensing.seed=2"},
+                    {"LD_PRELOAD=" + std::string(HOCBF_KILL_AT_RENAME),
+                     "HOCBF_TEST_KILL_AT_RENAME=" + std::to_string(n),
+                     std::string("HOCBF_TEST_KILL_WHEN=") + when, asan_options_for_preload()});
       EXPECT_TRUE(killed.signal == SIGKILL || killed.exit_code == 0) << at << ": " << killed.err;
       const std::string csv = read_text(dir_ / "out/trajectory.csv");
       const std::string sum = without_timing(read_text(dir_ / "out/summary.yaml"));
@@ -133,7 +132,8 @@ TEST_F(CliOutputs, KillAtAnyStepOfTheCommitLeavesTheOldOrTheNewOutput) {
           << at;
       std::size_t staging = 0;
       for (const auto& h : hidden(dir_)) {
-        EXPECT_TRUE(h == ".out.hocbf-lock" || h.rfind(".out.hocbf-staging-", 0) == 0) << at << ": " << h;
+        EXPECT_TRUE(h == ".out.hocbf-lock" || h.rfind(".out.hocbf-staging-", 0) == 0)
+            << at << ": " << h;
         staging += h.rfind(".out.hocbf-staging-", 0) == 0;
       }
       EXPECT_LE(staging, 1u) << at;
@@ -153,19 +153,20 @@ TEST_F(CliOutputs, KilledSweepWritePhaseLeavesOneStagingFolderThatTheNextRunRemo
   ASSERT_EQ(run_cli("sweep keep.yaml -o whole -q -j 1", dir_).exit_code, 0);
   // Renames: one a finished run (6) into the journal, then runs/ into the
   // staging folder (7), then the exchange (8).
-  for (const auto& [n, when] : std::vector<std::pair<int, std::string>>{
-           {7, "after"}, {8, "before"}, {8, "after"}}) {
+  for (const auto& [n, when] :
+       std::vector<std::pair<int, std::string>>{{7, "after"}, {8, "before"}, {8, "after"}}) {
     const std::string at = when + " rename " + std::to_string(n);
     fs::remove_all(dir_ / "out");
-    const ChildExit killed = run_child(
-        {"sweep", "keep.yaml", "-o", "out", "-q", "-j", "1"},
-        {"LD_PRELOAD=" + std::string(HOCBF_KILL_AT_RENAME),
-         "HOCBF_TEST_KILL_AT_RENAME=" + std::to_string(n), "HOCBF_TEST_KILL_WHEN=" + when,
-         "ASAN_OPTIONS=verify_asan_link_order=0"});
+    const ChildExit killed =
+        run_child({"sweep", "keep.yaml", "-o", "out", "-q", "-j", "1"},
+                  {"LD_PRELOAD=" + std::string(HOCBF_KILL_AT_RENAME),
+                   "HOCBF_TEST_KILL_AT_RENAME=" + std::to_string(n), "HOCBF_TEST_KILL_WHEN=" + when,
+                   asan_options_for_preload()});
     ASSERT_EQ(killed.signal, SIGKILL) << at << ": " << killed.err;
     std::size_t staging = 0;
     for (const auto& h : hidden(dir_)) {
-      EXPECT_TRUE(h == ".out.hocbf-lock" || h.rfind(".out.hocbf-staging-", 0) == 0) << at << ": " << h;
+      EXPECT_TRUE(h == ".out.hocbf-lock" || h.rfind(".out.hocbf-staging-", 0) == 0)
+          << at << ": " << h;
       staging += h.rfind(".out.hocbf-staging-", 0) == 0;
     }
     EXPECT_LE(staging, 1u) << at;
@@ -192,7 +193,8 @@ TEST_F(CliOutputs, StaleStagingFoldersOfDeadProcessesAreRemoved) {
   const pid_t dead = ::fork();
   if (dead == 0) ::_exit(0);
   ::waitpid(dead, nullptr, 0);
-  const fs::path stale = dir_ / (".out.hocbf-staging-" + std::to_string(dead) + "-0123456789abcdef");
+  const fs::path stale =
+      dir_ / (".out.hocbf-staging-" + std::to_string(dead) + "-0123456789abcdef");
   const fs::path live =
       dir_ / (".out.hocbf-staging-" + std::to_string(::getpid()) + "-0123456789abcdef");
   fs::create_directories(stale / "runs");
@@ -210,7 +212,8 @@ TEST_F(CliOutputs, LinksPlantedUnderThePredictableOldTemporaryNamesAreNotFollowe
   fs::create_directories(dir_ / "res");
   write_text(dir_ / "in.csv", "x_hat,y_hat,v_hat,theta_hat,u_perf_a,u_perf_omega\n0,10,2,0,1,0\n");
   const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> cases = {
-      {{"run", "s.yaml", "-o", "out", "-q"}, {"out/.trajectory.csv.tmp-", "out/.summary.yaml.tmp-"}},
+      {{"run", "s.yaml", "-o", "out", "-q"},
+       {"out/.trajectory.csv.tmp-", "out/.summary.yaml.tmp-"}},
       {{"filter", "s.yaml", "--states", "in.csv", "-o", "res/f.csv"}, {"res/.f.csv.tmp-"}},
   };
   for (const auto& [args, names] : cases) {
@@ -271,16 +274,18 @@ TEST_F(CliOutputs, LinksPlantedAtTheNamesInUseAreNeverFollowed) {
   fs::create_directory_symlink(dir_ / "victim_dir", dir_ / "sw1/sweep.partial");
   r = run_cli("sweep sw.yaml -o sw1 -q --resume", dir_);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("sw1/sweep.partial: not a folder (a symbolic link or a file; never followed)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("sw1/sweep.partial: not a folder (a symbolic link or a file; never followed)"),
+      std::string::npos)
       << r.err;
   victims_unchanged("sweep.partial");
   fs::create_directories(dir_ / "sw2/sweep.partial");
   fs::create_symlink(dir_ / "victim.txt", dir_ / "sw2/sweep.partial/journal.csv");
   r = run_cli("sweep sw.yaml -o sw2 -q --resume", dir_);
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("cannot open sw2/sweep.partial/journal.csv: Too many levels of symbolic links"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("cannot open sw2/sweep.partial/journal.csv: Too many levels of symbolic links"),
+      std::string::npos)
       << r.err;
   victims_unchanged("journal.csv");
   // An interrupted sweep's journal whose runs/ was replaced by a link.
@@ -289,14 +294,12 @@ TEST_F(CliOutputs, LinksPlantedAtTheNamesInUseAreNeverFollowed) {
   fs::create_directories(dir_ / "sw3/sweep.partial");
   r = run_cli("sweep sw.yaml -o sw4 -q", dir_);  // a journal identity to copy
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  write_text(dir_ / "sw3/sweep.partial/journal.csv",
-             "# hocbf-sim sweep journal 1: fingerprint " +
-                 [&] {
-                   const std::string m = read_text(dir_ / "sw4/shard.yaml");
-                   const auto at = m.find("fingerprint: \"") + 14;
-                   return m.substr(at, 16);
-                 }() +
-                 ", shard 0/1, runs 0..2, keep_trajectories true\n");
+  write_text(
+      dir_ / "sw3/sweep.partial/journal.csv", "# hocbf-sim sweep journal 1: fingerprint " + [&] {
+        const std::string m = read_text(dir_ / "sw4/shard.yaml");
+        const auto at = m.find("fingerprint: \"") + 14;
+        return m.substr(at, 16);
+      }() + ", shard 0/1, runs 0..2, keep_trajectories true\n");
   fs::create_directory_symlink(dir_ / "victim_dir", dir_ / "sw3/sweep.partial/runs");
   r = run_cli("sweep sw.yaml -o sw3 -q --resume", dir_);
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -336,24 +339,27 @@ TEST_F(CliOutputs, GridLargerThanTheCapIsRefusedBeforeItsProductWraps) {
   for (int k = 0; k < 64; ++k) {
     obstacles += "  - {center: [" + std::to_string(100 + 10 * k) + ", 100], radius: 1}\n";
   }
-  write_text(dir_ / "many.yaml", std::string(kScenario).substr(0, std::string(kScenario).find("obstacles:")) +
-                                     obstacles + "controller: {type: go_to_goal, goal: [20, 10]}\n");
+  write_text(dir_ / "many.yaml",
+             std::string(kScenario).substr(0, std::string(kScenario).find("obstacles:")) +
+                 obstacles + "controller: {type: go_to_goal, goal: [20, 10]}\n");
   std::string grid = "base: many.yaml\ngrid:\n";
   for (int k = 0; k < 64; ++k) grid += "  obstacles." + std::to_string(k) + ".radius: [1, 2]\n";
   write_text(dir_ / "wide.yaml", grid);
   CliResult r = run_cli("sweep wide.yaml -o out", dir_);
   EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
   // 2^24 > 10^7 >= 2^23: the 24th key (line 3 + 23) is where it passes.
-  EXPECT_EQ(r.err, "wide.yaml:26:3: grid.obstacles.23.radius: with this key the grid has more "
-                   "than 10^7 points (a sweep has at most 10^7 runs, grid points x seeds)\n");
+  EXPECT_EQ(r.err,
+            "wide.yaml:26:3: grid.obstacles.23.radius: with this key the grid has more "
+            "than 10^7 points (a sweep has at most 10^7 runs, grid points x seeds)\n");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
   write_text(dir_ / "seeds.yaml",
              "base: s.yaml\ngrid:\n  filter.class_k.penalty: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n"
              "seeds: 1000001\n");
   r = run_cli("sweep seeds.yaml -o out", dir_);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.err, "seeds.yaml:4:8: seeds: 10 grid points x 1000001 seeds is more than 10^7 runs "
-                   "(at most 10^7 runs, grid points x seeds)\n");
+  EXPECT_EQ(r.err,
+            "seeds.yaml:4:8: seeds: 10 grid points x 1000001 seeds is more than 10^7 runs "
+            "(at most 10^7 runs, grid points x seeds)\n");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
@@ -362,17 +368,19 @@ TEST_F(CliOutputs, GridLargerThanTheCapIsRefusedBeforeItsProductWraps) {
 TEST_F(CliOutputs, MergeChecksEachShardsRowsAgainstItsManifest) {
   write_text(dir_ / "sw.yaml", "base: s.yaml\nseeds: 6\n");
   for (int i = 0; i < 3; ++i) {
-    ASSERT_EQ(run_cli("sweep sw.yaml -q --shard " + std::to_string(i) + "/3 -o p" + std::to_string(i),
-                      dir_)
-                  .exit_code,
-              0);
+    ASSERT_EQ(
+        run_cli("sweep sw.yaml -q --shard " + std::to_string(i) + "/3 -o p" + std::to_string(i),
+                dir_)
+            .exit_code,
+        0);
   }
   ASSERT_EQ(run_cli("merge p0 p1 p2 -o merged", dir_).exit_code, 0);
   fs::copy_file(dir_ / "p1/sweep.csv", dir_ / "p0/sweep.csv", fs::copy_options::overwrite_existing);
   CliResult r = run_cli("merge p0 p1 p2 -o merged2", dir_);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.err, "p0/sweep.csv:2:1: run: found '2', expected 0 (p0/shard.yaml says this shard "
-                   "holds runs 0..1; is this another shard's sweep.csv?)\n");
+  EXPECT_EQ(r.err,
+            "p0/sweep.csv:2:1: run: found '2', expected 0 (p0/shard.yaml says this shard "
+            "holds runs 0..1; is this another shard's sweep.csv?)\n");
   EXPECT_FALSE(fs::exists(dir_ / "merged2"));
   // Right runs, edited values: the content hash in shard.yaml tells.
   ASSERT_EQ(run_cli("sweep sw.yaml -q --shard 0/3 -o p0", dir_).exit_code, 0);

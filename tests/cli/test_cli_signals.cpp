@@ -78,8 +78,8 @@ std::string single_line(const std::string& err) {
 TEST_P(CliSignals, RunIsAbandonedWithNothingWritten) {
   const int signal = GetParam();
   // 40 000 MPC steps: far longer than the test waits.
-  ChildProcess child = start({"run", kFig2, "-o", "out/fig2", "-q", "--set",
-                              "simulation.duration=2000"});
+  ChildProcess child =
+      start({"run", kFig2, "-o", "out/fig2", "-q", "--set", "simulation.duration=2000"});
   // Stopped once rows are being written into the staging folder.
   ASSERT_TRUE(wait_until(
       [&] {
@@ -96,8 +96,8 @@ TEST_P(CliSignals, RunIsAbandonedWithNothingWritten) {
   const ChildExit exit = child.wait(60);
   EXPECT_EQ(exit.exit_code, expected_exit(signal)) << exit.err;
   const std::string err = single_line(exit.err);
-  EXPECT_EQ(err.rfind("hocbf-sim: interrupted (" + name_of(signal) + "): run abandoned at step ", 0),
-            0u)
+  EXPECT_EQ(
+      err.rfind("hocbf-sim: interrupted (" + name_of(signal) + "): run abandoned at step ", 0), 0u)
       << err;
   EXPECT_NE(err.find(" of 40000; nothing written\n"), std::string::npos) << err;
   // Nothing at all: no staging folder, no lock, not even the out/ it created.
@@ -106,7 +106,8 @@ TEST_P(CliSignals, RunIsAbandonedWithNothingWritten) {
 
 TEST_P(CliSignals, BoundMapIsAbandonedWithNothingWritten) {
   const int signal = GetParam();
-  const std::string scenario = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig4a_bound_map.yaml";
+  const std::string scenario =
+      std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig4a_bound_map.yaml";
   // 1001 x 1001 cells: tens of seconds on two threads.
   ChildProcess child = start({"bound-map", scenario, "-o", "map", "-q", "-j", "2", "--set",
                               "bound_map.x=[0, 20, 1001]", "--set", "bound_map.y=[2, 22, 1001]"});
@@ -116,9 +117,9 @@ TEST_P(CliSignals, BoundMapIsAbandonedWithNothingWritten) {
   const ChildExit exit = child.wait(60);
   EXPECT_EQ(exit.exit_code, expected_exit(signal)) << exit.err;
   const std::string err = single_line(exit.err);
-  EXPECT_EQ(err.rfind("hocbf-sim: interrupted (" + name_of(signal) + "): bound-map abandoned after ",
-                      0),
-            0u)
+  EXPECT_EQ(
+      err.rfind("hocbf-sim: interrupted (" + name_of(signal) + "): bound-map abandoned after ", 0),
+      0u)
       << err;
   EXPECT_NE(err.find(" of 1001 rows of cells; nothing written\n"), std::string::npos) << err;
   EXPECT_EQ(entries(dir_), (std::set<std::string>{"base.yaml"}));
@@ -142,9 +143,9 @@ void interrupt_and_resume(const fs::path& dir, int signal, bool keep) {
     const ChildExit exit = child.wait(120);
     EXPECT_EQ(exit.exit_code, expected_exit(signal)) << exit.err;
     const std::string err = single_line(exit.err);
-    EXPECT_EQ(err.rfind("hocbf-sim: interrupted (" + name_of(signal) + "): sweep abandoned after ",
-                        0),
-              0u)
+    EXPECT_EQ(
+        err.rfind("hocbf-sim: interrupted (" + name_of(signal) + "): sweep abandoned after ", 0),
+        0u)
         << err;
     EXPECT_NE(err.find(" of 32 runs; the "), std::string::npos) << err;
     EXPECT_NE(err.find(" finished runs are kept in out/sweep.partial (continue with: hocbf-sim "
@@ -237,8 +238,8 @@ TEST_P(CliSignals, PlanningShowsProgressAndIsAbandonedWithNothingWritten) {
   std::string penalties, radii;
   for (int i = 0; i < 400; ++i) penalties += (i ? ", " : "") + std::to_string(1.0 + i * 0.01);
   for (int i = 0; i < 250; ++i) radii += (i ? ", " : "") + std::to_string(1.0 + i * 0.001);
-  write_text(dir_ / "big.yaml", "base: base.yaml\ngrid:\n  filter.class_k.penalty: [" +
-                                    penalties + "]\n  obstacles.0.radius: [" + radii + "]\n");
+  write_text(dir_ / "big.yaml", "base: base.yaml\ngrid:\n  filter.class_k.penalty: [" + penalties +
+                                    "]\n  obstacles.0.radius: [" + radii + "]\n");
   ChildProcess child = start({"sweep", "big.yaml", "-o", "out", "-j", "2"});
   // Planning progress appears after its first second.
   ASSERT_TRUE(wait_until(

@@ -32,17 +32,17 @@ namespace hocbf::testing {
 
 struct ChildOptions {
   std::filesystem::path workdir = ".";
-  std::vector<std::string> environment;  ///< extra NAME=VALUE entries
+  std::vector<std::string> environment;  ///< NAME=VALUE entries added (replacing NAME's value)
   bool trace_peak_memory = false;        ///< measure VmHWM at exit (ptrace)
   bool hold_before_exec = false;         ///< wait for release() between fork and exec
 };
 
 struct ChildExit {
-  int exit_code = -1;      ///< when it exited
-  int signal = 0;          ///< when a signal ended it
-  long peak_kb = -1;       ///< VmHWM at exit (trace_peak_memory)
-  std::string out, err;    ///< what it wrote to stdout and stderr
-  double seconds = 0.0;    ///< from start to exit
+  int exit_code = -1;    ///< when it exited
+  int signal = 0;        ///< when a signal ended it
+  long peak_kb = -1;     ///< VmHWM at exit (trace_peak_memory)
+  std::string out, err;  ///< what it wrote to stdout and stderr
+  double seconds = 0.0;  ///< from start to exit
 };
 
 class ChildProcess {
@@ -51,10 +51,10 @@ class ChildProcess {
       : options_(std::move(options)), start_(std::chrono::steady_clock::now()) {
     // Outside WORKDIR, so that the child's output never shows among its files.
     static int counter = 0;
-    const std::string base = (std::filesystem::temp_directory_path() /
-                              ("hocbf-child-" + std::to_string(::getpid()) + "-" +
-                               std::to_string(++counter)))
-                                 .string();
+    const std::string base =
+        (std::filesystem::temp_directory_path() /
+         ("hocbf-child-" + std::to_string(::getpid()) + "-" + std::to_string(++counter)))
+            .string();
     out_path_ = base + ".stdout";
     err_path_ = base + ".stderr";
     // Everything the child needs is prepared before fork: after it, only
@@ -63,7 +63,15 @@ class ChildProcess {
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     std::vector<char*> env;
-    for (char** e = environ; *e; ++e) env.push_back(*e);
+    const auto replaced = [&](const char* entry) {
+      for (const auto& e : options_.environment) {
+        const auto eq = e.find('=');
+        if (std::strncmp(entry, e.c_str(), eq + 1) == 0) return true;
+      }
+      return false;
+    };
+    for (char** e = environ; *e; ++e)
+      if (!replaced(*e)) env.push_back(*e);
     for (const auto& e : options_.environment) env.push_back(const_cast<char*>(e.c_str()));
     env.push_back(nullptr);
     const std::string dir = options_.workdir.string();
@@ -217,6 +225,15 @@ class ChildProcess {
   bool reaped_ = false;
   int early_status_ = -1;
 };
+
+/// ASAN_OPTIONS for a child that gets an LD_PRELOAD library: the options this
+/// program runs with, plus leave to load the library before the ASan runtime
+/// (in a sanitized build; elsewhere the variable is ignored).
+inline std::string asan_options_for_preload() {
+  const char* current = std::getenv("ASAN_OPTIONS");
+  std::string value = current && *current ? std::string(current) + ":" : std::string();
+  return "ASAN_OPTIONS=" + value + "verify_asan_link_order=0";
+}
 
 /// Polls CONDITION every 10 ms for up to TIMEOUT seconds; true when it held.
 inline bool wait_until(const std::function<bool()>& condition, double timeout_seconds) {

@@ -54,8 +54,7 @@ int renameat(int fd1, const char* from, int fd2, const char* to) {
 }
 
 int renameat2(int fd1, const char* from, int fd2, const char* to, unsigned flags) {
-  static const auto next =
-      real<int (*)(int, const char*, int, const char*, unsigned)>("renameat2");
+  static const auto next = real<int (*)(int, const char*, int, const char*, unsigned)>("renameat2");
   return counted([&] { return next(fd1, from, fd2, to, flags); });
 }
 

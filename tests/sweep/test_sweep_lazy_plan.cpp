@@ -89,10 +89,11 @@ TEST_F(LazyPlanTest, EachDistinctGridPointIsCheckedOnce) {
 
 TEST_F(LazyPlanTest, ASensingSeedGridKeyMakesEachValueItsOwnPoint) {
   Counted counted;
-  const SweepPlan plan = plan_sweep(
-      read_sweep_file(write("s.yaml", "base: base.yaml\ngrid: {sensing.seed: [11, 12, 13]}\n"
-                                      "seeds: 2\n")),
-      counted.options(1));
+  const SweepPlan plan =
+      plan_sweep(read_sweep_file(write("s.yaml",
+                                       "base: base.yaml\ngrid: {sensing.seed: [11, 12, 13]}\n"
+                                       "seeds: 2\n")),
+                 counted.options(1));
   EXPECT_EQ(counted.calls, 3u);
   for (std::size_t r = 0; r < plan.runs.size(); ++r) {
     EXPECT_EQ(plan.runs[r].seed, 11 + r / 2) << r;

@@ -118,7 +118,8 @@ OutputFolder::OutputFolder(const std::string& directory, std::vector<std::string
                          ": a symbolic link; outputs are never written through a link (name the "
                          "folder itself)");
       }
-      if (!S_ISDIR(st.st_mode)) throw InputError("-o " + directory_ + ": exists and is not a folder");
+      if (!S_ISDIR(st.st_mode))
+        throw InputError("-o " + directory_ + ": exists and is not a folder");
       carry_over_foreign_entries(false);
     }
   } catch (...) {

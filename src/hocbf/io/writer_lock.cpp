@@ -81,4 +81,3 @@ WriterLock::~WriterLock() {
 }
 
 }  // namespace hocbf::io
-

@@ -8,8 +8,8 @@
 
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/errors.hpp"
-#include "hocbf/interrupt.hpp"
 #include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/interrupt.hpp"
 #include "hocbf/sensing/estimator.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"

@@ -52,8 +52,8 @@ void write_all(int fd, const std::string& bytes, const std::string& path) {
 
 std::string SweepJournal::Identity::line() const {
   return "# hocbf-sim sweep journal 1: fingerprint " + fingerprint + ", shard " +
-         std::to_string(shard) + "/" + std::to_string(shards) + ", runs " +
-         std::to_string(begin) + ".." + std::to_string(end) + ", keep_trajectories " +
+         std::to_string(shard) + "/" + std::to_string(shards) + ", runs " + std::to_string(begin) +
+         ".." + std::to_string(end) + ", keep_trajectories " +
          (keep_trajectories ? "true" : "false") + "\n";
 }
 
@@ -105,8 +105,8 @@ SweepJournal::~SweepJournal() {
 }
 
 void SweepJournal::create_new(const std::string& journal) {
-  fd_ = ::open(journal.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_APPEND | O_CLOEXEC,
-               0666);
+  fd_ =
+      ::open(journal.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_APPEND | O_CLOEXEC, 0666);
   if (fd_ < 0) fail("cannot create " + journal, errno);
   const std::string first = identity_.line();
   write_all(fd_, first, journal);
@@ -147,8 +147,8 @@ void SweepJournal::open_existing(const std::string& journal) {
     if (run < identity_.begin || run >= identity_.end) {
       throw InputError(journal + ":" + std::to_string(line_number) +
                        ":1: run: not a run of this shard (runs " + std::to_string(identity_.begin) +
-                       ".." + std::to_string(identity_.end - 1) + "); the journal is damaged: " +
-                       "remove " + folder_ + " to start over");
+                       ".." + std::to_string(identity_.end - 1) +
+                       "); the journal is damaged: " + "remove " + folder_ + " to start over");
     }
     const bool failed = line.empty() || line.back() != ',';  // an ok row's error cell is empty
     const std::size_t slot = static_cast<std::size_t>(run - identity_.begin);
@@ -218,16 +218,14 @@ std::string SweepJournal::make_run_folder(int run) const {
     throw RuntimeFailure(runs + ": not a folder (a symbolic link or a file; never followed)");
   }
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const std::string path =
-        runs + "/." + run_folder_name(run) + ".tmp-" + io::unique_suffix();
+    const std::string path = runs + "/." + run_folder_name(run) + ".tmp-" + io::unique_suffix();
     if (::mkdir(path.c_str(), 0777) == 0) return path;
     if (errno != EEXIST) fail("cannot create " + path, errno);
   }
   throw RuntimeFailure("cannot create a folder for run " + std::to_string(run) + " in " + runs);
 }
 
-void SweepJournal::record(int run, const std::string& row, bool failed,
-                          const std::string& folder) {
+void SweepJournal::record(int run, const std::string& row, bool failed, const std::string& folder) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!folder.empty()) {
     const std::string target = folder_ + "/runs/" + run_folder_name(run);
@@ -244,7 +242,8 @@ void SweepJournal::record(int run, const std::string& row, bool failed,
   size_ += static_cast<std::int64_t>(row.size());
   ++unsynced_;
   const auto now = std::chrono::steady_clock::now();
-  if (unsynced_ >= kSyncRows || std::chrono::duration<double>(now - last_sync_).count() >= kSyncSeconds) {
+  if (unsynced_ >= kSyncRows ||
+      std::chrono::duration<double>(now - last_sync_).count() >= kSyncSeconds) {
     sync_locked();
   }
 }

@@ -83,9 +83,9 @@ class SweepJournal {
   std::string folder_;
   Identity identity_;
   int fd_ = -1;
-  std::int64_t size_ = 0;                // bytes in journal.csv
-  std::vector<std::int64_t> offsets_;    // of each run's row, -1 when not finished
-  std::vector<bool> failed_;             // per run of the shard
+  std::int64_t size_ = 0;              // bytes in journal.csv
+  std::vector<std::int64_t> offsets_;  // of each run's row, -1 when not finished
+  std::vector<bool> failed_;           // per run of the shard
   int unsynced_ = 0;
   std::chrono::steady_clock::time_point last_sync_;
   mutable std::mutex mutex_;

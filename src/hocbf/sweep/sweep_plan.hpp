@@ -35,9 +35,9 @@ struct SweepFile {
   std::vector<std::string> fixed;  ///< `set:` overrides applied to every run, KEY=VALUE
   std::vector<std::string> fixed_locations;
   std::vector<GridKey> grid;
-  int seeds = 1;           ///< replicates of each grid point
+  int seeds = 1;               ///< replicates of each grid point
   std::string seeds_location;  ///< FILE:LINE:COL of `seeds` (of the file when absent)
-  std::uint64_t seed = 0;  ///< master seed
+  std::uint64_t seed = 0;      ///< master seed
   bool keep_trajectories = false;
 };
 

@@ -87,7 +87,8 @@ TEST_F(CliOutputs, SecondWriterToTheSameFolderIsRefused) {
   options.workdir = dir_;
   ChildProcess first(
       {HOCBF_CLI, "run", kFig2, "-o", "out", "-q", "--set", "simulation.duration=2000"}, options);
-  ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / ".out.hocbf-lock"); }, 60));
+  // Once the lock holds the first writer's pid.
+  ASSERT_TRUE(wait_until([&] { return !read_text(dir_ / ".out.hocbf-lock").empty(); }, 60));
   const CliResult second = run_cli("run s.yaml -o out", dir_);
   EXPECT_EQ(second.exit_code, 1) << second.err;
   EXPECT_EQ(second.err, "hocbf-sim: failure: another hocbf-sim (pid " +

@@ -25,7 +25,8 @@ struct BoundMap {
   double wall_s = 0.0;
 };
 
-/// Evaluates the map on THREADS threads (>= 1).
+/// Evaluates the map on THREADS threads (>= 1). Interrupted when a stop is
+/// requested (checked before each row of cells).
 BoundMap compute_bound_map(const config::Scenario& scenario, int threads);
 
 /// bound_map.csv: the two axes' state names, eps_prop2, eps_feasible (both

@@ -17,11 +17,12 @@ std::string trajectory_header(const model::System& system) {
   return out + ",h,h_hat,feasible,mpc_fallback";
 }
 
-void append_trajectory_row(const sim::StepRecord& r, std::string& out) {
+int format_trajectory_row(char* out, const sim::StepRecord& r) {
+  int n = 0;
   const auto cell = [&](double v) {
     // h and h_hat are +inf without barriers: an empty cell, not "inf".
-    if (std::isfinite(v)) out += format_number(v);
-    out += ',';
+    if (std::isfinite(v)) n += format_number_to(out + n, v);
+    out[n++] = ',';
   };
   cell(r.t);
   for (Eigen::Index i = 0; i < r.x.size(); ++i) cell(r.x(i));
@@ -30,18 +31,32 @@ void append_trajectory_row(const sim::StepRecord& r, std::string& out) {
   for (Eigen::Index i = 0; i < r.u.size(); ++i) cell(r.u(i));
   cell(r.h);
   cell(r.h_hat);
-  out += r.feasible ? '1' : '0';
-  out += ',';
-  out += r.mpc_fallback ? '1' : '0';
-  out += '\n';
+  out[n++] = r.feasible ? '1' : '0';
+  out[n++] = ',';
+  out[n++] = r.mpc_fallback ? '1' : '0';
+  out[n++] = '\n';
+  return n;
 }
 
 std::string trajectory_csv(const sim::RunResult& result, const model::System& system) {
   std::string out = trajectory_header(system);
   out += '\n';
   out.reserve(out.size() + result.trajectory.size() * 200);
-  for (const auto& r : result.trajectory) append_trajectory_row(r, out);
+  char line[kTrajectoryRowBuffer];
+  for (const auto& r : result.trajectory) {
+    out.append(line, static_cast<std::size_t>(format_trajectory_row(line, r)));
+  }
   return out;
+}
+
+void TrajectoryWriter::begin(int) {
+  file_.write(header_);
+  file_.write("\n");
+}
+
+void TrajectoryWriter::on_step(const sim::StepRecord& row) {
+  char line[kTrajectoryRowBuffer];
+  file_.write(std::string_view(line, static_cast<std::size_t>(format_trajectory_row(line, row))));
 }
 
 std::string summary_yaml(const sim::RunSummary& s, const config::Scenario& scenario) {

@@ -9,9 +9,11 @@
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/interrupt.hpp"
 #include "hocbf/sensing/estimator.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
+#include "hocbf/sim/timing_histogram.hpp"
 #include "hocbf/systems/system_registry.hpp"
 
 namespace hocbf::sim {
@@ -23,28 +25,15 @@ double microseconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
 
-// Median and 99th percentile (nearest rank) of SAMPLES, which it reorders.
-void percentiles(std::vector<double>& samples, double& median, double& p99) {
-  if (samples.empty()) {
-    median = p99 = 0.0;
-    return;
-  }
-  std::sort(samples.begin(), samples.end());
-  const auto rank = [&](double q) {
-    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(samples.size())));
-    return samples[std::min(samples.size() - 1, k == 0 ? 0 : k - 1)];
-  };
-  median = rank(0.5);
-  p99 = rank(0.99);
-}
-
 void require_finite(const StateVector& x, const char* what, double t) {
   if (!x.allFinite()) {
     throw RuntimeFailure(std::string("non-finite ") + what + " at t = " + std::to_string(t) + " s");
   }
 }
 
-// Smallest h_i and smallest distance over the barriers at x (+inf without barriers).
+// Smallest h_i and smallest distance over the barriers at x (+inf without
+// barriers); each kind's accurate value and distance (a circle's without
+// cancellation, the distance with the sign of h).
 double min_barrier(const std::vector<barrier::AnyBarrier>& barriers, const StateVector& x) {
   double h = std::numeric_limits<double>::infinity();
   for (const auto& b : barriers) h = std::min(h, b.value_at(x.data()));
@@ -62,7 +51,6 @@ int step_count(const SimulationSettings& simulation) {
   return static_cast<int>(std::floor(simulation.duration / simulation.control_period + 1e-9));
 }
 
-
 struct ClosedLoop::Components {
   std::vector<barrier::AnyBarrier> barriers;
   std::unique_ptr<sensing::SensingModel> sensing;
@@ -72,8 +60,16 @@ struct ClosedLoop::Components {
   std::unique_ptr<CvodeIntegrator> integrator;
 };
 
+// Built once per ClosedLoop, cleared per run: the per-step loop only counts.
+struct ClosedLoop::Timers {
+  TimingHistogram filter_us;
+  TimingHistogram mpc_us;
+};
+
 ClosedLoop::ClosedLoop(const config::Scenario& scenario)
-    : scenario_(scenario), components_(std::make_unique<Components>()) {
+    : scenario_(scenario),
+      components_(std::make_unique<Components>()),
+      timers_(std::make_unique<Timers>()) {
   components_->barriers = systems::scenario_barriers(scenario_);
   components_->sensing = sensing::make_sensing_model(scenario_.sensing, components_->barriers);
   components_->estimator = std::make_unique<sensing::PassThroughEstimator>();
@@ -86,6 +82,14 @@ ClosedLoop::ClosedLoop(const config::Scenario& scenario)
 ClosedLoop::~ClosedLoop() = default;
 
 RunResult ClosedLoop::run() {
+  CollectingSink rows;
+  RunResult result;
+  result.summary = run(rows);
+  result.trajectory = std::move(rows.rows);
+  return result;
+}
+
+RunSummary ClosedLoop::run(StepSink& sink) {
   const auto wall_start = Clock::now();
   Components& c = *components_;
   c.sensing->reset();
@@ -104,18 +108,22 @@ RunResult ClosedLoop::run() {
     return (Vec2(x(ix), x(iy)) - goal).norm();
   };
 
-  RunResult result;
-  result.trajectory.reserve(static_cast<std::size_t>(steps));
-  std::vector<double> filter_us, mpc_us;
-  filter_us.reserve(static_cast<std::size_t>(steps));
-  mpc_us.reserve(static_cast<std::size_t>(steps));
+  TimingHistogram& filter_us = timers_->filter_us;
+  TimingHistogram& mpc_us = timers_->mpc_us;
+  filter_us.clear();
+  mpc_us.clear();
+  sink.begin(steps);
 
-  RunSummary& s = result.summary;
+  RunSummary s;
   const double inf = std::numeric_limits<double>::infinity();
   s.min_h = s.min_h_hat = s.min_distance = s.min_distance_hat = inf;
 
   StateVector x = scenario_.initial_state;
   for (int k = 0; k < steps; ++k) {
+    if (stop_requested()) {
+      throw Interrupted("run abandoned at step " + std::to_string(k) + " of " +
+                        std::to_string(steps));
+    }
     const double t = k * period;
     StepRecord row;
     row.t = t;
@@ -129,8 +137,8 @@ RunResult ClosedLoop::run() {
     const auto t1 = Clock::now();
     const filter::FilterResult& filtered = c.safety_filter->filter(row.x_hat, perf.u);
     const auto t2 = Clock::now();
-    mpc_us.push_back(microseconds(t0, t1));
-    filter_us.push_back(microseconds(t1, t2));
+    mpc_us.add(microseconds(t0, t1));
+    filter_us.add(microseconds(t1, t2));
 
     row.u_perf = perf.u;
     row.u = filtered.u;
@@ -161,7 +169,7 @@ RunResult ClosedLoop::run() {
     }
     x = segment.x_end;
     require_finite(x, "true state", t + period);
-    result.trajectory.push_back(row);
+    sink.on_step(row);
   }
 
   s.steps = steps;
@@ -171,10 +179,12 @@ RunResult ClosedLoop::run() {
     s.reached_goal = s.final_goal_distance <= scenario_.controller.goal_tolerance;
   }
   if (s.time_to_goal < 0.0 && s.reached_goal) s.time_to_goal = steps * period;
-  percentiles(filter_us, s.timing.filter_us_median, s.timing.filter_us_p99);
-  percentiles(mpc_us, s.timing.mpc_us_median, s.timing.mpc_us_p99);
+  s.timing.filter_us_median = filter_us.percentile(0.5);
+  s.timing.filter_us_p99 = filter_us.percentile(0.99);
+  s.timing.mpc_us_median = mpc_us.percentile(0.5);
+  s.timing.mpc_us_p99 = mpc_us.percentile(0.99);
   s.timing.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  return result;
+  return s;
 }
 
 }  // namespace hocbf::sim

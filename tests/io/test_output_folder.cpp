@@ -79,10 +79,11 @@ TEST_F(OutputFolderTest, StreamedTrajectoryIsTheInMemoryOneByteForByte) {
     const fs::path path = dir_ / "t.csv";
     fs::remove(path);
     OutputFile file = OutputFile::create(path.string());
-    TrajectoryWriter writer(file);
+    const config::Scenario unicycle;  // the paper's robot: its names make the header
+    TrajectoryWriter writer(file, unicycle.system_model());
     const sim::RunResult streamed = fig2_run(sets, &writer);
     file.close();
-    EXPECT_EQ(read(path), trajectory_csv(kept));
+    EXPECT_EQ(read(path), trajectory_csv(kept, unicycle.system_model()));
     const std::string csv = read(path);
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), kept.summary.steps + 1);
     EXPECT_EQ(file.hash().hex(), fnv1a_hex(read(path)));

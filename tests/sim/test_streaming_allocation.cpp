@@ -17,12 +17,13 @@ namespace {
 
 long allocations_of_streamed_run(const std::string& duration) {
   const std::string file = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml";
-  ClosedLoop loop(load_scenario(file, {"simulation.duration=" + duration}).scenario);
+  const config::Scenario scenario = load_scenario(file, {"simulation.duration=" + duration}).scenario;
+  ClosedLoop loop(scenario);
   const auto path = std::filesystem::temp_directory_path() /
                     ("hocbf-stream-alloc-" + std::to_string(::getpid()) + ".csv");
   std::filesystem::remove(path);
   io::OutputFile out = io::OutputFile::create(path.string());
-  io::TrajectoryWriter writer(out);
+  io::TrajectoryWriter writer(out, scenario.system_model());
   const long before = hocbf::testing::g_allocations.load();
   const RunSummary s = loop.run(writer);
   const long used = hocbf::testing::g_allocations.load() - before;

@@ -4,17 +4,14 @@
 // the chain finds. u_safe = argmin 1/2 ||u - u_perf||^2 s.t. every margin >= 0
 // and the box (DESIGN.md section 1).
 //
-// Per solve: the conditions are computed into preallocated storage; if the
-// clipped u_perf already satisfies them it is the optimum (the objective is
-// separable, so clipping is the minimiser over the box) and SLSQP is skipped;
-// otherwise SLSQP runs from the previous solution. When SLSQP ends infeasible
-// the least-violation problem decides: a positive smallest margin means the
-// problem was feasible after all (SLSQP is retried from that feasible point),
-// a negative one means infeasible and filter.on_infeasible picks the input.
+// Per solve: the conditions are computed into preallocated storage and handed
+// to the ProjectionCascade (projection_cascade.hpp) with the previous solution
+// as warm start; when it reports no feasible input, filter.on_infeasible
+// picks the input from its least-violation answer.
 #include <vector>
 
-#include "hocbf/filter/condition_solver.hpp"
 #include "hocbf/filter/filter_problem.hpp"
+#include "hocbf/filter/projection_cascade.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 
 namespace hocbf::filter {
@@ -37,7 +34,7 @@ class BarrierSafetyFilter final : public SafetyFilter {
   Input fallback(const State& x_hat, const Input& u_box, const Input& least_violation) const;
 
   FilterProblem problem_;
-  ConditionSolver solver_;
+  ProjectionCascade<kInputDim> cascade_;
   std::vector<BarrierCondition> conditions_;
   FilterResult result_;
   Input previous_ = Input::Zero();

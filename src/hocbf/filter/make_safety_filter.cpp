@@ -17,6 +17,7 @@ class PassThroughFilter final : public SafetyFilter {
     result_.u = u.allFinite() ? Input(u.cwiseMax(bounds_.lo).cwiseMin(bounds_.hi))
                               : Input(Input::Zero().cwiseMax(bounds_.lo).cwiseMin(bounds_.hi));
     result_.status = u.allFinite() ? FilterStatus::kSolved : FilterStatus::kFailed;
+    result_.stage = u.allFinite() ? FilterStage::kPassThrough : FilterStage::kNotFinite;
     return result_;
   }
   void reset() override {}

@@ -7,19 +7,18 @@
 
 #include "hocbf/config/diagnostics.hpp"
 #include "hocbf/config/scenario.hpp"
+#include "hocbf/filter/filter_outcome.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::filter {
 
-enum class FilterStatus {
-  kSolved,      ///< every barrier's condition holds at the returned input
-  kInfeasible,  ///< no input in the box satisfies every condition: the fallback was used
-  kFailed,      ///< the solver failed: the fallback was used
-};
-
 struct FilterResult {
   Input u = Input::Zero();  ///< always inside the input box, never NaN
   FilterStatus status = FilterStatus::kSolved;
+  /// Which step of the solve produced u (or found that no input satisfies
+  /// every condition); filter_outcome.hpp and docs/filters.md list them.
+  FilterStage stage = FilterStage::kFastPath;
+  /// SLSQP objective evaluations of this solve (0: no iterative solve ran).
   int iterations = 0;
   /// Each barrier's margin c_i(x_hat, u) - eps (L_sum + L_g ||u||) at u, in obstacle order.
   std::vector<double> margins;

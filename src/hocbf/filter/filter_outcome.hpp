@@ -24,7 +24,6 @@ enum class FilterStage {
                      ///< (numerically) that point, or every projection run failed
   kRetryFromLeastViolation,  ///< SLSQP restarted from the (feasible) least-violation input
   kRepairedNearEnd,          ///< a projection end a hair outside the set, moved inside, polished
-  kRepairedRetry,            ///< the retry's end a hair outside the set, moved inside, polished
   kProvenInfeasible,         ///< some barrier is violated on the whole box (exact bound), no SLSQP
   kInfeasible,               ///< no feasible end found and the least violation is negative
 };

@@ -128,12 +128,14 @@ CascadeResult<NU> ProjectionCascade<NU>::solve(const Condition* c, double eps, c
           offer(s.repair(c, eps, near_ends[static_cast<size_t>(k)], least.u),
                 FilterStage::kRepairedNearEnd);
         }
+        // The retry starts at least.u. No repair of its end follows (there
+        // was one, which never acted): NLopt's SLSQP evaluates its start first
+        // and then returns the best point whose constraints hold within their
+        // tolerance (0.1 kTol) once it has seen one. A repair needs
+        // min margin(least.u) > 0, and then the retry ends with every margin
+        // >= -0.1 kTol, never below -kTol where a repair would begin.
         if (!certified) {
-          const Run retry = s.project(c, eps, u_perf, least.u);
-          consider(retry, FilterStage::kRetryFromLeastViolation);
-          if (!certified && retry.min_margin < -kTol) {
-            offer(s.repair(c, eps, retry.u, least.u), FilterStage::kRepairedRetry);
-          }
+          consider(s.project(c, eps, u_perf, least.u), FilterStage::kRetryFromLeastViolation);
         }
       } else if (!found) {
         res.status = error ? FilterStatus::kFailed : FilterStatus::kInfeasible;
@@ -166,8 +168,6 @@ const char* to_string(FilterStage stage) {
       return "retry_from_least_violation";
     case FilterStage::kRepairedNearEnd:
       return "repaired_near_end";
-    case FilterStage::kRepairedRetry:
-      return "repaired_retry";
     case FilterStage::kProvenInfeasible:
       return "proven_infeasible";
     case FilterStage::kInfeasible:

@@ -18,7 +18,7 @@
 //                   smallest margin and no feasible end means infeasible, otherwise it
 //                   is offered itself (least violation), ends that stopped a hair
 //                   outside are moved inside towards it (repaired near end), and SLSQP
-//                   restarts from it (retry from least violation; repaired retry).
+//                   restarts from it (retry from least violation).
 // Every end is polished (Newton on its active set) before it is offered; a
 // KKT-certified end beats an uncertified one, then the lower objective wins.
 #include "hocbf/filter/condition_solver.hpp"

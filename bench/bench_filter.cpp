@@ -5,16 +5,21 @@
 // median and the 99th percentile in microseconds, and the share of solves
 // that needed SLSQP (slsqp_frac) or were infeasible. The *Active variants keep
 // only the estimates where SLSQP must run and a solution exists.
+// BM_CascadeOneInput times the one-input cascade (the adaptive cruise
+// control's wheel force, |F| <= 4856 N) on fixed random conditions of that
+// scale: closed forms only, no SLSQP.
 //
 //   build/bin/bench_filter --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include "hocbf/filter/projection_cascade.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 
 namespace cfg = hocbf::config;
@@ -43,6 +48,16 @@ std::vector<Case> make_cases(int n) {
 }
 
 enum class Subset { kAll, kActiveFeasible };
+
+/// Median, 99th percentile and maximum of per-solve times into the counters.
+void report_times(benchmark::State& state, std::vector<double>& us) {
+  if (us.empty()) return;
+  std::sort(us.begin(), us.end());
+  auto pct = [&](double q) { return us[static_cast<size_t>(q * (us.size() - 1))]; };
+  state.counters["median_us"] = pct(0.5);
+  state.counters["p99_us"] = pct(0.99);
+  state.counters["max_us"] = us.back();
+}
 
 void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subset) {
   cfg::Scenario s;
@@ -80,11 +95,7 @@ void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subse
     ++solves;
   }
   if (us.empty()) return;
-  std::sort(us.begin(), us.end());
-  auto pct = [&](double q) { return us[static_cast<size_t>(q * (us.size() - 1))]; };
-  state.counters["median_us"] = pct(0.5);
-  state.counters["p99_us"] = pct(0.99);
-  state.counters["max_us"] = us.back();
+  report_times(state, us);
   state.counters["slsqp_frac"] = static_cast<double>(slsqp) / solves;
   state.counters["infeasible_frac"] = static_cast<double>(infeasible) / solves;
 }
@@ -105,6 +116,51 @@ void BM_FilterHoMrCbfSmallEps(benchmark::State& state) {
   run(state, cfg::FilterType::kHoMrCbf, 0.2, Subset::kAll);
 }
 
+void BM_CascadeOneInput(benchmark::State& state) {
+  // Two barriers (say, a headway and a speed limit) at ACC scale.
+  constexpr int kBarriers = 2;
+  const double f_max = 0.3 * 1650.0 * 9.81;
+  using Vec1 = hf::InputT<1>;
+  struct Case1 {
+    std::array<hf::BarrierConditionT<1>, kBarriers> c;
+    Vec1 u_perf;
+  };
+  std::mt19937 rng(2025);
+  std::uniform_real_distribution<double> U(-1.0, 1.0), P(0.0, 1.0);
+  std::vector<Case1> cases(4096);
+  for (Case1& k : cases) {
+    for (auto& b : k.c) {
+      b.F = 10.0 * U(rng);
+      b.G(0) = 2e-3 * U(rng);
+      b.l_sum = 2.0 * P(rng);
+      b.l_g = 1e-3 * P(rng);
+    }
+    k.u_perf(0) = 1.2 * f_max * U(rng);
+  }
+  hf::ProjectionCascade<1> cascade(kBarriers, Vec1(-f_max), Vec1(f_max), 1e-10, 200);
+  const double eps = 0.5;
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  long projected = 0, infeasible = 0, solves = 0;
+  size_t k = 0;
+  for (auto _ : state) {
+    const Case1& c = cases[k++ % cases.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = cascade.solve(c.c.data(), eps, c.u_perf, nullptr);
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(r.u.data());
+    if (us.size() < us.capacity()) {
+      us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+    projected += r.stage == hf::FilterStage::kExactProjection;
+    infeasible += r.status != hf::FilterStatus::kSolved;
+    ++solves;
+  }
+  report_times(state, us);
+  state.counters["projected_frac"] = static_cast<double>(projected) / solves;
+  state.counters["infeasible_frac"] = static_cast<double>(infeasible) / solves;
+}
+
 }  // namespace
 
 BENCHMARK(BM_FilterHocbf);
@@ -112,3 +168,4 @@ BENCHMARK(BM_FilterHocbfActive);
 BENCHMARK(BM_FilterHoMrCbf);
 BENCHMARK(BM_FilterHoMrCbfActive);
 BENCHMARK(BM_FilterHoMrCbfSmallEps);
+BENCHMARK(BM_CascadeOneInput);

@@ -51,6 +51,7 @@ TEST(SafetyFilter, NonePassesThroughClipped) {
   auto f = hf::make_safety_filter(s);
   const auto& r = f->filter(State(10, 8, 2, 1.57), Input(7.0, -0.3));
   EXPECT_EQ(r.status, hf::FilterStatus::kSolved);
+  EXPECT_EQ(r.stage, hf::FilterStage::kPassThrough);
   EXPECT_DOUBLE_EQ(r.u(0), 5.0);
   EXPECT_DOUBLE_EQ(r.u(1), -0.3);
 }
@@ -61,6 +62,7 @@ TEST(SafetyFilter, FarFromObstacleReturnsUperfWithoutIterations) {
   const auto& r = f->filter(State(0, 0, 2, 0.785), Input(1.0, 0.2));
   EXPECT_EQ(r.status, hf::FilterStatus::kSolved);
   EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(r.stage, hf::FilterStage::kFastPath);
   EXPECT_EQ(r.u, Input(1.0, 0.2));
   ASSERT_EQ(r.margins.size(), 1u);
   EXPECT_GT(r.margins[0], 0.0);
@@ -73,6 +75,8 @@ TEST(SafetyFilter, ActiveConstraintEndsOnTheBoundary) {
   const auto& r = f->filter(State(10, 7.5, 4, M_PI / 2 + 0.1), Input(2.0, 0.0));
   EXPECT_EQ(r.status, hf::FilterStatus::kSolved);
   EXPECT_GT(r.iterations, 0);
+  EXPECT_EQ(r.stage,
+            hf::FilterStage::kWarmProjection);  // (no previous solution: from clip(u_perf))
   EXPECT_NEAR(r.margins[0], 0.0, 1e-8);
   EXPECT_LT(r.u(0), 2.0);
 }
@@ -83,6 +87,7 @@ TEST(SafetyFilter, InfeasibleUsesLeastViolationInTheBox) {
   auto f = hf::make_safety_filter(s);
   const auto& r = f->filter(State(10, 9.8, 5, M_PI / 2), Input(5.0, 0.0));
   EXPECT_EQ(r.status, hf::FilterStatus::kInfeasible);
+  EXPECT_EQ(r.stage, hf::FilterStage::kProvenInfeasible);  // one barrier: decided exactly
   EXPECT_TRUE(in_box(s, r.u));
   EXPECT_LT(r.margins[0], 0.0);
   // no grid point of the box has a larger margin than the fallback
@@ -122,9 +127,11 @@ TEST(SafetyFilter, NonFiniteInputsFailInsideTheBox) {
   const double nan = std::nan("");
   const auto& r1 = f->filter(State(nan, 1, 1, 1), Input(1, 0));
   EXPECT_EQ(r1.status, hf::FilterStatus::kFailed);
+  EXPECT_EQ(r1.stage, hf::FilterStage::kNotFinite);
   EXPECT_TRUE(in_box(s, r1.u));
   const auto& r2 = f->filter(State(1, 1, 1, 1), Input(nan, 0));
   EXPECT_EQ(r2.status, hf::FilterStatus::kFailed);
+  EXPECT_EQ(r2.stage, hf::FilterStage::kNotFinite);
   EXPECT_TRUE(in_box(s, r2.u));
 }
 

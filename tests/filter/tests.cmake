@@ -3,4 +3,7 @@ hocbf_add_test(test_filter
   filter/test_filter_correctness.cpp
   filter/test_safety_filter.cpp
   filter/test_validate_filter.cpp
-  filter/test_error_bounds.cpp)
+  filter/test_error_bounds.cpp
+  filter/test_condition_solver.cpp)
+# Its own program: it replaces the global operator new.
+hocbf_add_test(test_filter_alloc filter/test_condition_solver_alloc.cpp)

@@ -583,13 +583,19 @@ TEST(Kkt, NonnegativeLeastSquaresAgreesWithSubsetEnumeration) {
   int yes = 0, no = 0;
   for (int t = 0; t < 2000; ++t) {
     const int n = 1 + t % 6;
-    const Vec<3> u(0.3 * U(rng), 0.3 * U(rng), 0.3 * U(rng));
+    // (one draw a statement: the order of function arguments is unspecified)
+    auto draw = [&](double scale) {
+      Vec<3> v;
+      for (int a = 0; a < 3; ++a) v(a) = scale * U(rng);
+      return v;
+    };
+    const Vec<3> u = draw(0.3);
     std::vector<Cond<3>> c(static_cast<size_t>(n));
     for (auto& b : c) {
-      b.G = Vec<3>(U(rng), U(rng), U(rng));
+      b.G = draw(1.0);
       b.F = -b.G.dot(u);
     }
-    Vec<3> d(U(rng), U(rng), U(rng));
+    Vec<3> d = draw(1.0);
     if (t % 2 == 0) {  // half of them inside the cone by construction
       d.setZero();
       for (const auto& b : c) d += std::abs(U(rng)) * b.G;

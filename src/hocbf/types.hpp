@@ -10,7 +10,8 @@
 
 namespace hocbf {
 
-/// The largest state and input dimensions a registered system may have.
+/// The largest state and input dimensions a registered system may have
+/// (filter::ConditionSolverT<NU> is instantiated for NU = 1..kMaxInputDim).
 inline constexpr int kMaxStateDim = 8;
 inline constexpr int kMaxInputDim = 4;
 

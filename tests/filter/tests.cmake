@@ -5,4 +5,7 @@ hocbf_add_test(test_filter
   filter/test_validate_filter.cpp
   filter/test_error_bounds.cpp
   filter/test_bisection_ends.cpp
-  filter/test_validate_large_numbers.cpp)
+  filter/test_validate_large_numbers.cpp
+  filter/test_condition_solver.cpp)
+# Its own program: it replaces the global operator new.
+hocbf_add_test(test_filter_alloc filter/test_condition_solver_alloc.cpp)

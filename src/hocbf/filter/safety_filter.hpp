@@ -7,20 +7,19 @@
 #include <memory>
 #include <vector>
 
+#include "hocbf/filter/filter_outcome.hpp"
 #include "hocbf/model/input_bounds.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::filter {
 
-enum class FilterStatus {
-  kSolved,      ///< every barrier's condition holds at the returned input
-  kInfeasible,  ///< no input in the box satisfies every condition: the fallback was used
-  kFailed,      ///< the solver failed: the fallback was used
-};
-
 struct FilterResult {
   InputVector u;  ///< always inside the input box, never NaN
   FilterStatus status = FilterStatus::kSolved;
+  /// Which step of the solve produced u (or found that no input satisfies
+  /// every condition); filter_outcome.hpp and docs/filters.md list them.
+  FilterStage stage = FilterStage::kFastPath;
+  /// SLSQP objective evaluations of this solve (0: no iterative solve ran).
   int iterations = 0;
   /// Each barrier's margin c_i(x_hat, u) - eps (L_sum + L_g ||u||) at u, in barrier order.
   std::vector<double> margins;
@@ -43,6 +42,7 @@ class PassThroughFilter final : public SafetyFilter {
   const FilterResult& filter(const StateVector& /*x_hat*/, const InputVector& u) override {
     result_.u = u.allFinite() ? bounds_.clip(u) : bounds_.clip(InputVector::Zero(u.size()));
     result_.status = u.allFinite() ? FilterStatus::kSolved : FilterStatus::kFailed;
+    result_.stage = FilterStage::kPassThrough;
     return result_;
   }
   void reset() override {}

@@ -21,6 +21,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Warnings on every target: the library, the app, the tools, tests and benches.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+endif()
+
 add_subdirectory(src)
 add_subdirectory(apps/hocbf-sim)
 add_subdirectory(tools/csv_compare)

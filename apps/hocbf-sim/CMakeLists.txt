@@ -9,4 +9,3 @@ add_executable(hocbf-sim
   progress.cpp
   stop_on_signals.cpp)
 target_link_libraries(hocbf-sim PRIVATE hocbf::core CLI11::CLI11)
-target_compile_options(hocbf-sim PRIVATE -Wall -Wextra -Wpedantic)

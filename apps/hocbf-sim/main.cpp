@@ -1,5 +1,5 @@
 // hocbf-sim: batch simulator for safe control under state-measurement error.
-// Exit codes (DESIGN.md section 2): 0 done, 2 bad input, 1 failure while running;
+// Exit codes (README, "Command line"): 0 done, 2 bad input, 1 failure while running;
 // 130 / 143 interrupted by SIGINT / SIGTERM (128 + the signal, as a shell reports it).
 #include <CLI/CLI.hpp>
 #include <iostream>

@@ -1,5 +1,5 @@
 #pragma once
-// The two kinds of failure the command line distinguishes (DESIGN.md section 2):
+// The two kinds of failure the command line distinguishes (README, exit codes):
 // bad input exits 2, a failure while running exits 1.
 #include <stdexcept>
 #include <string>

@@ -1,4 +1,4 @@
-// The derivative chain against closed forms (unicycle and circle, DESIGN.md
+// The derivative chain against closed forms (unicycle and circle, docs/math.md
 // section 1; single and triple integrators) and against nested central
 // finite differences.
 #include <gtest/gtest.h>
@@ -66,7 +66,7 @@ TEST(DerivativeChain, UnicycleCircleMatchesClosedForms) {
     const double psi1 = lfh + p1 * h;
     const double o = p1 * lfh;  // Lf(alpha_1 o h)
     const double F = lf2h + o + p2 * psi1;
-    const double c_expected = lf2h + (p1 + p2) * lfh + p1 * p2 * h;  // DESIGN.md, u = 0
+    const double c_expected = lf2h + (p1 + p2) * lfh + p1 * p2 * h;  // docs/math.md, u = 0
 
     const auto t = chain.terms(x);
     const double tol = 1e-9 * (1 + std::abs(F));

@@ -1,4 +1,4 @@
-// End-to-end runs through the command line: outputs as DESIGN.md section 4,
+// End-to-end runs through the command line: outputs as the README's "Outputs",
 // byte-identical reruns, the filter command's row contract.
 #include <gtest/gtest.h>
 

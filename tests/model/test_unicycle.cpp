@@ -71,7 +71,7 @@ TEST(Unicycle, DriftKnownValues) {
 }
 
 TEST(Unicycle, InputMatrixMapsAToSpeedAndOmegaToHeading) {
-  // DESIGN.md section 1: the g matrix is authoritative (the prose swaps them).
+  // docs/math.md: the g matrix is authoritative (the paper's prose swaps them).
   Eigen::Matrix<double, kStateDim, kInputDim> expected;
   expected << 0, 0, 0, 0, 1, 0, 0, 1;
   for (const State& x : kStates) EXPECT_EQ(Unicycle::input_matrix<double>(x), expected);

@@ -1,4 +1,4 @@
-// The sensing error models of DESIGN.md section 3: bounds, reproducibility,
+// The sensing error models (README, sensing.error.*): bounds, reproducibility,
 // reset, and the worst-case direction.
 #include <gtest/gtest.h>
 

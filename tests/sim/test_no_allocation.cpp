@@ -1,5 +1,5 @@
 // advance() and SensingModel::measure() run every control period and must not
-// touch the heap (DESIGN.md section 6, like Drake's LimitMalloc). This program
+// touch the heap (docs/architecture.md, "Conventions"; like Drake's LimitMalloc). This program
 // replaces malloc/calloc/realloc with counting versions that forward to glibc,
 // which catches CVODE's C allocations as well as operator new. It is its own
 // executable so the interposition cannot affect other tests.

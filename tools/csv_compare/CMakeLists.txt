@@ -2,8 +2,6 @@
 # only; the logic is a library of its own so the tests can call it directly.
 add_library(hocbf_csv_compare STATIC csv_compare.cpp)
 target_include_directories(hocbf_csv_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(hocbf_csv_compare PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(hocbf-csv-compare main.cpp)
 target_link_libraries(hocbf-csv-compare PRIVATE hocbf_csv_compare)
-target_compile_options(hocbf-csv-compare PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,6 +1,6 @@
 #pragma once
 // Upper bounds on the measurement error for which the HO-MR-CBF filter problem
-// stays feasible at a state (DESIGN.md sections 1 and 4, docs/math.md section 6),
+// stays feasible at a state (docs/math.md section 6; bound_map.csv in the README),
 // built on filter::FilterProblem:
 //   eps_prop2     Proposition 2 as the paper states it (can be optimistic: it
 //                 assumes a control of norm r along Lg Lf^{m-1} h)

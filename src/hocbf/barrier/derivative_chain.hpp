@@ -1,6 +1,6 @@
 #pragma once
 // The HOCBF derivative chain of a barrier h along a control-affine model
-// x' = f(x) + g(x) u (DESIGN.md section 1, eq. 9 and 11):
+// x' = f(x) + g(x) u (the paper's eq. 9 and 11; docs/math.md section 1):
 //   psi_0 = h,   psi_i = Lf psi_{i-1} + alpha_i(psi_{i-1})   (i < m, Lg psi_{i-1} = 0)
 //   c(x, u) = Lf psi_{m-1} + Lg psi_{m-1} u + alpha_m(psi_{m-1}) = F(x) + G(x) u
 // with F = Lf^m h + O(h) + alpha_m(psi_{m-1}) and G = Lg Lf^{m-1} h, because the

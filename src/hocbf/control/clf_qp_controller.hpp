@@ -129,7 +129,9 @@ class ClfQpControllerT final : public PerformanceController {
       std::array<int, kU> where{};
       for (int j = 0, code = face; j < kU; ++j, code /= 3) where[j] = code % 3;
       for (int branch = 0; branch < 2; ++branch) {
-        InputFixed u;
+        // stationary() sets every entry before reading it; the zero only spares
+        // gcc's -Wmaybe-uninitialized, which cannot see that through Eigen.
+        InputFixed u = InputFixed::Zero();
         if (!stationary(a, b, u_ref, where, branch == 1, u)) continue;
         if ((u.array() < lo_.array()).any() || (u.array() > hi_.array()).any()) continue;
         const double phi = objective(a, b, u_ref, u);

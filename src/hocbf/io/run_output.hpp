@@ -1,5 +1,5 @@
 #pragma once
-// trajectory.csv and summary.yaml of a run (DESIGN.md section 4).
+// trajectory.csv and summary.yaml of a run (README, "Outputs").
 #include <string>
 
 #include "hocbf/config/scenario.hpp"

@@ -42,7 +42,7 @@ struct Unicycle {
   explicit Unicycle(const std::vector<double>& /*parameters: none*/) {}
   std::vector<double> parameters() const { return {}; }
 
-  /// The paper's set-up (DESIGN defaults): start at the origin at 2 m/s heading
+  /// The paper's set-up (the README's defaults): start at the origin at 2 m/s heading
   /// 45 degrees, |a| <= 5 m/s^2, |omega| <= 1 rad/s.
   std::vector<double> default_initial_state() const { return {0.0, 0.0, 2.0, 0.7853981633974483}; }
   std::vector<double> default_input_lower() const { return {-5.0, -1.0}; }

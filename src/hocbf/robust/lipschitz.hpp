@@ -1,7 +1,7 @@
 #pragma once
 // Lipschitz constants of the HO-MR-CBF condition's terms with respect to the
 // state components the measurement error touches, valid over the eps-ball
-// around the estimate (DESIGN.md section 1; docs/math.md derives the analytic
+// around the estimate (docs/math.md section 3, which derives the analytic
 // ones):
 //   L_sum = L[Lf^m h] + sum_{i=1}^{m-1} L[Lf^i(alpha_{m-i} o psi_{m-i-1})] + L[alpha_m o psi_{m-1}]
 //   L_g   = L[Lg Lf^{m-1} h]   (spectral norm: it multiplies ||u||)

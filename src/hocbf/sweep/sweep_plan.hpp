@@ -1,5 +1,5 @@
 #pragma once
-// A sweep file (DESIGN.md section 3) expanded into its runs: the cartesian
+// A sweep file (README, "Sweeps and studies") expanded into its runs: the cartesian
 // product of the grid's value lists, each point replicated `seeds` times.
 // Run r is grid point r / seeds, replicate r % seeds (the last grid key varies
 // fastest). Every run's seed comes from the sweep seed and the run index only,

@@ -1,5 +1,5 @@
 #pragma once
-// sweep.csv (DESIGN.md section 4): run, one column per swept key, seed, the
+// sweep.csv (README, "Sweeps and studies"): run, one column per swept key, seed, the
 // summary's metrics (not its timing, which is measured and so not
 // reproducible), and error. And the merge of shard outputs.
 #include <string>

@@ -8,7 +8,10 @@
 #include <string>
 
 #include "hocbf/config/value_rules.hpp"
+#include "hocbf/control/controller_types.hpp"
+#include "hocbf/filter/filter_types.hpp"
 #include "hocbf/io/number_format.hpp"
+#include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/systems/system_registry.hpp"
 
 namespace hocbf::config {
@@ -544,19 +547,19 @@ bool read_components(MapReader& r, const std::string& key, const model::System& 
 void read_sensing(MapReader& r, const model::System& sys, SensingConfig& s) {
   r.seed("seed", s.seed);
   sub_map(r, "error", [&](MapReader& e) {
-    const int t =
-        e.choice("type", {"none", "constant_bias", "random_bias", "uniform_ball", "worst_case"});
-    if (t >= 0) s.type = static_cast<SensingErrorType>(t);
+    std::vector<std::string> names;
+    for (const auto& m : sensing::error_models()) names.push_back(m.name);
+    const int t = e.choice("type", names);
+    if (t >= 0) s.type = sensing::error_models()[static_cast<std::size_t>(t)].type;
     if (t == -2) {
       e.allow("bias");
       e.allow("magnitude");
       e.allow("components");
       return;
     }
-    const bool is_bias = s.type == SensingErrorType::kConstantBias;
-    const bool has_magnitude = s.type == SensingErrorType::kRandomBias ||
-                               s.type == SensingErrorType::kUniformBall ||
-                               s.type == SensingErrorType::kWorstCase;
+    const sensing::ErrorModelInfo& model = sensing::error_model_info(s.type);
+    const bool is_bias = model.bias;
+    const bool has_magnitude = model.magnitude;
     if (is_bias) {
       sub_map(e, "bias", [&](MapReader& b) {
         // Every state may carry a bias; the defaults (0 on the system's error
@@ -618,8 +621,10 @@ void read_sensing(MapReader& r, const model::System& sys, SensingConfig& s) {
 }
 
 void read_controller(MapReader& r, const model::System& sys, ControllerConfig& c) {
-  const int t = r.choice("type", {"mpc", "go_to_goal", "clf_qp"});
-  if (t >= 0) c.type = static_cast<ControllerType>(t);
+  std::vector<std::string> types;
+  for (const auto& info : control::controller_types()) types.push_back(info.name);
+  const int t = r.choice("type", types);
+  if (t >= 0) c.type = control::controller_types()[static_cast<std::size_t>(t)].type;
   double goal[2] = {c.goal.x(), c.goal.y()};
   if (r.numbers("goal", goal, 2, "[x, y] in m")) c.goal = Vec2(goal[0], goal[1]);
   r.number("goal_tolerance", c.goal_tolerance, kPositive);
@@ -651,8 +656,10 @@ void read_controller(MapReader& r, const model::System& sys, ControllerConfig& c
 }
 
 void read_filter(MapReader& r, const model::System& sys, FilterConfig& f) {
-  const int t = r.choice("type", {"none", "cbf", "hocbf", "mr-cbf", "ho-mr-cbf"});
-  if (t >= 0) f.type = static_cast<FilterType>(t);
+  std::vector<std::string> types;
+  for (const auto& info : filter::filter_types()) types.push_back(info.name);
+  const int t = r.choice("type", types);
+  if (t >= 0) f.type = filter::filter_types()[static_cast<std::size_t>(t)].type;
   r.number("epsilon", f.epsilon, kNonNegative);
   r.boolean("allow_unsafe_start", f.allow_unsafe_start);
   r.number("tolerance", f.tolerance, kPositive);
@@ -777,49 +784,11 @@ void read_bound_map(MapReader& r, const model::System& sys, BoundMapConfig& b) {
 
 }  // namespace
 
-const char* to_string(FilterType type) {
-  switch (type) {
-    case FilterType::kNone:
-      return "none";
-    case FilterType::kCbf:
-      return "cbf";
-    case FilterType::kHocbf:
-      return "hocbf";
-    case FilterType::kMrCbf:
-      return "mr-cbf";
-    case FilterType::kHoMrCbf:
-      return "ho-mr-cbf";
-  }
-  return "?";
-}
+const char* to_string(FilterType type) { return filter::filter_type_name(type); }
 
-const char* to_string(SensingErrorType type) {
-  switch (type) {
-    case SensingErrorType::kNone:
-      return "none";
-    case SensingErrorType::kConstantBias:
-      return "constant_bias";
-    case SensingErrorType::kRandomBias:
-      return "random_bias";
-    case SensingErrorType::kUniformBall:
-      return "uniform_ball";
-    case SensingErrorType::kWorstCase:
-      return "worst_case";
-  }
-  return "?";
-}
+const char* to_string(SensingErrorType type) { return sensing::error_model_info(type).name; }
 
-const char* to_string(ControllerType type) {
-  switch (type) {
-    case ControllerType::kMpc:
-      return "mpc";
-    case ControllerType::kGoToGoal:
-      return "go_to_goal";
-    case ControllerType::kClfQp:
-      return "clf_qp";
-  }
-  return "?";
-}
+const char* to_string(ControllerType type) { return control::controller_type_info(type).name; }
 
 Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   Scenario s;
@@ -857,13 +826,14 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
 
   // Cross-key checks.
   const std::size_t n_barriers = s.obstacles.size() + s.barriers.size();
-  if (s.filter.type != FilterType::kNone && n_barriers == 0) {
+  if (filter::filter_type_info(s.filter.type).barriers && n_barriers == 0) {
     diagnostics.error(s.barriers.empty() && sys.planar() ? "obstacles" : "barriers",
                       "empty, so the safety filter has no barrier",
                       "at least one obstacle or barrier, or filter.type: none");
   }
-  if (s.sensing.type == SensingErrorType::kWorstCase && n_barriers == 0) {
-    diagnostics.error("sensing.error.type", "worst_case needs at least one barrier",
+  if (sensing::error_model_info(s.sensing.type).needs_barriers && n_barriers == 0) {
+    diagnostics.error("sensing.error.type",
+                      std::string(to_string(s.sensing.type)) + " needs at least one barrier",
                       "an obstacles or barriers list that is not empty, or another error type");
   }
   if (!diagnostics.ok()) return s;  // the barriers below need every spec valid

@@ -7,6 +7,7 @@
 
 namespace hocbf::filter {
 
+/// The types in the registry's order (filter_types.cpp says what each needs).
 enum class FilterType { kNone, kCbf, kHocbf, kMrCbf, kHoMrCbf };
 
 enum class OnInfeasible { kLeastViolation, kPerformance, kBrake };
@@ -24,7 +25,6 @@ struct FilterSettings {
   int max_iterations = 200;
 };
 
-/// mr-cbf and ho-mr-cbf: the types that use eps.
-inline bool is_robust(FilterType t) { return t == FilterType::kMrCbf || t == FilterType::kHoMrCbf; }
+
 
 }  // namespace hocbf::filter

@@ -83,25 +83,10 @@ bool check_robust_settings(const FilterSettings& f, int state_dim, Diagnostics& 
 
 }  // namespace
 
-const char* filter_type_name(FilterType t) {
-  switch (t) {
-    case FilterType::kNone:
-      return "none";
-    case FilterType::kCbf:
-      return "cbf";
-    case FilterType::kHocbf:
-      return "hocbf";
-    case FilterType::kMrCbf:
-      return "mr-cbf";
-    case FilterType::kHoMrCbf:
-      return "ho-mr-cbf";
-  }
-  return "?";
-}
-
 bool check_filter_settings(const FilterSettings& f, int state_dim, Diagnostics& d) {
-  const bool robust = is_robust(f.type);
-  const std::string type = filter_type_name(f.type);
+  const FilterTypeInfo& info = filter_type_info(f.type);
+  const bool robust = info.robust;
+  const std::string type = info.name;
   bool ok = check_class_k(f.class_k, d);
   if (!rules::kNonNegative.accepts(f.epsilon)) {
     d.error("filter.epsilon", "error bound " + num(f.epsilon) + " is not a distance",

@@ -6,11 +6,10 @@
 
 #include "hocbf/diagnostics.hpp"
 #include "hocbf/filter/filter_settings.hpp"
+#include "hocbf/filter/filter_types.hpp"
 
 namespace hocbf::filter {
 
-/// "none", "cbf", "hocbf", "mr-cbf", "ho-mr-cbf".
-const char* filter_type_name(FilterType type);
 
 /// Checks F for a system of STATE_DIM states; false (with the errors in D)
 /// when a rule is broken. Warns when epsilon is set but unused.

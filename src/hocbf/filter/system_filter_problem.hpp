@@ -14,6 +14,7 @@
 #include "hocbf/filter/condition_solver.hpp"
 #include "hocbf/filter/filter_problem.hpp"
 #include "hocbf/filter/filter_settings.hpp"
+#include "hocbf/filter/filter_types.hpp"
 #include "hocbf/robust/analytic_lipschitz.hpp"
 #include "hocbf/robust/ball_samples.hpp"
 #include "hocbf/robust/lipschitz.hpp"
@@ -55,7 +56,7 @@ class SystemFilterProblem final : public FilterProblem {
         hi_(bounds.hi),
         lipschitz_(settings.lipschitz),
         error_components_(settings.error_components),
-        robust_(is_robust(settings.type)),
+        robust_(filter_type_info(settings.type).robust),
         filter_eps_(robust_ ? settings.epsilon : 0.0) {
     const barrier::ClassK k(settings.class_k);
     const StateFixed x0 = probe_center;

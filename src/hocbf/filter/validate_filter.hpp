@@ -58,10 +58,11 @@ template <class Sys>
 void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
                      const FilterSettings& f, const model::InputBounds& bounds,
                      const StateVector& x0_in, Diagnostics& d) {
-  if (f.type == FilterType::kNone) return;
-  const std::string type = filter_type_name(f.type);
-  const bool robust = is_robust(f.type);
-  const bool first_order = f.type == FilterType::kCbf || f.type == FilterType::kMrCbf;
+  const FilterTypeInfo& info = filter_type_info(f.type);
+  if (!info.barriers) return;
+  const std::string type = info.name;
+  const bool robust = info.robust;
+  const bool first_order = info.first_order;
   if (!check_filter_settings(f, Sys::kStateDim, d)) return;  // the chain needs valid settings
 
   using Problem = SystemFilterProblem<Sys>;
@@ -90,7 +91,7 @@ void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
                   " of " + nb.path + " has relative degree " + std::to_string(m) +
                   " with model " + Sys::kType + ": Lg h is identically 0 (no input moves it " +
                   "directly)",
-              robust ? "ho-mr-cbf" : "hocbf");
+              info.instead);
       return;
     }
     const size_t n_pen = f.class_k.penalty.size();

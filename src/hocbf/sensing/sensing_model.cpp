@@ -1,5 +1,6 @@
 #include "hocbf/sensing/sensing_model.hpp"
 
+#include <stdexcept>
 #include <string>
 
 #include "hocbf/errors.hpp"
@@ -102,26 +103,53 @@ class WorstCase final : public SensingModel {
 
 }  // namespace
 
+const std::vector<ErrorModelInfo>& error_models() {
+  using Barriers = std::vector<barrier::AnyBarrier>;
+  // The registration lines: one an error model.
+  static const std::vector<ErrorModelInfo> models = {
+      {SensingErrorType::kNone, "none", false, false, false, "no error: the estimate is the state",
+       [](const SensingSettings&, const Barriers&) -> std::unique_ptr<SensingModel> {
+         return std::make_unique<NoError>();
+       }},
+      {SensingErrorType::kConstantBias, "constant_bias", true, false, false,
+       "estimate = true + bias on the states named in bias",
+       [](const SensingSettings& s, const Barriers&) -> std::unique_ptr<SensingModel> {
+         return std::make_unique<ConstantBias>(s.bias);
+       }},
+      {SensingErrorType::kRandomBias, "random_bias", false, true, false,
+       "a constant bias of norm magnitude, direction drawn once per run from the seed",
+       [](const SensingSettings& s, const Barriers&) -> std::unique_ptr<SensingModel> {
+         return std::make_unique<RandomBias>(s.magnitude, s.seed, s.components);
+       }},
+      {SensingErrorType::kUniformBall, "uniform_ball", false, true, false,
+       "a fresh error each step, uniform in the ball of radius magnitude",
+       [](const SensingSettings& s, const Barriers&) -> std::unique_ptr<SensingModel> {
+         return std::make_unique<UniformBall>(s.magnitude, s.seed, s.components);
+       }},
+      {SensingErrorType::kWorstCase, "worst_case", false, true, true,
+       "each step the error of norm magnitude that hides the nearest barrier most",
+       [](const SensingSettings& s, const Barriers& b) -> std::unique_ptr<SensingModel> {
+         return std::make_unique<WorstCase>(s.magnitude, b, s.components);
+       }},
+  };
+  return models;
+}
+
+const ErrorModelInfo& error_model_info(SensingErrorType type) {
+  for (const auto& m : error_models()) {
+    if (m.type == type) return m;
+  }
+  throw std::logic_error("sensing error type without a registry entry");
+}
+
 std::unique_ptr<SensingModel> make_sensing_model(const SensingSettings& s,
                                                  const std::vector<barrier::AnyBarrier>& barriers) {
-  switch (s.type) {
-    case SensingErrorType::kNone:
-      return std::make_unique<NoError>();
-    case SensingErrorType::kConstantBias:
-      return std::make_unique<ConstantBias>(s.bias);
-    case SensingErrorType::kRandomBias:
-      return std::make_unique<RandomBias>(s.magnitude, s.seed, s.components);
-    case SensingErrorType::kUniformBall:
-      return std::make_unique<UniformBall>(s.magnitude, s.seed, s.components);
-    case SensingErrorType::kWorstCase:
-      if (barriers.empty()) {
-        throw InputError(
-            "sensing.error.type: worst_case needs at least one barrier (the error points away "
-            "from the nearest one)");
-      }
-      return std::make_unique<WorstCase>(s.magnitude, barriers, s.components);
+  const ErrorModelInfo& info = error_model_info(s.type);
+  if (info.needs_barriers && barriers.empty()) {
+    throw InputError(std::string("sensing.error.type: ") + info.name +
+                     " needs at least one barrier (the error points away from the nearest one)");
   }
-  throw InputError("sensing.error.type: unknown value " + std::to_string(static_cast<int>(s.type)));
+  return info.make(s, barriers);
 }
 
 }  // namespace hocbf::sensing

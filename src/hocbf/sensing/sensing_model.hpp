@@ -21,6 +21,24 @@ class SensingModel {
   virtual void reset() = 0;
 };
 
+/// The registry of error models (sensing.error.type): one line a model in
+/// sensing_model.cpp says its name, which keys it takes and how it is made;
+/// the reader and the factory read it from there (docs/extending.md).
+struct ErrorModelInfo {
+  SensingErrorType type;
+  const char* name;     ///< sensing.error.type
+  bool bias;            ///< takes sensing.error.bias.<state> (required)
+  bool magnitude;       ///< takes sensing.error.magnitude (required) and .components
+  bool needs_barriers;  ///< needs at least one barrier
+  const char* summary;  ///< one line for the README
+  std::unique_ptr<SensingModel> (*make)(const SensingSettings&,
+                                        const std::vector<barrier::AnyBarrier>&);
+};
+
+/// Every error model, in the order the reader lists them.
+const std::vector<ErrorModelInfo>& error_models();
+const ErrorModelInfo& error_model_info(SensingErrorType type);
+
 /// The model selected by SETTINGS; worst_case hides the nearest of BARRIERS
 /// (it needs at least one: InputError otherwise).
 std::unique_ptr<SensingModel> make_sensing_model(const SensingSettings& settings,

@@ -11,6 +11,7 @@
 #include "hocbf/model/system_traits.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/filter/barrier_safety_filter.hpp"
+#include "hocbf/filter/filter_types.hpp"
 #include "hocbf/filter/system_filter_problem.hpp"
 #include "hocbf/filter/validate_filter.hpp"
 #include "hocbf/systems/system_registry.hpp"
@@ -47,7 +48,7 @@ SystemEntry make_entry(std::string summary) {
         typed_system<Sys>(s), scenario_barriers(s), s.filter, s.input_bounds, s.initial_state);
   };
   e.make_safety_filter = [](const config::Scenario& s) -> std::unique_ptr<filter::SafetyFilter> {
-    if (s.filter.type == filter::FilterType::kNone) {
+    if (!filter::filter_type_info(s.filter.type).barriers) {
       return std::make_unique<filter::PassThroughFilter>(s.input_bounds);
     }
     return std::make_unique<filter::BarrierSafetyFilterT<Sys>>(

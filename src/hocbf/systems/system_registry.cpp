@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "hocbf/control/controller_types.hpp"
 #include "hocbf/control/mpc_algorithm.hpp"
 #include "hocbf/model/adaptive_cruise.hpp"
 #include "hocbf/model/double_integrator.hpp"
@@ -88,12 +89,20 @@ barrier::RelativeDegree barrier_relative_degree(const config::Scenario& s, int i
 void validate_controller(const config::Scenario& s, Diagnostics& d) {
   const SystemEntry& e = entry_for(s);
   control::validate_controller(s.controller, s.system_model(), d);
-  if (s.controller.type == control::ControllerType::kGoToGoal && !e.has_go_to_goal) {
-    d.error("controller.type", "go_to_goal has no law for model " + e.type, "mpc or clf_qp");
-  }
-  if (s.controller.type == control::ControllerType::kClfQp && !e.has_speed) {
-    d.error("controller.type", "clf_qp tracks a speed, and model " + e.type + " has none",
-            "mpc or go_to_goal");
+  const control::ControllerTypeInfo& info = control::controller_type_info(s.controller.type);
+  const auto supported = [&](const control::ControllerTypeInfo& t) {
+    return (!t.needs_goal_law || e.has_go_to_goal) && (!t.needs_speed || e.has_speed);
+  };
+  if (!supported(info)) {
+    std::string others;
+    for (const auto& t : control::controller_types()) {
+      if (supported(t)) others += (others.empty() ? "" : ", ") + std::string(t.name);
+    }
+    d.error("controller.type",
+            std::string(info.name) + (info.needs_goal_law ? " needs a go-to-goal law"
+                                                          : " tracks a speed") +
+                ", and model " + e.type + " has none",
+            "one of " + others);
   }
 }
 

@@ -3,11 +3,10 @@
 #include <string>
 #include <vector>
 
+#include "hocbf/control/controller_types.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::control {
-
-enum class ControllerType { kMpc, kGoToGoal, kClfQp };
 
 // MPC cost weights (docs/mpc.md). Stage terms are integrals over the horizon
 // (dt * w * term); the goal and terminal terms are pseudo-Huber in the

@@ -1,5 +1,4 @@
 # Sources of the control concern (explicit list).
 list(APPEND HOCBF_CORE_SOURCES
-  ${HOCBF_SRC}/control/controller_types.cpp
   ${HOCBF_SRC}/control/go_to_goal_law.cpp
   ${HOCBF_SRC}/control/mpc_algorithm.cpp)

@@ -3,12 +3,11 @@
 #include <vector>
 
 #include "hocbf/barrier/class_k.hpp"
+#include "hocbf/filter/filter_types.hpp"
 #include "hocbf/robust/lipschitz_settings.hpp"
 
 namespace hocbf::filter {
 
-/// The types in the registry's order (filter_types.cpp says what each needs).
-enum class FilterType { kNone, kCbf, kHocbf, kMrCbf, kHoMrCbf };
 
 enum class OnInfeasible { kLeastViolation, kPerformance, kBrake };
 

@@ -1,14 +1,17 @@
 #pragma once
-// The registry of safety filter types (filter.type): one line a type in
-// filter_types.cpp says its name and what it needs, and the reader, the
-// validation, the outputs and the factory read it from there. docs/extending.md
-// says how to add one.
+// The registry of safety filter types (filter.type): an enum value and one
+// line in filter_types() say a type's name and what it needs; the reader, the
+// validation, the outputs and the factory read it from there.
+// docs/extending.md says how to add one.
 #include <string>
 #include <vector>
 
-#include "hocbf/filter/filter_settings.hpp"
+#include <stdexcept>
 
 namespace hocbf::filter {
+
+/// The types, in the registry's order.
+enum class FilterType { kNone, kCbf, kHocbf, kMrCbf, kHoMrCbf };
 
 struct FilterTypeInfo {
   FilterType type;
@@ -21,11 +24,36 @@ struct FilterTypeInfo {
 };
 
 /// Every filter type, in the order the reader lists them.
-const std::vector<FilterTypeInfo>& filter_types();
-/// The entry of TYPE.
-const FilterTypeInfo& filter_type_info(FilterType type);
-/// The entry named NAME, or null.
-const FilterTypeInfo* find_filter_type(const std::string& name);
+inline const std::vector<FilterTypeInfo>& filter_types() {
+  // The registration lines: one a filter type.
+  static const std::vector<FilterTypeInfo> types = {
+      {FilterType::kNone, "none", false, false, false, "", "no filter: u_perf clipped to the box"},
+      {FilterType::kCbf, "cbf", true, true, false, "hocbf",
+       "the CBF-QP (Ames et al.), relative degree 1"},
+      {FilterType::kHocbf, "hocbf", true, false, false, "",
+       "the HOCBF-QP (Xiao and Belta), any relative degree"},
+      {FilterType::kMrCbf, "mr-cbf", true, true, true, "ho-mr-cbf",
+       "the measurement-robust CBF (Dean et al., Cosner et al.), relative degree 1"},
+      {FilterType::kHoMrCbf, "ho-mr-cbf", true, false, true, "",
+       "the paper's high-order measurement-robust CBF, any relative degree"},
+  };
+  return types;
+}
+
+inline const FilterTypeInfo& filter_type_info(FilterType type) {
+  for (const auto& t : filter_types()) {
+    if (t.type == type) return t;
+  }
+  throw std::logic_error("filter type without a registry entry");
+}
+
+inline const FilterTypeInfo* find_filter_type(const std::string& name) {
+  for (const auto& t : filter_types()) {
+    if (name == t.name) return &t;
+  }
+  return nullptr;
+}
+
 /// "none", "cbf", ...
 inline const char* filter_type_name(FilterType type) { return filter_type_info(type).name; }
 

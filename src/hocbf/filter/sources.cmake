@@ -5,5 +5,4 @@ list(APPEND HOCBF_CORE_SOURCES
   ${HOCBF_SRC}/filter/nlopt_programs.cpp
   ${HOCBF_SRC}/filter/condition_solver.cpp
   ${HOCBF_SRC}/filter/projection_cascade.cpp
-  ${HOCBF_SRC}/filter/filter_settings_check.cpp
-  ${HOCBF_SRC}/filter/filter_types.cpp)
+  ${HOCBF_SRC}/filter/filter_settings_check.cpp)

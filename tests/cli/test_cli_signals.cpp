@@ -36,12 +36,6 @@ std::set<std::string> entries(const fs::path& dir) {
   return names;
 }
 
-bool has_entry_starting(const fs::path& dir, const std::string& prefix) {
-  for (const auto& n : entries(dir))
-    if (n.rfind(prefix, 0) == 0) return true;
-  return false;
-}
-
 long journal_rows(const fs::path& out) {
   const std::string j = read_text(out / "sweep.partial/journal.csv");
   return std::max<long>(0, static_cast<long>(std::count(j.begin(), j.end(), '\n')) - 1);
@@ -260,9 +254,9 @@ TEST_P(CliSignals, PlanningShowsProgressAndIsAbandonedWithNothingWritten) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, CliSignals, ::testing::Values(SIGINT, SIGTERM),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                           return info.param == SIGINT ? std::string("SIGINT")
-                                                       : std::string("SIGTERM");
+                         [](const ::testing::TestParamInfo<int>& param_info) {
+                           return param_info.param == SIGINT ? std::string("SIGINT")
+                                                             : std::string("SIGTERM");
                          });
 
 TEST(CliSignalsKill, SweepKilledWithSigkillResumesToTheSameBytes) {

@@ -151,7 +151,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "obstacles.0.radius: missing"},
         BadCase{"top_level_not_map", "- 1\n- 2\n", "(document): expected a map"},
         BadCase{"grid_min_ge_max", "bound_map: {x: [3, 1, 10]}\n", "bound_map.x: min >= max"}),
-    [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<BadCase>& param_info) {
+      return std::string(param_info.param.name);
+    });
 
 TEST(ScenarioReader, ReportsEveryProblemOneLineEach) {
   const ReadOutcome r = read("filter: {epsilon: -1, tolerance: 0}\nsimulation: {rel_tol: 0}\n");

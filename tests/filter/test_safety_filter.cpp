@@ -3,33 +3,18 @@
 // solves, and no heap allocation on our side of a solve.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <random>
 
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/barrier_safety_filter.hpp"
 #include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/systems/system_registry.hpp"
+#include "switchable_counting_new.hpp"
 
 namespace hf = hocbf::filter;
 namespace cfg = hocbf::config;
 using hocbf::Input;
 using hocbf::State;
-
-// Counts operator new while enabled (the no-allocation test).
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t n) {
-  if (g_counting.load()) ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -211,11 +196,11 @@ TEST(SafetyFilter, NoHeapAllocationInOurSolvePath) {
     xs.emplace_back(px(rng), py(rng), v(rng), th(rng));
     us.emplace_back(ua(rng), ua(rng) / 5);
   }
-  g_allocations = 0;
-  g_counting = true;
+  hocbf::testing::g_new_calls = 0;
+  hocbf::testing::g_counting_new = true;
   int solved = 0;
   for (int i = 0; i < 500; ++i) solved += f->filter(xs[i], us[i]).iterations > 0;
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  hocbf::testing::g_counting_new = false;
+  EXPECT_EQ(hocbf::testing::g_new_calls.load(), 0);
   EXPECT_GT(solved, 50);
 }

@@ -2,6 +2,7 @@
 hocbf_add_test(test_filter
   filter/test_filter_correctness.cpp
   filter/test_safety_filter.cpp
+  filter/switchable_counting_new.cpp
   filter/test_validate_filter.cpp
   filter/test_error_bounds.cpp
   filter/test_bisection_ends.cpp

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "hocbf/sim/cvode_integrator.hpp"
-#include "hocbf/barrier/circle_barrier.hpp"
 #include "../support/unicycle_fixtures.hpp"
+#include "hocbf/barrier/circle_barrier.hpp"
+#include "hocbf/sim/cvode_integrator.hpp"
 
 namespace hocbf::sim {
 namespace {
@@ -35,8 +35,12 @@ std::string describe(const Tangent& c) {
 void expect_consistent(const SegmentResult& r) {
   EXPECT_EQ(r.min_h < 0.0, r.min_distance < 0.0) << r.min_h << " " << r.min_distance;
   EXPECT_EQ(r.min_h == 0.0, r.min_distance == 0.0) << r.min_h << " " << r.min_distance;
-  if (r.min_distance < 0.0) EXPECT_TRUE(r.entered) << "min_distance " << r.min_distance;
-  if (r.entered) EXPECT_LE(r.min_distance, 0.0);
+  if (r.min_distance < 0.0) {
+    EXPECT_TRUE(r.entered) << "min_distance " << r.min_distance;
+  }
+  if (r.entered) {
+    EXPECT_LE(r.min_distance, 0.0);
+  }
 }
 
 // Horizontal lines y = cy - D tangent to the circle from below, driven along
@@ -51,7 +55,8 @@ TEST(CvodeGrazing, ExactTangentLinesAreTouchesNotFailures) {
   };
   for (const Tangent& c : cases) {
     SCOPED_TRACE(describe(c));
-    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{c.cx, c.cy}, c.radius}}));
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                          hocbf::testing::circles({Obstacle{{c.cx, c.cy}, c.radius}}));
     const double v = 2.0;
     const State x0(c.cx - 8.0, c.cy - c.radius, v, 0.0);
     SegmentResult r;
@@ -68,7 +73,8 @@ TEST(CvodeGrazing, ExactTangentLinesAreTouchesNotFailures) {
 TEST(CvodeGrazing, ExactTangentOverManyControlPeriods) {
   for (double period : {0.05, 0.0437, 0.1}) {
     SCOPED_TRACE("period " + std::to_string(period));
-    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{10.0, 12.0}, 2.0}}));
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                          hocbf::testing::circles({Obstacle{{10.0, 12.0}, 2.0}}));
     State x(0.0, 10.0, 2.5, 0.0);
     double min_distance = INFINITY;
     for (int k = 0; k < 160; ++k) {
@@ -88,7 +94,8 @@ TEST(CvodeGrazing, ExactTangentOverManyControlPeriods) {
 // tangent point x = 10 is reached at t = 5 = 100 periods of 0.05 s, so one
 // segment ends on the boundary and the next starts there.
 TEST(CvodeGrazing, TouchAtAPeriodBoundary) {
-  CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{10.0, 12.0}, 2.0}}));
+  CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                        hocbf::testing::circles({Obstacle{{10.0, 12.0}, 2.0}}));
   State x(0.0, 10.0, 2.0, 0.0);
   double min_distance = INFINITY;
   for (int k = 0; k < 200; ++k) {
@@ -97,7 +104,9 @@ TEST(CvodeGrazing, TouchAtAPeriodBoundary) {
     EXPECT_FALSE(r.entered) << "step " << k;
     min_distance = std::min(min_distance, r.min_distance);
     x = r.x_end;
-    if (k == 99) EXPECT_NEAR(x(0), 10.0, 1e-12);
+    if (k == 99) {
+      EXPECT_NEAR(x(0), 10.0, 1e-12);
+    }
   }
   EXPECT_GE(min_distance, 0.0);
   EXPECT_LT(min_distance, 1e-20);
@@ -110,7 +119,8 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
   const Obstacle o{{10.0, 12.0}, 2.0};
   const State at_touch(10.0, 10.0, 2.0, 0.0);  // heading +x, the centre is 2 m to its left
   {
-    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({o}));
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                          hocbf::testing::circles({o}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(1.0, 2.0, at_touch, Input::Zero()));
     EXPECT_FALSE(r.entered);
@@ -118,7 +128,8 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
     EXPECT_EQ(r.min_h, 0.0);
   }
   {
-    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({o}));
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                          hocbf::testing::circles({o}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(1.0, 2.0, at_touch, Input(0.0, -0.5)));  // right: away
     EXPECT_FALSE(r.entered);
@@ -127,7 +138,8 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
   {
     // Left at 0.5 rad/s, 2 m/s: a turning circle of radius 4 about (10, 14),
     // which holds the obstacle and touches it here: still a touch.
-    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({o}));
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                          hocbf::testing::circles({o}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(1.0, 2.0, at_touch, Input(0.0, 0.5)));
     EXPECT_FALSE(r.entered);
@@ -136,7 +148,8 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
   {
     // Left at 2 rad/s: a turning circle of radius 1, tighter than the
     // obstacle's (d2h/dt2 < 0): inside at once, an entry at t0.
-    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({o}));
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                          hocbf::testing::circles({o}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(1.0, 2.0, at_touch, Input(0.0, 2.0)));
     ASSERT_TRUE(r.entered);
@@ -147,7 +160,8 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
   {
     // Left at 1 rad/s: the turning circle is the obstacle's boundary (h = 0
     // all along in exact arithmetic). The run finishes within round-off.
-    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({o}));
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                          hocbf::testing::circles({o}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(1.0, 8.0, at_touch, Input(0.0, 1.0)));
     EXPECT_LT(std::abs(r.min_distance), 1e-8);
@@ -158,7 +172,8 @@ TEST(CvodeGrazing, StartingAtTheTouchPoint) {
 // A robot that stops exactly on the tangent point and stays there.
 TEST(CvodeGrazing, ComingToRestAtTheTouchPoint) {
   // From x = 6 at 2 m/s braking at 0.5 m/s^2: stops after 4 s at x = 10.
-  CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{10.0, 12.0}, 2.0}}));
+  CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                        hocbf::testing::circles({Obstacle{{10.0, 12.0}, 2.0}}));
   SegmentResult r;
   ASSERT_NO_THROW(r = integ.advance(0.0, 4.0, State(6.0, 10.0, 2.0, 0.0), Input(-0.5, 0.0)));
   EXPECT_FALSE(r.entered);
@@ -176,7 +191,8 @@ TEST(CvodeGrazing, ComingToRestAtTheTouchPoint) {
 TEST(CvodeGrazing, TangentFarFromTheOrigin) {
   for (double cx : {1.0e4, 1.0e6, -3.0e5}) {
     SCOPED_TRACE("cx " + std::to_string(cx));
-    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{cx, 12.0}, 2.0}}));
+    CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                          hocbf::testing::circles({Obstacle{{cx, 12.0}, 2.0}}));
     SegmentResult r;
     ASSERT_NO_THROW(r = integ.advance(0.0, 10.0, State(cx - 10.0, 10.0, 2.0, 0.0), Input::Zero()));
     EXPECT_FALSE(r.entered);
@@ -202,13 +218,16 @@ TEST(CvodeGrazing, ObliqueTangentsFinishAndAgreeWithThemselves) {
         const Vec2 start(1.5, -2.0);
         const Vec2 touch = start + 7.0 * n;  // reached at t = 3.5 at 2 m/s
         const Vec2 centre = touch + side * radius * normal;
-        CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{centre, radius}}));
+        CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                              hocbf::testing::circles({Obstacle{centre, radius}}));
         SegmentResult r;
         ASSERT_NO_THROW(
             r = integ.advance(0.0, 7.0, State(start.x(), start.y(), 2.0, heading), Input::Zero()));
         EXPECT_LT(std::abs(r.min_distance), 1e-9);
         expect_consistent(r);
-        if (r.entered) EXPECT_NEAR(r.entry_time, 3.5, 1e-3);
+        if (r.entered) {
+          EXPECT_NEAR(r.entry_time, 3.5, 1e-3);
+        }
         ++cases;
       }
     }
@@ -220,7 +239,8 @@ TEST(CvodeGrazing, ObliqueTangentsFinishAndAgreeWithThemselves) {
 // unicycle at v = 1, omega = 0.5 drives a circle of radius 2 about (0, 2),
 // which touches a circle of radius 1 about (0, 5) at (0, 4) from outside.
 TEST(CvodeGrazing, CurvedPathTouchingACircle) {
-  CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles({Obstacle{{0.0, 5.0}, 1.0}}));
+  CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                        hocbf::testing::circles({Obstacle{{0.0, 5.0}, 1.0}}));
   SegmentResult r;
   ASSERT_NO_THROW(r = integ.advance(0.0, 9.0, State(0.0, 0.0, 1.0, 0.0), Input(0.0, 0.5)));
   EXPECT_LT(std::abs(r.min_distance), 1e-8);

@@ -116,7 +116,8 @@ TEST(Conformance, EveryBarrierKindIsCovered) {
   for (const auto& k : hocbf::barrier::barrier_kinds()) {
     bool found = false;
     for (const auto& c : cases())
-      for (const auto& b : c.barriers) found = found || b.first.find("type: " + k.type) != std::string::npos;
+      for (const auto& b : c.barriers)
+        found = found || b.first.find("type: " + k.type) != std::string::npos;
     EXPECT_TRUE(found) << "barrier kind " << k.type << " has no conformance case";
   }
 }
@@ -160,8 +161,9 @@ TEST(Conformance, ChainMatchesNestedFiniteDifferencesAndRelativeDegree) {
     for (const auto& [barrier, declared] : c.barriers) {
       const cfg::Scenario s =
           load(with_barriers(c, {barrier}, (c.type == "unicycle" ? "obstacles: []\n" : "")),
-               {"filter.type=hocbf", "filter.class_k.penalty=[" + std::to_string(p1) +
-                                         (declared == 2 ? ", " + std::to_string(p2) : "") + "]",
+               {"filter.type=hocbf",
+                "filter.class_k.penalty=[" + std::to_string(p1) +
+                    (declared == 2 ? ", " + std::to_string(p2) : "") + "]",
                 "filter.allow_unsafe_start=true"});
       const std::string what = c.type + " " + barrier;
       ASSERT_EQ(sys::barrier_relative_degree(s, 0).degree, declared) << what;
@@ -201,12 +203,19 @@ TEST(Conformance, ChainMatchesNestedFiniteDifferencesAndRelativeDegree) {
         }
         const double tol = 2e-5 * (1.0 + std::abs(F));
         EXPECT_NEAR(cond.F, F, tol) << what << " trial " << trial;
+        // The norm summed by hand: gcc 12 reports a false -Warray-bounds in
+        // Eigen's vectorised norm of a vector with a fixed maximum size.
+        double g_norm_sq = 0.0;
+        for (int j = 0; j < m; ++j) g_norm_sq += G(j) * G(j);
+        const double g_tol = 2e-5 * (1.0 + std::sqrt(g_norm_sq));
         for (int j = 0; j < m; ++j) {
-          EXPECT_NEAR(cond.G(j), G(j), 2e-5 * (1.0 + G.norm())) << what << " G_" << j;
+          EXPECT_NEAR(cond.G(j), G(j), g_tol) << what << " G_" << j;
         }
         const auto terms = problem->terms(0, x, 0.0);
         EXPECT_NEAR(terms.psi[0], h(x), 1e-9 * (1.0 + std::abs(h(x)))) << what;
-        if (declared == 2) EXPECT_NEAR(terms.psi[1], psi1(x), 1e-5 * (1.0 + std::abs(psi1(x))));
+        if (declared == 2) {
+          EXPECT_NEAR(terms.psi[1], psi1(x), 1e-5 * (1.0 + std::abs(psi1(x))));
+        }
       }
     }
   }
@@ -232,15 +241,18 @@ TEST(Conformance, SensingModelsAreReproducibleAndBounded) {
         const StateVector e = za - x;
         double norm_sq = 0.0;
         for (int i = 0; i < e.size(); ++i) {
-          const bool touched =
-              std::find(s.sensing.components.begin(), s.sensing.components.end(), i) !=
-              s.sensing.components.end();
-          if (!touched) EXPECT_EQ(e(i), 0.0) << c.type << " " << type << " component " << i;
+          const bool touched = std::find(s.sensing.components.begin(), s.sensing.components.end(),
+                                         i) != s.sensing.components.end();
+          if (!touched) {
+            EXPECT_EQ(e(i), 0.0) << c.type << " " << type << " component " << i;
+          }
           norm_sq += e(i) * e(i);
         }
         const double norm = std::sqrt(norm_sq);
         EXPECT_LE(norm, magnitude * (1.0 + 1e-12)) << c.type << " " << type;
-        if (std::string(type) != "uniform_ball") EXPECT_NEAR(norm, magnitude, 1e-12);
+        if (std::string(type) != "uniform_ball") {
+          EXPECT_NEAR(norm, magnitude, 1e-12);
+        }
         first.push_back(za);
       }
       a->reset();
@@ -268,12 +280,12 @@ TEST(Conformance, ControllersAndFiltersKeepInputsInTheBoxAndReportNaN) {
                     : std::vector<std::string>{"none", "hocbf", "ho-mr-cbf"};
     for (const auto& controller : controllers) {
       for (const auto& filter : filters) {
-        const cfg::Scenario s = load(
-            with_barriers(c, {c.barriers.front().first},
-                          (c.type == "unicycle" ? "obstacles: []\n" : "")),
-            {"controller.type=" + controller, "filter.type=" + filter, "filter.epsilon=0.2",
-             "filter.lipschitz.mode=sampled", "filter.error_components=" + c.error_components,
-             "filter.allow_unsafe_start=true", "controller.max_iterations=60"});
+        const cfg::Scenario s =
+            load(with_barriers(c, {c.barriers.front().first},
+                               (c.type == "unicycle" ? "obstacles: []\n" : "")),
+                 {"controller.type=" + controller, "filter.type=" + filter, "filter.epsilon=0.2",
+                  "filter.lipschitz.mode=sampled", "filter.error_components=" + c.error_components,
+                  "filter.allow_unsafe_start=true", "controller.max_iterations=60"});
         const std::string what = c.type + " " + controller + " " + filter;
         auto ctrl = sys::make_performance_controller(s);
         auto safety = sys::make_safety_filter(s);

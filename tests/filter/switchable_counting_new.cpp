@@ -1,0 +1,19 @@
+// The replaced global operator new of the test_filter program
+// (switchable_counting_new.hpp).
+#include "switchable_counting_new.hpp"
+
+#include <cstdlib>
+#include <new>
+
+namespace hocbf::testing {
+std::atomic<bool> g_counting_new{false};
+std::atomic<long> g_new_calls{0};
+}  // namespace hocbf::testing
+
+void* operator new(std::size_t n) {
+  if (hocbf::testing::g_counting_new.load()) ++hocbf::testing::g_new_calls;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }

@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/io/atomic_output.hpp"
-#include "hocbf/io/csv_table.hpp"
+#include "hocbf/io/filter_states.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
 
@@ -19,9 +19,6 @@ struct FilterArgs {
   std::vector<std::string> sets;
   bool sequential = false;
 };
-
-const std::vector<std::string> kInputColumns = {"x_hat",     "y_hat",    "v_hat",
-                                                "theta_hat", "u_perf_a", "u_perf_omega"};
 }  // namespace
 
 void register_filter(CLI::App& app, Action& action) {
@@ -45,22 +42,16 @@ void register_filter(CLI::App& app, Action& action) {
     action = [args] {
       const sim::LoadedScenario loaded = sim::load_scenario(args->scenario, args->sets);
       print_warnings(loaded.warnings);
-      const io::CsvTable table = io::read_csv(args->states);
-      io::require_columns(table, kInputColumns, args->states);
-      int index[6];
-      for (int i = 0; i < 6; ++i)
-        index[i] = table.column(kInputColumns[static_cast<std::size_t>(i)]);
-
+      const std::vector<io::FilterStateRow> rows = io::read_filter_states(args->states);
       auto safety_filter = filter::make_safety_filter(loaded.scenario);
       std::string out;
-      for (const auto& c : kInputColumns) out += c + ",";
+      for (const auto& c : io::filter_state_columns()) out += c + ",";
       out += "u_a,u_omega,feasible\n";
-      for (const auto& row : table.rows) {
-        const State x_hat(row[index[0]], row[index[1]], row[index[2]], row[index[3]]);
-        const Input u_perf(row[index[4]], row[index[5]]);
+      for (const auto& row : rows) {
         if (!args->sequential) safety_filter->reset();
-        const filter::FilterResult& r = safety_filter->filter(x_hat, u_perf);
-        for (int i = 0; i < 6; ++i) out += io::format_number(row[index[i]]) + ",";
+        const filter::FilterResult& r = safety_filter->filter(row.x_hat, row.u_perf);
+        for (int i = 0; i < 4; ++i) out += io::format_number(row.x_hat(i)) + ",";
+        for (int i = 0; i < 2; ++i) out += io::format_number(row.u_perf(i)) + ",";
         out += io::format_number(r.u(0)) + "," + io::format_number(r.u(1)) + "," +
                (r.status == filter::FilterStatus::kSolved ? "1" : "0") + "\n";
       }

@@ -10,6 +10,7 @@
 #include "hocbf/errors.hpp"
 #include "hocbf/io/atomic_output.hpp"
 #include "hocbf/io/run_output.hpp"
+#include "hocbf/printable_text.hpp"
 #include "hocbf/sweep/sweep_plan.hpp"
 #include "hocbf/sweep/sweep_runner.hpp"
 #include "hocbf/sweep/sweep_table.hpp"
@@ -41,10 +42,11 @@ void parse_shard(const std::string& text, int& shard, int& shards) {
     shards = std::stoi(text.substr(slash + 1), &used);
     if (used != text.size() - slash - 1) throw std::invalid_argument("");
   } catch (const std::exception&) {
-    throw InputError("--shard: '" + text + "' is not I/N (e.g. 0/4: the first of 4 slices)");
+    throw InputError("--shard: '" + printable(text) +
+                     "' is not I/N (e.g. 0/4: the first of 4 slices)");
   }
   if (shards < 1 || shard < 0 || shard >= shards) {
-    throw InputError("--shard: '" + text + "' out of range (I/N with 0 <= I < N)");
+    throw InputError("--shard: '" + printable(text) + "' out of range (I/N with 0 <= I < N)");
   }
 }
 

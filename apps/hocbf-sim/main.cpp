@@ -2,9 +2,12 @@
 // Exit codes (DESIGN.md section 2): 0 done, 2 bad input, 1 failure while running.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 #include "commands.hpp"
 #include "hocbf/errors.hpp"
+#include "hocbf/printable_text.hpp"
 #include "hocbf/version.hpp"
 
 namespace {
@@ -38,13 +41,16 @@ int run_command_line(int argc, char** argv) {
   try {
     return action();
   } catch (const hocbf::InputError& e) {
-    std::cerr << e.what() << '\n';
+    // One line a problem; the messages escape what they echo, and this makes
+    // sure no control byte reaches the terminal whatever a message holds.
+    std::istringstream lines(e.what());
+    for (std::string line; std::getline(lines, line);) std::cerr << hocbf::printable(line) << '\n';
     return 2;
   } catch (const hocbf::RuntimeFailure& e) {
-    std::cerr << "hocbf-sim: failure: " << e.what() << '\n';
+    std::cerr << "hocbf-sim: failure: " << hocbf::printable(e.what()) << '\n';
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "hocbf-sim: failure: " << e.what() << '\n';
+    std::cerr << "hocbf-sim: failure: " << hocbf::printable(e.what()) << '\n';
     return 1;
   }
 }

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "hocbf/errors.hpp"
+#include "hocbf/io/input_file.hpp"
+#include "hocbf/printable_text.hpp"
 
 namespace hocbf::config {
 namespace {
@@ -46,10 +48,11 @@ class StructureCheck : public YAML::EventHandler {
   int documents = 0;
   bool alias = false;
   YAML::Mark alias_mark;
-  YAML::Mark second_document_mark;
+  YAML::Mark last_document_mark;  // where the latest document's first token sits
 
   void OnDocumentStart(const YAML::Mark& mark) override {
-    if (++documents == 2) second_document_mark = mark;
+    ++documents;
+    last_document_mark = mark;
   }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
@@ -68,7 +71,8 @@ class StructureCheck : public YAML::EventHandler {
 };
 
 std::string at(const std::string& name, const YAML::Mark& mark) {
-  return name + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+  return printable(name) + ":" + std::to_string(mark.line + 1) + ":" +
+         std::to_string(mark.column + 1);
 }
 
 }  // namespace
@@ -78,10 +82,26 @@ YAML::Node load_yaml(const std::string& text, const std::string& name) {
     std::istringstream in(text);
     YAML::Parser parser(in);
     StructureCheck check;
-    while (parser.HandleNextDocument(check)) {
+    // yaml-cpp 0.7 reports a token it cannot place (a stray ',' or one after
+    // a tag or anchor) as a new empty document without consuming it, forever
+    // (upstream issue 1040). So: at most three documents are looked at, which
+    // is enough to tell a real second document (it moves on) from a stuck
+    // one (it starts where the previous one did).
+    YAML::Mark second_document_mark;
+    int previous_pos = -1;
+    while (check.documents < 3 && parser.HandleNextDocument(check)) {
+      const YAML::Mark start = check.last_document_mark;
+      if (start.pos == previous_pos) {
+        const auto pos = static_cast<std::size_t>(start.pos);
+        const std::string token = pos < text.size() ? text.substr(pos, 1) : std::string();
+        throw InputError(printable(at(name, start) + ": (document): malformed YAML: unexpected '" +
+                                   token + "' (a YAML mapping)"));
+      }
+      previous_pos = start.pos;
+      if (check.documents == 2) second_document_mark = start;
     }
     if (check.documents > 1) {
-      throw InputError(at(name, check.second_document_mark) +
+      throw InputError(at(name, second_document_mark) +
                        ": (document): a second YAML document (one document a file)");
     }
     if (check.alias) {
@@ -92,21 +112,13 @@ YAML::Node load_yaml(const std::string& text, const std::string& name) {
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     return root;
   } catch (const YAML::ParserException& e) {
-    throw InputError(at(name, e.mark) + ": (document): malformed YAML: " + e.msg +
-                     " (a YAML mapping)");
+    throw InputError(printable(at(name, e.mark) + ": (document): malformed YAML: " + e.msg +
+                               " (a YAML mapping)"));
   }
 }
 
 std::string read_text_file(const std::string& file, const std::string& what) {
-  std::error_code ec;
-  std::ifstream in(file, std::ios::binary);
-  if (!std::filesystem::is_regular_file(file, ec) || !in) {
-    throw InputError(file + ":1:1: (file): cannot open the " + what +
-                     " (an existing, readable file)");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return io::read_input_file(file, what);
 }
 
 YamlDocument YamlDocument::from_string(const std::string& text, const std::string& name) {
@@ -230,7 +242,8 @@ std::string YamlDocument::locate(const std::string& path) const {
 std::string YamlDocument::format(const Diagnostic& d) const {
   std::string line = locate(d.path) + ": " + d.path + ": " + d.what;
   if (!d.expected.empty()) line += " (" + d.expected + ")";
-  return line;
+  // Keys, values and file names in it came from the user.
+  return printable(line);
 }
 
 std::string format_errors(const YamlDocument& document, const Diagnostics& diagnostics) {

@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
 
 #include "hocbf/errors.hpp"
+#include "hocbf/io/os_error.hpp"
 
 namespace hocbf::io {
 namespace fs = std::filesystem;
@@ -27,10 +29,12 @@ void make_directories(const fs::path& dir) {
 }
 
 void write_whole(const std::string& path, const std::string& contents) {
+  // The stream's open, write and close set errno when they fail.
+  errno = 0;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << contents;
   out.close();
-  if (!out) throw RuntimeFailure("cannot write " + path);
+  if (!out) throw RuntimeFailure("cannot write " + path + ": " + os_reason(errno));
 }
 }  // namespace
 
@@ -57,9 +61,11 @@ void AtomicOutput::commit() {
   }
   for (std::size_t i = 0; i < targets.size(); ++i) {
     if (std::rename(temporaries_[i].c_str(), targets[i].c_str()) != 0) {
+      const int reason = errno;
       // Undo the renames already made so that nothing partial stays behind.
       for (std::size_t j = 0; j < i; ++j) std::remove(targets[j].c_str());
-      throw RuntimeFailure("cannot rename " + temporaries_[i] + " to " + targets[i]);
+      throw RuntimeFailure("cannot rename " + temporaries_[i] + " to " + targets[i] + ": " +
+                           os_reason(reason));
     }
   }
   temporaries_.clear();

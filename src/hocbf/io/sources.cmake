@@ -2,4 +2,6 @@
 list(APPEND HOCBF_CORE_SOURCES
   ${HOCBF_SRC}/io/atomic_output.cpp
   ${HOCBF_SRC}/io/run_output.cpp
-  ${HOCBF_SRC}/io/csv_table.cpp)
+  ${HOCBF_SRC}/io/csv_table.cpp
+  ${HOCBF_SRC}/io/input_file.cpp
+  ${HOCBF_SRC}/io/filter_states.cpp)

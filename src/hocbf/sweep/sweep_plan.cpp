@@ -9,6 +9,7 @@
 
 #include "hocbf/config/yaml_document.hpp"
 #include "hocbf/errors.hpp"
+#include "hocbf/printable_text.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
 
 namespace hocbf::sweep {
@@ -51,15 +52,20 @@ std::uint64_t run_seed(std::uint64_t master, int index) {
 }
 
 SweepFile read_sweep_file(const std::string& file) {
+  return parse_sweep_file(config::read_text_file(file, "sweep file"), file);
+}
+
+SweepFile parse_sweep_file(const std::string& text, const std::string& file) {
   SweepFile sweep;
   sweep.file = file;
-  const YAML::Node root = config::load_yaml(config::read_text_file(file, "sweep file"), file);
+  const YAML::Node root = config::load_yaml(text, file);
   std::vector<std::string> errors;
   const auto error = [&](const YAML::Node& at, const std::string& path, const std::string& what) {
-    errors.push_back(location_of(file, at) + ": " + path + ": " + what);
+    // Keys and the file name come from the user: one line whatever they hold.
+    errors.push_back(printable(location_of(file, at) + ": " + path + ": " + what));
   };
   if (!root.IsMap()) {
-    throw InputError(file +
+    throw InputError(printable(file) +
                      ":1:1: (document): expected a map (keys base, grid, set, seeds, seed, "
                      "keep_trajectories)");
   }

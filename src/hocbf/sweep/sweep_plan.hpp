@@ -44,6 +44,8 @@ struct SweepPlan {
 
 /// Reads and checks a sweep file; InputError with one line a problem.
 SweepFile read_sweep_file(const std::string& file);
+/// Checks TEXT as if it were the sweep file FILE (read_sweep_file's parser).
+SweepFile parse_sweep_file(const std::string& text, const std::string& file);
 
 /// The seed of run INDEX of a sweep with master seed MASTER (splitmix64).
 std::uint64_t run_seed(std::uint64_t master, int index);

@@ -12,6 +12,26 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(HOCBF_BUILD_TESTS "Build the tests" ON)
 option(HOCBF_BUILD_BENCH "Build the benchmarks" ON)
+option(HOCBF_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HOCBF_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+
+# scripts/test.sh --sanitize: memory errors, leaks and undefined behaviour
+# fail the test that meets them (no recovery from UB).
+if(HOCBF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+# scripts/fuzz.sh: every target gets libFuzzer's coverage instrumentation and
+# the sanitizers; only the fuzz programs link libFuzzer's main.
+if(HOCBF_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HOCBF_BUILD_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every dependency is a Debian package, found through its CMake config.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -28,6 +48,10 @@ if(HOCBF_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+# The fuzz targets (HOCBF_BUILD_FUZZ) and their corpus replays (ctest).
+if(HOCBF_BUILD_FUZZ OR HOCBF_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(HOCBF_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -5,6 +5,7 @@ PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev libsundials-dev libnlopt-dev libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
   python3 python3-matplotlib python3-numpy python3-yaml parallel
 )
 missing=()

@@ -1,5 +1,11 @@
 include(GoogleTest)
 
+# The allocation-counting tests replace malloc or operator new, which the
+# sanitizers own; under them those tests skip and say why.
+if(HOCBF_SANITIZE)
+  add_compile_definitions(HOCBF_UNDER_SANITIZER)
+endif()
+
 # One GoogleTest program per concern; each folder's tests.cmake calls this.
 function(hocbf_add_test name)
   add_executable(${name} ${ARGN})

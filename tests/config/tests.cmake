@@ -1,2 +1,2 @@
 # Tests of the config concern.
-hocbf_add_test(test_config config/test_scenario_reader.cpp)
+hocbf_add_test(test_config config/test_scenario_reader.cpp config/test_yaml_document.cpp)

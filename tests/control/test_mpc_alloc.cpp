@@ -19,6 +19,7 @@ namespace hocbf::control {
 namespace {
 
 TEST(MpcAllocation, ComputeDoesNotAllocate) {
+  HOCBF_SKIP_IF_SANITIZED();
   const config::Scenario scenario = testing::paper_scenario();
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
   State x(0.0, 0.0, 2.0, M_PI / 4);

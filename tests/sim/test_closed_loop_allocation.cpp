@@ -23,6 +23,7 @@ long allocations_of_run(const std::vector<std::string>& sets) {
 }
 
 TEST(ClosedLoopAllocation, DoesNotGrowWithTheNumberOfSteps) {
+  HOCBF_SKIP_IF_SANITIZED();
   for (const char* filter : {"hocbf", "ho-mr-cbf"}) {
     for (const char* sensing :
          {"{type: constant_bias, bias: {x: 0, y: -1}}", "{type: uniform_ball, magnitude: 1}"}) {

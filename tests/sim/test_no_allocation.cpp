@@ -2,7 +2,9 @@
 // touch the heap (DESIGN.md section 6, like Drake's LimitMalloc). This program
 // replaces malloc/calloc/realloc with counting versions that forward to glibc,
 // which catches CVODE's C allocations as well as operator new. It is its own
-// executable so the interposition cannot affect other tests.
+// executable so the interposition cannot affect other tests. Under
+// AddressSanitizer (scripts/test.sh --sanitize) the interposition is left out,
+// since ASan replaces malloc itself, and every test skips saying so.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -12,14 +14,20 @@
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
 
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+#ifdef HOCBF_UNDER_SANITIZER
+#define HOCBF_SKIP_IF_SANITIZED()                                                          \
+  GTEST_SKIP() << "counts heap allocations by interposing malloc, which AddressSanitizer " \
+                  "replaces itself; runs in the normal suite (scripts/test.sh)"
+#else
+#define HOCBF_SKIP_IF_SANITIZED() static_cast<void>(0)
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
 void* __libc_realloc(void* ptr, std::size_t size);
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
 
 void* malloc(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -34,6 +42,7 @@ void* realloc(void* ptr, std::size_t size) {
   return __libc_realloc(ptr, size);
 }
 }
+#endif
 
 namespace hocbf {
 namespace {
@@ -41,6 +50,7 @@ namespace {
 long allocations() { return g_allocations.load(std::memory_order_relaxed); }
 
 TEST(NoAllocation, TheCounterSeesAllocations) {
+  HOCBF_SKIP_IF_SANITIZED();
   // Through a volatile pointer so the compiler cannot elide the pair.
   void* (*volatile allocate)(std::size_t) = std::malloc;
   const long before = allocations();
@@ -56,6 +66,7 @@ TEST(NoAllocation, TheCounterSeesAllocations) {
 }
 
 TEST(NoAllocation, AdvanceWithRootsDoesNotAllocate) {
+  HOCBF_SKIP_IF_SANITIZED();
   // A course that passes near, into and out of several obstacles so that both
   // kinds of root return happen inside the measured loop.
   std::vector<config::Obstacle> obstacles{config::Obstacle{{3.0, 0.5}, 1.0},
@@ -81,6 +92,7 @@ TEST(NoAllocation, AdvanceWithRootsDoesNotAllocate) {
 }
 
 TEST(NoAllocation, MeasureDoesNotAllocate) {
+  HOCBF_SKIP_IF_SANITIZED();
   for (auto type : {config::SensingErrorType::kNone, config::SensingErrorType::kConstantBias,
                     config::SensingErrorType::kRandomBias, config::SensingErrorType::kUniformBall,
                     config::SensingErrorType::kWorstCase}) {

@@ -1,0 +1,2 @@
+filter: {epsilon: 1}
+&a ,

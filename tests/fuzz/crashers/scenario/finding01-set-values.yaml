@@ -1,0 +1,4 @@
+#--set
+filter.epsilon=,
+filter.epsilon=[1],
+filter.type=!t ,

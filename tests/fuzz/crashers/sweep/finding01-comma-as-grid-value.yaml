@@ -1,0 +1,3 @@
+base: x.yaml
+grid:
+  filter.epsilon: [","]

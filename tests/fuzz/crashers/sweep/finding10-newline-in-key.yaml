@@ -1,0 +1,3 @@
+base: x.yaml
+"a\nb": 1
+grid: {"c\rd": [1]}

@@ -17,8 +17,11 @@ if [ "${1:-}" = "--sanitize" ]; then
   BUILD_DIR="$build" "$root/scripts/build.sh" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DHOCBF_SANITIZE=ON -DHOCBF_BUILD_BENCH=OFF
   cd "$build"
-  ctest --output-on-failure -j "$(nproc)" "$@"
-  echo "sanitize: skipped by design (they replace operator new or malloc, which ASan owns):" \
+  # The label `study` (StudyRandomBias, 40 closed-loop runs) takes a third of
+  # the sanitized suite's time; the normal suite runs it.
+  ctest --output-on-failure -j "$(nproc)" -LE study "$@"
+  echo "sanitize: not run here: label study (StudyRandomBias.*, in the normal suite);" \
+    "skipped by design, since they replace operator new or malloc, which ASan owns:" \
     "test_control_alloc, test_closed_loop_alloc, test_sim_no_allocation"
   exit 0
 fi

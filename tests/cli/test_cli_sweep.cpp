@@ -95,6 +95,24 @@ TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
   EXPECT_NE(r.err.find("runs 0..3 are in two shards"), std::string::npos) << r.err;
 }
 
+TEST_F(CliSweep, MergeNamesTheReasonAShardCannotBeRead) {
+  ASSERT_EQ(run_cli("sweep sweep.yaml -q --shard 0/1 -o shard0", dir_).exit_code, 0);
+  std::filesystem::create_directories(dir_ / "empty");
+  CliResult r = run_cli("merge shard0 empty -o merged", dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("empty/shard.yaml:1:1: (file): cannot open the shard file: No such file "
+                       "or directory"),
+            std::string::npos)
+      << r.err;
+  std::filesystem::remove(dir_ / "shard0" / "sweep.csv");
+  std::filesystem::create_directories(dir_ / "shard0" / "sweep.csv");
+  r = run_cli("merge shard0 -o merged", dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("shard0/sweep.csv:1:1: (file): is a directory"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "merged"));
+}
+
 TEST_F(CliSweep, GnuParallelShardsMergeIntoTheWholeSweep) {
   ASSERT_EQ(std::system("command -v parallel >/dev/null 2>&1"), 0)
       << "GNU parallel is missing: scripts/setup.sh installs Debian's package 'parallel'";

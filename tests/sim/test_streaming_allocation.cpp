@@ -34,6 +34,7 @@ long allocations_of_streamed_run(const std::string& duration) {
 }
 
 TEST(StreamingAllocation, DoesNotGrowWithTheNumberOfSteps) {
+  HOCBF_SKIP_IF_SANITIZED();
   EXPECT_EQ(allocations_of_streamed_run("2"), allocations_of_streamed_run("20"));
 }
 

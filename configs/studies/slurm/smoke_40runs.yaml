@@ -7,6 +7,10 @@ base: ../../paper/fig2_homrcbf.yaml
 set:
   sensing.error: {type: random_bias, magnitude: 1.0}
   simulation.duration: 6.0
+  # The MPC's wall-clock cap out of the way: under a loaded machine (four
+  # shards at once on two cores) a 1 s cap could bind before the evaluation
+  # cap and make a row depend on the load instead of the scenario.
+  controller.max_time: 60
 grid:
   filter.type: [hocbf, ho-mr-cbf]
 seeds: 20

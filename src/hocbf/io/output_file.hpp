@@ -11,6 +11,7 @@
 
 #include "hocbf/errors.hpp"
 #include "hocbf/io/fnv1a.hpp"
+#include "hocbf/io/os_error.hpp"  // os_reason, used by every writer of outputs
 
 namespace hocbf::io {
 
@@ -20,9 +21,6 @@ class WriteFailure : public RuntimeFailure {
  public:
   using RuntimeFailure::RuntimeFailure;
 };
-
-/// strerror_r of ERRNUM ("No space left on device"), thread-safe.
-std::string os_reason(int errnum);
 
 class OutputFile {
  public:

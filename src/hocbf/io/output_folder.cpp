@@ -158,7 +158,7 @@ void OutputFolder::make_staging() {
     }
     if (errno != EEXIST) fail("cannot create the staging folder " + path, errno);
   }
-  throw RuntimeFailure("cannot create a staging folder beside " + directory_);
+  fail("cannot create a staging folder beside " + directory_ + " (100 random names taken)", EEXIST);
 }
 
 std::string OutputFolder::staged(const std::string& relative) {

@@ -3,7 +3,10 @@
 # at zero and so the true one at about -5 m; the MR-CBF assuming eps = 5 m
 # (an error on z only, analytic Lipschitz constants: L[Lf h] = 0,
 # L[alpha(h)] = p, L[Lg h] = 0) keeps the true h >= 0. Run with
-# `--set filter.type=cbf` for the unprotected filter.
+# `--set filter.type=cbf` for the unprotected filter. Since h is z plus a
+# function of v, the estimate's h is the true one plus the bias exactly, and
+# the MR-CBF margin Lf h + Lg h F + p (h(x_hat) - eps) with eps = bias is the
+# true-state CBF condition: this run matches acc.yaml's to round-off.
 model: {type: acc}
 initial_state: {p: 0.0, v: 20.0, z: 100.0}
 simulation: {duration: 20.0, control_period: 0.02}
@@ -21,3 +24,10 @@ filter:
   epsilon: 5.0
   error_components: [z]
   class_k: {type: linear, penalty: 5.0}
+# The error-bound map over speed and gap (the position p does not enter h):
+# empty where h < 0. With L[Lg h] = 0 both bounds have closed forms (the
+# largest eps with max_F margin >= 0 is h + (Lf h + max_F Lg h F) / p, and
+# with this symmetric force box Proposition 2's is half of it), so they grow
+# with the gap:
+# eps_max = 100 m covers the grid.
+bound_map: {v: [10.0, 30.0, 41], z: [10.0, 110.0, 51], eps_max: 100.0}

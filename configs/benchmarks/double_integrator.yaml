@@ -11,3 +11,6 @@ controller: {type: mpc, goal: [20.0, 13.0], speed_ref: 2.5}
 filter:
   type: hocbf
   class_k: {type: linear, penalty: 1.5}
+# The error-bound map over the position, moving at the cruise speed along +x
+# (the start's velocity).
+bound_map: {x: [0.0, 20.0, 41], y: [2.0, 22.0, 41], vx: 2.5, vy: 0.0}

@@ -17,3 +17,6 @@ filter:
   type: ho-mr-cbf
   epsilon: 1.0
   class_k: {type: linear, penalty: 1.5}
+# The error-bound map over the position, moving at the cruise speed along +x
+# (the start's velocity).
+bound_map: {x: [0.0, 20.0, 41], y: [2.0, 22.0, 41], vx: 2.5, vy: 0.0}

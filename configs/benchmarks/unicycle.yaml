@@ -1,7 +1,8 @@
 # The paper's unicycle (eq. 17), exactly the Fig. 2 scenario: the HO-MR-CBF under a
 # constant 1 m position bias (configs/paper/fig2_homrcbf.yaml, which the golden
-# files pin). Here beside the other benchmark systems so that one folder runs
-# them all.
+# files pin; golden.bench_unicycle checks this file's run against the same
+# golden/fig2.csv). Here beside the other benchmark systems so that one folder
+# runs them all; only the bound_map block at the end is this file's own.
 model: {type: unicycle}
 initial_state: {x: 0.0, y: 10.0, v: 2.5, theta: 0.0}
 input_bounds: {a: [-5.0, 5.0], omega: [-1.0, 1.0]}
@@ -16,3 +17,6 @@ filter:
   type: ho-mr-cbf
   epsilon: 1.0
   class_k: {type: linear, penalty: 1.5}
+# The error-bound map over the position, at the cruise speed heading +x (the
+# start's speed and heading; the paper's Figs. 4 and 5 hold v = 10 m/s instead).
+bound_map: {x: [0.0, 20.0, 41], y: [2.0, 22.0, 41], v: 2.5, theta: 0.0}

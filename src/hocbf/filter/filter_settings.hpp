@@ -3,11 +3,11 @@
 #include <vector>
 
 #include "hocbf/barrier/class_k.hpp"
+#include "hocbf/filter/filter_types.hpp"
 #include "hocbf/robust/lipschitz_settings.hpp"
 
 namespace hocbf::filter {
 
-enum class FilterType { kNone, kCbf, kHocbf, kMrCbf, kHoMrCbf };
 
 enum class OnInfeasible { kLeastViolation, kPerformance, kBrake };
 
@@ -24,7 +24,6 @@ struct FilterSettings {
   int max_iterations = 200;
 };
 
-/// mr-cbf and ho-mr-cbf: the types that use eps.
-inline bool is_robust(FilterType t) { return t == FilterType::kMrCbf || t == FilterType::kHoMrCbf; }
+
 
 }  // namespace hocbf::filter

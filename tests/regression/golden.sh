@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
 # Golden-file regression of the paper runs (tests/regression/golden/).
 #   golden.sh check CASE       run CASE and compare it with its golden CSV
-#   golden.sh regenerate       rewrite every golden CSV on purpose (review the diff!)
-# Cases: fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf (see run_case).
+#   golden.sh regenerate       rewrite every paper golden CSV on purpose (review the diff!)
+#   golden.sh regenerate-bench rewrite the benchmark golden CSVs only (bench_*.csv)
+# Cases: fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf (see run_case),
+# and the benchmark scenarios of configs/benchmarks/ (their trajectory.csv):
+# bench_acc bench_acc_gap_bias bench_double_integrator
+# bench_double_integrator_bias bench_dubins_car bench_dubins_car_bias, and
+# bench_unicycle, which is the Fig. 2 scenario and so is compared with the
+# paper's golden/fig2.csv (no file of its own).
 # The filter cases run `hocbf-sim filter` on fixtures/filter_states.csv: 80
 # estimates outside the obstacle, headed roughly at it, with random u_perf in
 # the box (drawn once, committed as data). Comparison: column by
@@ -39,7 +45,22 @@ run_case() {
           [ "$name" = filter_homrcbf ] && file=fig2_homrcbf
           "$bin/hocbf-sim" filter "$cfg/$file.yaml" --states "$here/fixtures/filter_states.csv" \
             -o "$dir/$name.csv" ;;
+    bench_*)
+          "$bin/hocbf-sim" run "$root/configs/benchmarks/${name#bench_}.yaml" -o "$dir/run" -q
+          cp "$dir/run/trajectory.csv" "$dir/$name.csv" ;;
     *) echo "golden.sh: unknown case $name" >&2; return 2 ;;
+  esac
+}
+
+# The benchmark cases with a golden file of their own.
+bench_cases="bench_acc bench_acc_gap_bias bench_double_integrator bench_double_integrator_bias
+bench_dubins_car bench_dubins_car_bias"
+
+# golden_file CASE: the golden CSV that CASE is compared with.
+golden_file() {
+  case "$1" in
+    bench_unicycle) echo "$golden/fig2.csv" ;;
+    *) echo "$golden/$1.csv" ;;
   esac
 }
 
@@ -50,7 +71,7 @@ case "$mode" in
     tmp="$(mktemp -d)"
     trap 'rm -rf "$tmp"' EXIT
     run_case "$name" "$tmp"
-    "$bin/hocbf-csv-compare" "$golden/$name.csv" "$tmp/$name.csv" --abs "$ABS" --rel "$REL"
+    "$bin/hocbf-csv-compare" "$(golden_file "$name")" "$tmp/$name.csv" --abs "$ABS" --rel "$REL"
     ;;
   regenerate)
     tmp="$(mktemp -d)"
@@ -61,5 +82,15 @@ case "$mode" in
       echo "wrote $golden/$name.csv"
     done
     ;;
-  *) echo "usage: golden.sh check CASE | golden.sh regenerate" >&2; exit 2 ;;
+  regenerate-bench)
+    tmp="$(mktemp -d)"
+    trap 'rm -rf "$tmp"' EXIT
+    for name in $bench_cases; do
+      run_case "$name" "$tmp"
+      cp "$tmp/$name.csv" "$golden/$name.csv"
+      echo "wrote $golden/$name.csv"
+    done
+    ;;
+  *) echo "usage: golden.sh check CASE | golden.sh regenerate | golden.sh regenerate-bench" >&2
+     exit 2 ;;
 esac

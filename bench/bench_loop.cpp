@@ -1,9 +1,17 @@
 // Cost of one control period of the true-robot integration: advance() over
 // 0.05 s with one obstacle (root finding on), as the closed loop calls it;
-// and of one whole closed-loop step (below).
+// of one whole closed-loop step (below: the paper's Fig. 2 and every
+// benchmark scenario of configs/benchmarks/, closed_loop_step/<name>); and of
+// one safety-filter solve on the states each benchmark run visits
+// (filter_solve/<name>). docs/performance.md has the measured numbers.
+//
+//   build/bin/bench_loop --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <string>
+#include <vector>
 
 #include "hocbf/systems/system_registry.hpp"
 #include "hocbf/control/performance_controller.hpp"
@@ -71,9 +79,11 @@ double us(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
 
-void BM_ClosedLoopStepFig2(benchmark::State& state) {
+// One warm closed-loop step of the scenario FILE (relative to the source
+// tree), as described above.
+void closed_loop_step(benchmark::State& state, const char* file) {
   const hocbf::config::Scenario scenario =
-      hocbf::sim::load_scenario(HOCBF_SOURCE_DIR "/configs/paper/fig2_homrcbf.yaml", {}).scenario;
+      hocbf::sim::load_scenario(std::string(HOCBF_SOURCE_DIR) + "/" + file, {}).scenario;
   auto sensing = hocbf::systems::make_sensing_model(scenario);
   hocbf::sensing::PassThroughEstimator estimator;
   auto controller = hocbf::systems::make_performance_controller(scenario);
@@ -83,7 +93,7 @@ void BM_ClosedLoopStepFig2(benchmark::State& state) {
   const int steps = hocbf::sim::step_count(scenario.simulation);
   const double period = scenario.simulation.control_period;
 
-  State x = scenario.initial_state;
+  hocbf::StateVector x = scenario.initial_state;
   int k = 0;
   double mpc = 0, safety = 0, integ = 0, other = 0;
   long n = 0;
@@ -100,7 +110,7 @@ void BM_ClosedLoopStepFig2(benchmark::State& state) {
     }
     const double t = k * period;
     const auto t0 = Clock::now();
-    const State x_hat = estimator.estimate(t, sensing->measure(x));
+    const hocbf::StateVector x_hat = estimator.estimate(t, sensing->measure(x));
     const auto t1 = Clock::now();
     const auto perf = controller->compute(t, x_hat);
     const auto t2 = Clock::now();
@@ -119,10 +129,81 @@ void BM_ClosedLoopStepFig2(benchmark::State& state) {
   }
   const auto avg = [&](double total) { return n ? total / static_cast<double>(n) : 0.0; };
   state.counters["sensing_us"] = avg(other);
+  // The performance controller's time (the counter keeps its historical
+  // name: it is the MPC's on the paper's scenario).
   state.counters["mpc_us"] = avg(mpc);
   state.counters["filter_us"] = avg(safety);
   state.counters["cvode_us"] = avg(integ);
 }
+
+void BM_ClosedLoopStepFig2(benchmark::State& state) {
+  closed_loop_step(state, "configs/paper/fig2_homrcbf.yaml");
+}
 BENCHMARK(BM_ClosedLoopStepFig2);
+
+// The same step on each benchmark scenario of configs/benchmarks/
+// (docs/benchmarks.md): per system, without and with its sensing error.
+BENCHMARK_CAPTURE(closed_loop_step, unicycle, "configs/benchmarks/unicycle.yaml");
+BENCHMARK_CAPTURE(closed_loop_step, double_integrator,
+                  "configs/benchmarks/double_integrator.yaml");
+BENCHMARK_CAPTURE(closed_loop_step, double_integrator_bias,
+                  "configs/benchmarks/double_integrator_bias.yaml");
+BENCHMARK_CAPTURE(closed_loop_step, dubins_car, "configs/benchmarks/dubins_car.yaml");
+BENCHMARK_CAPTURE(closed_loop_step, dubins_car_bias, "configs/benchmarks/dubins_car_bias.yaml");
+BENCHMARK_CAPTURE(closed_loop_step, acc, "configs/benchmarks/acc.yaml");
+BENCHMARK_CAPTURE(closed_loop_step, acc_gap_bias, "configs/benchmarks/acc_gap_bias.yaml");
+
+// One safety-filter solve of the scenario FILE on the estimates and
+// performance inputs its own run produced (recorded once by a whole run
+// before timing, replayed in order, cycling): the filter's cost on the states
+// the benchmark actually visits, binding and not. Each solve is timed on its
+// own; the counters are the median, the 99th percentile and the maximum in
+// microseconds, and the share of steps whose filter changed the input.
+void filter_solve(benchmark::State& state, const char* file) {
+  const hocbf::config::Scenario scenario =
+      hocbf::sim::load_scenario(std::string(HOCBF_SOURCE_DIR) + "/" + file, {}).scenario;
+  std::vector<hocbf::sim::StepRecord> rows;
+  {
+    hocbf::sim::ClosedLoop loop(scenario);
+    rows = loop.run().trajectory;
+  }
+  auto filter = hocbf::systems::make_safety_filter(scenario);
+  std::vector<double> times;
+  times.reserve(std::size_t{1} << 20);  // the first 2^20 solves are kept (no allocation while timing)
+  std::size_t k = 0;
+  long changed = 0, n = 0;
+  for (auto _ : state) {
+    if (k == rows.size()) {
+      state.PauseTiming();
+      filter->reset();
+      k = 0;
+      state.ResumeTiming();
+    }
+    const auto& row = rows[k++];
+    const auto t0 = Clock::now();
+    const auto& r = filter->filter(row.x_hat, row.u_perf);
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(r.u.data());
+    if (times.size() < times.capacity()) times.push_back(us(t0, t1));
+    changed += (r.u - row.u_perf).norm() > 1e-12 ? 1 : 0;
+    ++n;
+  }
+  std::sort(times.begin(), times.end());
+  if (!times.empty()) {
+    const auto pct = [&](double q) { return times[static_cast<std::size_t>(q * (times.size() - 1))]; };
+    state.counters["median_us"] = pct(0.5);
+    state.counters["p99_us"] = pct(0.99);
+    state.counters["max_us"] = times.back();
+  }
+  state.counters["binding_frac"] = n ? static_cast<double>(changed) / static_cast<double>(n) : 0.0;
+}
+BENCHMARK_CAPTURE(filter_solve, unicycle, "configs/benchmarks/unicycle.yaml");
+BENCHMARK_CAPTURE(filter_solve, double_integrator, "configs/benchmarks/double_integrator.yaml");
+BENCHMARK_CAPTURE(filter_solve, double_integrator_bias,
+                  "configs/benchmarks/double_integrator_bias.yaml");
+BENCHMARK_CAPTURE(filter_solve, dubins_car, "configs/benchmarks/dubins_car.yaml");
+BENCHMARK_CAPTURE(filter_solve, dubins_car_bias, "configs/benchmarks/dubins_car_bias.yaml");
+BENCHMARK_CAPTURE(filter_solve, acc, "configs/benchmarks/acc.yaml");
+BENCHMARK_CAPTURE(filter_solve, acc_gap_bias, "configs/benchmarks/acc_gap_bias.yaml");
 
 }  // namespace closed_loop_step

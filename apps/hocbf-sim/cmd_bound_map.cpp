@@ -26,10 +26,11 @@ void register_bound_map(CLI::App& app, Action& action) {
   auto args = std::make_shared<BoundMapArgs>();
   CLI::App* cmd = app.add_subcommand(
       "bound-map",
-      "Error-bound map over the scenario's bound_map grid: DIR/bound_map.csv with "
-      "x,y,eps_prop2,eps_feasible (Proposition 2 as the paper states it, and the exact largest "
-      "eps for which the filter problem has a solution in the input box; both empty inside an "
-      "obstacle) and DIR/bound_map.yaml (setting and statistics), replaced as a unit when the "
+      "Error-bound map over the scenario's bound_map grid (two state components of the model "
+      "as axes, the others held): DIR/bound_map.csv with the two axes' state names, then "
+      "eps_prop2,eps_feasible (unicycle: x,y,eps_prop2,eps_feasible; Proposition 2 as the paper "
+      "states it, and the exact largest eps for which the filter problem has a solution in the "
+      "input box; both empty where a barrier is negative) and DIR/bound_map.yaml (setting and statistics), replaced as a unit when the "
       "map is done. SIGINT / SIGTERM abandon the map (exit 130 / 143), writing nothing.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("-o,--output", args->output, "Output directory (default out/<scenario name>)");

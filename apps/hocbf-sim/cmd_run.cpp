@@ -24,7 +24,9 @@ void register_run(CLI::App& app, Action& action) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand(
       "run",
-      "One closed-loop run: writes DIR/trajectory.csv (row by row as the run goes, into a hidden "
+      "One closed-loop run of the scenario's model (any model.type): writes DIR/trajectory.csv "
+      "(columns t, the model's states, <state>_hat, u_perf_<input>, u_<input>, h, h_hat, "
+      "feasible, mpc_fallback; row by row as the run goes, into a hidden "
       "staging folder beside DIR) and DIR/summary.yaml; DIR is replaced as a unit when the run "
       "is done. SIGINT / SIGTERM abandon the run (exit 130 / 143), writing nothing.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();

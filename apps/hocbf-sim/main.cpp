@@ -3,20 +3,28 @@
 // 130 / 143 interrupted by SIGINT / SIGTERM (128 + the signal, as a shell reports it).
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/interrupt.hpp"
+#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/version.hpp"
 #include "stop_on_signals.hpp"
 
 namespace {
 
 int run_command_line(int argc, char** argv) {
+  // The systems line comes from the registry, so a new system shows up here.
+  std::string systems = "Systems (model.type):";
+  for (const auto& entry : hocbf::systems::system_entries()) {
+    systems += "\n  " + entry.type + ": " + entry.summary;
+  }
   CLI::App app{
-      "hocbf-sim: closed-loop simulation of a unicycle robot whose controller sees only a biased "
-      "or noisy state estimate, with HOCBF / MR-CBF / HO-MR-CBF safety filters.\n"
-      "Exit codes: 0 done (a collision is a result), 2 bad input, 1 failure while running, "
+      "hocbf-sim: closed-loop simulation of a control-affine system whose controller sees only a "
+      "biased or noisy state estimate, with CBF / HOCBF / MR-CBF / HO-MR-CBF safety filters.\n" +
+      systems +
+      "\nExit codes: 0 done (a collision is a result), 2 bad input, 1 failure while running, "
       "130 / 143 interrupted by SIGINT / SIGTERM (run, sweep, bound-map: temporaries removed, "
       "nothing partial written)."};
   app.set_version_flag("--version", std::string("hocbf-sim ") + hocbf::version());

@@ -352,6 +352,20 @@ const std::vector<BenchmarkFile> kBenchmarks = {
     {"unicycle", "x", "y"},
 };
 
+TEST(BenchmarkCli, HelpListsEveryRegisteredSystem) {
+  // The top-level help names every model.type from the registry, and no
+  // longer describes the program as a unicycle simulator.
+  const fs::path dir = fresh_dir("bench-help");
+  const auto r = run_cli("--help", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& entry : systems::system_entries()) {
+    EXPECT_NE(r.out.find("  " + entry.type + ": " + entry.summary), std::string::npos)
+        << entry.type;
+  }
+  EXPECT_EQ(r.out.find("of a unicycle robot"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(BenchmarkCli, EveryScenarioRunsAndItsSummaryMatchesTheLibraryRun) {
   const fs::path dir = fresh_dir("bench-run");
   for (const auto& b : kBenchmarks) {

@@ -13,15 +13,15 @@
 #include <string>
 #include <vector>
 
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/model/unicycle.hpp"
 #include "hocbf/sensing/estimator.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
-#include "hocbf/model/unicycle.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace {
 
@@ -144,8 +144,7 @@ BENCHMARK(BM_ClosedLoopStepFig2);
 // The same step on each benchmark scenario of configs/benchmarks/
 // (docs/benchmarks.md): per system, without and with its sensing error.
 BENCHMARK_CAPTURE(closed_loop_step, unicycle, "configs/benchmarks/unicycle.yaml");
-BENCHMARK_CAPTURE(closed_loop_step, double_integrator,
-                  "configs/benchmarks/double_integrator.yaml");
+BENCHMARK_CAPTURE(closed_loop_step, double_integrator, "configs/benchmarks/double_integrator.yaml");
 BENCHMARK_CAPTURE(closed_loop_step, double_integrator_bias,
                   "configs/benchmarks/double_integrator_bias.yaml");
 BENCHMARK_CAPTURE(closed_loop_step, dubins_car, "configs/benchmarks/dubins_car.yaml");
@@ -169,7 +168,8 @@ void filter_solve(benchmark::State& state, const char* file) {
   }
   auto filter = hocbf::systems::make_safety_filter(scenario);
   std::vector<double> times;
-  times.reserve(std::size_t{1} << 20);  // the first 2^20 solves are kept (no allocation while timing)
+  times.reserve(
+      std::size_t{1} << 20);  // the first 2^20 solves are kept (no allocation while timing)
   std::size_t k = 0;
   long changed = 0, n = 0;
   for (auto _ : state) {
@@ -190,7 +190,9 @@ void filter_solve(benchmark::State& state, const char* file) {
   }
   std::sort(times.begin(), times.end());
   if (!times.empty()) {
-    const auto pct = [&](double q) { return times[static_cast<std::size_t>(q * (times.size() - 1))]; };
+    const auto pct = [&](double q) {
+      return times[static_cast<std::size_t>(q * (times.size() - 1))];
+    };
     state.counters["median_us"] = pct(0.5);
     state.counters["p99_us"] = pct(0.99);
     state.counters["max_us"] = times.back();

@@ -30,8 +30,8 @@ void register_bound_map(CLI::App& app, Action& action) {
       "as axes, the others held): DIR/bound_map.csv with the two axes' state names, then "
       "eps_prop2,eps_feasible (unicycle: x,y,eps_prop2,eps_feasible; Proposition 2 as the paper "
       "states it, and the exact largest eps for which the filter problem has a solution in the "
-      "input box; both empty where a barrier is negative) and DIR/bound_map.yaml (setting and statistics), replaced as a unit when the "
-      "map is done. SIGINT / SIGTERM abandon the map (exit 130 / 143), writing nothing.");
+      "input box; both empty where a barrier is negative) and DIR/bound_map.yaml (setting and "
+      "statistics), replaced as a unit when the map is done. SIGINT / SIGTERM abandon the map (exit 130 / 143), writing nothing.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("-o,--output", args->output, "Output directory (default out/<scenario name>)");
   cmd->add_option("--set", args->sets, "Override a scenario key, KEY.PATH=VALUE (repeatable)")

@@ -218,9 +218,8 @@ TEST(AccGapBias, MrCbfFilteredForceIsTheClosedFormProjection) {
     const double target_u = lo + (hi - lo) * unit(rng);
     const AccHand at_zero_gap = acc_by_hand(vi, 0.0);
     // F - eps p + G target_u = 0 with F = Lf h + p (h0 + z): solve for z.
-    const double z = -(at_zero_gap.lf_h + kRate * (at_zero_gap.h - eps) +
-                       at_zero_gap.lg_h * target_u) /
-                     kRate;
+    const double z =
+        -(at_zero_gap.lf_h + kRate * (at_zero_gap.h - eps) + at_zero_gap.lg_h * target_u) / kRate;
     StateVector x(3);
     x << 0.0, vi, z;
     const AccHand hand = acc_by_hand(vi, z);
@@ -305,9 +304,9 @@ TEST(DubinsCarBenchmark, HocbfPsi1IsTheCbfClfHelperDemosCbf) {
   std::uniform_real_distribution<double> pos(-5.0, 15.0), th(-3.5, 3.5);
   for (const double rate : {1.0, 2.5}) {
     for (const double v : {1.0, 2.0}) {
-      const std::vector<std::string> sets{"model.speed=" + std::to_string(v),
-                                          "filter.class_k.penalty=[1, " + std::to_string(rate) +
-                                              "]"};
+      const std::vector<std::string> sets{
+          "model.speed=" + std::to_string(v),
+          "filter.class_k.penalty=[1, " + std::to_string(rate) + "]"};
       const config::Scenario scenario = load("dubins_car.yaml", sets);
       const auto problem = systems::make_filter_problem(scenario);
       ASSERT_EQ(problem->relative_degree(0), 2);
@@ -338,8 +337,8 @@ TEST(DubinsCarBenchmark, HocbfPsi1IsTheCbfClfHelperDemosCbf) {
 // Every benchmark through the command line: run, sweep, bound-map.
 
 struct BenchmarkFile {
-  std::string name;                 // configs/benchmarks/<name>.yaml
-  std::string axis0, axis1;         // the bound map's axes, in state order
+  std::string name;          // configs/benchmarks/<name>.yaml
+  std::string axis0, axis1;  // the bound map's axes, in state order
 };
 
 const std::vector<BenchmarkFile> kBenchmarks = {
@@ -398,13 +397,13 @@ TEST(BenchmarkCli, EveryBoundMapSpansTheTwoComponentsTheScenarioNames) {
     const auto axis = [&](int k) {
       return "[" + std::to_string(g.axes[k].min) + ", " + std::to_string(g.axes[k].max) + ", 9]";
     };
-    const std::string sets = " --set 'bound_map." + b.axis0 + "=" + axis(0) + "' --set 'bound_map." +
-                             b.axis1 + "=" + axis(1) + "'";
+    const std::string sets = " --set 'bound_map." + b.axis0 + "=" + axis(0) +
+                             "' --set 'bound_map." + b.axis1 + "=" + axis(1) + "'";
     const auto r =
         run_cli("bound-map '" + bench(b.name + ".yaml") + "' -q -j 1 -o " + b.name + sets, dir);
     ASSERT_EQ(r.exit_code, 0) << b.name << ": " << r.err;
-    const io::CsvTable t = io::parse_csv(testing::read_text(dir / b.name / "bound_map.csv"),
-                                         b.name, true);
+    const io::CsvTable t =
+        io::parse_csv(testing::read_text(dir / b.name / "bound_map.csv"), b.name, true);
     ASSERT_EQ(t.header, (std::vector<std::string>{b.axis0, b.axis1, "eps_prop2", "eps_feasible"}))
         << b.name;
     EXPECT_EQ(t.rows.size(), 81u) << b.name;
@@ -443,7 +442,8 @@ TEST(BenchmarkCli, AccBoundMapIsItsClosedForm) {
     }
     const double F = hand.lf_h + kRate * hand.h;
     const double feasible = std::clamp((F + r_box * std::abs(hand.lg_h)) / kRate, 0.0, eps_max);
-    const double prop2 = std::clamp((F + r_box * std::abs(hand.lg_h)) / (2.0 * kRate), 0.0, eps_max);
+    const double prop2 =
+        std::clamp((F + r_box * std::abs(hand.lg_h)) / (2.0 * kRate), 0.0, eps_max);
     EXPECT_NEAR(row[3], feasible, 2 * tol) << row[0] << " " << row[1];
     EXPECT_NEAR(row[2], prop2, 2 * tol) << row[0] << " " << row[1];
     ++checked;

@@ -31,7 +31,8 @@ void register_bound_map(CLI::App& app, Action& action) {
       "eps_prop2,eps_feasible (unicycle: x,y,eps_prop2,eps_feasible; Proposition 2 as the paper "
       "states it, and the exact largest eps for which the filter problem has a solution in the "
       "input box; both empty where a barrier is negative) and DIR/bound_map.yaml (setting and "
-      "statistics), replaced as a unit when the map is done. SIGINT / SIGTERM abandon the map (exit 130 / 143), writing nothing.");
+      "statistics), replaced as a unit when the map is done. SIGINT / SIGTERM abandon the map "
+      "(exit 130 / 143), writing nothing.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("-o,--output", args->output, "Output directory (default out/<scenario name>)");
   cmd->add_option("--set", args->sets, "Override a scenario key, KEY.PATH=VALUE (repeatable)")

@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/io/atomic_output.hpp"
-#include "hocbf/io/csv_table.hpp"
+#include "hocbf/io/filter_states.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
 #include "hocbf/systems/system_registry.hpp"
@@ -20,14 +20,6 @@ struct FilterArgs {
   std::vector<std::string> sets;
   bool sequential = false;
 };
-
-// <state>_hat for every state, then u_perf_<input> for every input.
-std::vector<std::string> input_columns(const model::System& sys) {
-  std::vector<std::string> out;
-  for (const auto& s : sys.states()) out.push_back(s.name + "_hat");
-  for (const auto& u : sys.inputs()) out.push_back("u_perf_" + u.name);
-  return out;
-}
 }  // namespace
 
 void register_filter(CLI::App& app, Action& action) {
@@ -53,26 +45,22 @@ void register_filter(CLI::App& app, Action& action) {
       const sim::LoadedScenario loaded = sim::load_scenario(args->scenario, args->sets);
       print_warnings(loaded.warnings);
       const model::System& sys = loaded.scenario.system_model();
-      const std::vector<std::string> columns = input_columns(sys);
-      const io::CsvTable table = io::read_csv(args->states);
-      io::require_columns(table, columns, args->states);
-      std::vector<int> index;
-      for (const auto& c : columns) index.push_back(table.column(c));
-      const int n = sys.state_dim(), m = sys.input_dim();
+      io::FilterStateNames names;
+      for (const auto& s : sys.states()) names.states.push_back(s.name);
+      for (const auto& u : sys.inputs()) names.inputs.push_back(u.name);
+      const std::vector<io::FilterStateRow> rows = io::read_filter_states(args->states, names);
+      const int m = sys.input_dim();
 
       auto safety_filter = systems::make_safety_filter(loaded.scenario);
       std::string out;
-      for (const auto& c : columns) out += c + ",";
-      for (const auto& u : sys.inputs()) out += "u_" + u.name + ",";
+      for (const auto& c : io::filter_state_columns(names)) out += c + ",";
+      for (const auto& u : names.inputs) out += "u_" + u + ",";
       out += "feasible\n";
-      StateVector x_hat(n);
-      InputVector u_perf(m);
-      for (const auto& row : table.rows) {
-        for (int i = 0; i < n; ++i) x_hat(i) = row[static_cast<std::size_t>(index[i])];
-        for (int j = 0; j < m; ++j) u_perf(j) = row[static_cast<std::size_t>(index[n + j])];
+      for (const auto& row : rows) {
         if (!args->sequential) safety_filter->reset();
-        const filter::FilterResult& r = safety_filter->filter(x_hat, u_perf);
-        for (int i : index) out += io::format_number(row[static_cast<std::size_t>(i)]) + ",";
+        const filter::FilterResult& r = safety_filter->filter(row.x_hat, row.u_perf);
+        for (int i = 0; i < row.x_hat.size(); ++i) out += io::format_number(row.x_hat(i)) + ",";
+        for (int j = 0; j < m; ++j) out += io::format_number(row.u_perf(j)) + ",";
         for (int j = 0; j < m; ++j) out += io::format_number(r.u(j)) + ",";
         out += r.status == filter::FilterStatus::kSolved ? "1\n" : "0\n";
       }

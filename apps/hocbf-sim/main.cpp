@@ -3,11 +3,13 @@
 // 130 / 143 interrupted by SIGINT / SIGTERM (128 + the signal, as a shell reports it).
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "commands.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/interrupt.hpp"
+#include "hocbf/printable_text.hpp"
 #include "hocbf/systems/system_registry.hpp"
 #include "hocbf/version.hpp"
 #include "stop_on_signals.hpp"
@@ -52,17 +54,20 @@ int run_command_line(int argc, char** argv) {
     return action();
   } catch (const hocbf::Interrupted& e) {
     const int signal = hocbf::stop_signal();
-    std::cerr << "hocbf-sim: interrupted (" << hocbf::app::signal_name(signal) << "): " << e.what()
-              << '\n';
+    std::cerr << "hocbf-sim: interrupted (" << hocbf::app::signal_name(signal)
+              << "): " << hocbf::printable(e.what()) << '\n';
     return signal > 0 ? 128 + signal : 1;
   } catch (const hocbf::InputError& e) {
-    std::cerr << e.what() << '\n';
+    // One line a problem; the messages escape what they echo, and this makes
+    // sure no control byte reaches the terminal whatever a message holds.
+    std::istringstream lines(e.what());
+    for (std::string line; std::getline(lines, line);) std::cerr << hocbf::printable(line) << '\n';
     return 2;
   } catch (const hocbf::RuntimeFailure& e) {
-    std::cerr << "hocbf-sim: failure: " << e.what() << '\n';
+    std::cerr << "hocbf-sim: failure: " << hocbf::printable(e.what()) << '\n';
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "hocbf-sim: failure: " << e.what() << '\n';
+    std::cerr << "hocbf-sim: failure: " << hocbf::printable(e.what()) << '\n';
     return 1;
   }
 }

@@ -20,8 +20,9 @@ constexpr long kToleranceKb = 1024;  // "within 1 MB"
 // Under a sanitizer the child's resident memory is the sanitizer's (shadow
 // memory; AddressSanitizer's quarantine keeps freed blocks, so it grows with
 // the number of allocations, which is the number of solver calls), and the
-// comparison says nothing about our code: skipped there, by name.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+// comparison says nothing about our code: skipped there, by name
+// (HOCBF_UNDER_SANITIZER: the sanitized suite, tests/CMakeLists.txt).
+#if defined(HOCBF_UNDER_SANITIZER) || defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 constexpr bool kSanitized = true;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \

@@ -17,6 +17,7 @@
 #include "hocbf/errors.hpp"
 #include "hocbf/interrupt.hpp"
 #include "hocbf/io/fnv1a.hpp"
+#include "hocbf/printable_text.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
 
 namespace hocbf::sweep {
@@ -76,15 +77,20 @@ std::uint64_t run_seed(std::uint64_t master, int index) {
 }
 
 SweepFile read_sweep_file(const std::string& file) {
+  return parse_sweep_file(config::read_text_file(file, "sweep file"), file);
+}
+
+SweepFile parse_sweep_file(const std::string& text, const std::string& file) {
   SweepFile sweep;
   sweep.file = file;
-  const YAML::Node root = config::load_yaml(config::read_text_file(file, "sweep file"), file);
+  const YAML::Node root = config::load_yaml(text, file);
   std::vector<std::string> errors;
   const auto error = [&](const YAML::Node& at, const std::string& path, const std::string& what) {
-    errors.push_back(location_of(file, at) + ": " + path + ": " + what);
+    // Keys and the file name come from the user: one line whatever they hold.
+    errors.push_back(printable(location_of(file, at) + ": " + path + ": " + what));
   };
   if (!root.IsMap()) {
-    throw InputError(file +
+    throw InputError(printable(file) +
                      ":1:1: (document): expected a map (keys base, grid, set, seeds, seed, "
                      "keep_trajectories)");
   }
@@ -261,16 +267,17 @@ std::size_t count_points(const SweepFile& sweep) {
   for (const auto& g : sweep.grid) {
     const std::size_t n = g.values.size();
     if (points > kMaxSweepRuns / n) {
-      throw InputError(g.location + ": grid." + g.path + ": with this key the grid has " +
-                       "more than 10^7 points (a sweep has at most 10^7 runs, grid points x " +
-                       "seeds)");
+      throw InputError(printable(g.location + ": grid." + g.path +
+                                 ": with this key the grid has more than 10^7 points (a sweep " +
+                                 "has at most 10^7 runs, grid points x seeds)"));
     }
     points *= n;
   }
   if (points > kMaxSweepRuns / static_cast<std::size_t>(sweep.seeds)) {
-    throw InputError(sweep.seeds_location + ": seeds: " + std::to_string(points) +
-                     " grid points x " + std::to_string(sweep.seeds) +
-                     " seeds is more than 10^7 runs (at most 10^7 runs, grid points x seeds)");
+    throw InputError(printable(sweep.seeds_location + ": seeds: " + std::to_string(points) +
+                               " grid points x " + std::to_string(sweep.seeds) +
+                               " seeds is more than 10^7 runs (at most 10^7 runs, grid points " +
+                               "x seeds)"));
   }
   return points;
 }

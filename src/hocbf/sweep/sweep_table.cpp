@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "hocbf/errors.hpp"
 #include "hocbf/io/fnv1a.hpp"
+#include "hocbf/io/input_file.hpp"
 #include "hocbf/io/number_format.hpp"
 
 namespace hocbf::sweep {
@@ -33,13 +33,9 @@ const char* kMetrics =
     "infeasible_steps,filter_failed_steps,mpc_fallback_steps,reached_goal,time_to_goal,"
     "final_goal_distance,error";
 
+// A shard's file, or an InputError naming the OS's reason it cannot be read.
 std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw InputError(file.string() + ":1:1: (file): cannot open (an existing, readable file)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return io::read_input_file(file.string(), "shard file");
 }
 
 }  // namespace

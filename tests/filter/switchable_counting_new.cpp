@@ -1,5 +1,6 @@
 // The replaced global operator new of the test_filter program
-// (switchable_counting_new.hpp).
+// (switchable_counting_new.hpp). Left out under AddressSanitizer, which owns
+// operator new (tests/support/counting_new.hpp); the counting test skips there.
 #include "switchable_counting_new.hpp"
 
 #include <cstdlib>
@@ -10,6 +11,7 @@ std::atomic<bool> g_counting_new{false};
 std::atomic<long> g_new_calls{0};
 }  // namespace hocbf::testing
 
+#ifndef HOCBF_UNDER_SANITIZER
 void* operator new(std::size_t n) {
   if (hocbf::testing::g_counting_new.load()) ++hocbf::testing::g_new_calls;
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
@@ -17,3 +19,4 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif

@@ -184,6 +184,10 @@ TEST(SafetyFilter, RobustFilterIsMoreCautiousThanPlain) {
 }
 
 TEST(SafetyFilter, NoHeapAllocationInOurSolvePath) {
+#ifdef HOCBF_UNDER_SANITIZER
+  GTEST_SKIP() << "counts heap allocations by replacing operator new, which AddressSanitizer "
+                  "replaces itself; runs in the normal suite (scripts/test.sh)";
+#endif
   // NLopt's SLSQP allocates its work arrays with malloc inside nlopt_optimize
   // (not counted here); the filter itself must not allocate per solve.
   const cfg::Scenario s = scenario(cfg::FilterType::kHoMrCbf);

@@ -5,9 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cctype>
 #include <sstream>
 
 #include "hocbf/errors.hpp"
+#include "hocbf/io/input_file.hpp"
+#include "hocbf/printable_text.hpp"
 
 namespace hocbf::config {
 namespace {
@@ -55,10 +58,11 @@ class StructureCheck : public YAML::EventHandler {
   YAML::Mark alias_mark;
   bool anchor = false;
   YAML::Mark anchor_mark;
-  YAML::Mark second_document_mark;
+  YAML::Mark last_document_mark;  // where the latest document's first token sits
 
   void OnDocumentStart(const YAML::Mark& mark) override {
-    if (++documents == 2) second_document_mark = mark;
+    ++documents;
+    last_document_mark = mark;
   }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t a) override { note_anchor(mark, a); }
@@ -90,7 +94,8 @@ class StructureCheck : public YAML::EventHandler {
 };
 
 std::string at(const std::string& name, const YAML::Mark& mark) {
-  return name + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+  return printable(name) + ":" + std::to_string(mark.line + 1) + ":" +
+         std::to_string(mark.column + 1);
 }
 
 }  // namespace
@@ -100,10 +105,26 @@ YAML::Node load_yaml_value(const std::string& text, const std::string& name) {
     std::istringstream in(text);
     YAML::Parser parser(in);
     StructureCheck check;
-    while (parser.HandleNextDocument(check)) {
+    // yaml-cpp 0.7 reports a token it cannot place (a stray ',' or one after
+    // a tag or anchor) as a new empty document without consuming it, forever
+    // (upstream issue 1040). So: at most three documents are looked at, which
+    // is enough to tell a real second document (it moves on) from a stuck
+    // one (it starts where the previous one did).
+    YAML::Mark second_document_mark;
+    int previous_pos = -1;
+    while (check.documents < 3 && parser.HandleNextDocument(check)) {
+      const YAML::Mark start = check.last_document_mark;
+      if (start.pos == previous_pos) {
+        const auto pos = static_cast<std::size_t>(start.pos);
+        const std::string token = pos < text.size() ? text.substr(pos, 1) : std::string();
+        throw InputError(printable(at(name, start) + ": (document): malformed YAML: unexpected '" +
+                                   token + "' (a YAML mapping)"));
+      }
+      previous_pos = start.pos;
+      if (check.documents == 2) second_document_mark = start;
     }
     if (check.documents > 1) {
-      throw InputError(at(name, check.second_document_mark) +
+      throw InputError(at(name, second_document_mark) +
                        ": (document): a second YAML document (one document a file)");
     }
     if (check.alias) {
@@ -116,29 +137,30 @@ YAML::Node load_yaml_value(const std::string& text, const std::string& name) {
     }
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(at(name, e.mark) + ": (document): malformed YAML: " + e.msg +
-                     " (a YAML mapping)");
+    throw InputError(printable(at(name, e.mark) + ": (document): malformed YAML: " + e.msg +
+                               " (a YAML mapping)"));
   }
 }
 
 YAML::Node load_yaml(const std::string& text, const std::string& name) {
   YAML::Node root = load_yaml_value(text, name);
-  // Only a text without content (empty, blanks, comments) has no mark: that is
-  // the empty map. A document that says null (`~`, `null`) is not a map.
-  if (root.IsNull() && root.Mark().is_null()) root = YAML::Node(YAML::NodeType::Map);
+  // A text without content (empty, blanks, comments, only document markers)
+  // is the empty map. A document that says null (`~`, `null`, `!!null`) is
+  // not a map: its node's mark sits on that word, where an empty document's
+  // sits on the end of the text or on its `...` marker.
+  if (root.IsNull()) {
+    const YAML::Mark mark = root.Mark();
+    const auto pos = static_cast<std::size_t>(mark.pos);
+    const bool says_null = !mark.is_null() && mark.pos >= 0 && pos < text.size() &&
+                           text.compare(pos, 3, "...") != 0 &&
+                           !std::isspace(static_cast<unsigned char>(text[pos])) && text[pos] != '#';
+    if (!says_null) root = YAML::Node(YAML::NodeType::Map);
+  }
   return root;
 }
 
 std::string read_text_file(const std::string& file, const std::string& what) {
-  std::error_code ec;
-  std::ifstream in(file, std::ios::binary);
-  if (!std::filesystem::is_regular_file(file, ec) || !in) {
-    throw InputError(file + ":1:1: (file): cannot open the " + what +
-                     " (an existing, readable file)");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return io::read_input_file(file, what);
 }
 
 YamlDocument YamlDocument::from_string(const std::string& text, const std::string& name) {
@@ -266,7 +288,8 @@ std::string YamlDocument::locate(const std::string& path) const {
 std::string YamlDocument::format(const Diagnostic& d) const {
   std::string line = locate(d.path) + ": " + d.path + ": " + d.what;
   if (!d.expected.empty()) line += " (" + d.expected + ")";
-  return line;
+  // Keys, values and file names in it came from the user.
+  return printable(line);
 }
 
 std::string format_errors(const YamlDocument& document, const Diagnostics& diagnostics) {

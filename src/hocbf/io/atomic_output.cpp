@@ -8,6 +8,7 @@
 
 #include "hocbf/errors.hpp"
 #include "hocbf/io/hidden_entries.hpp"
+#include "hocbf/io/os_error.hpp"
 #include "hocbf/io/output_file.hpp"
 
 namespace hocbf::io {

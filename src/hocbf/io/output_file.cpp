@@ -11,19 +11,7 @@
 namespace hocbf::io {
 namespace {
 constexpr std::size_t kBufferSize = 64 * 1024;
-
-// glibc's strerror_r is the GNU one (returns the text) under _GNU_SOURCE,
-// the XSI one (fills BUF) otherwise; these overloads take either.
-[[maybe_unused]] const char* reason_text(int result, const char* buf) {
-  return result == 0 ? buf : "unknown error";
-}
-[[maybe_unused]] const char* reason_text(const char* result, const char*) { return result; }
 }  // namespace
-
-std::string os_reason(int errnum) {
-  char buf[256] = {0};
-  return reason_text(::strerror_r(errnum, buf, sizeof buf), buf);
-}
 
 OutputFile OutputFile::create(const std::string& path) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);

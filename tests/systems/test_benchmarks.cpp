@@ -257,7 +257,9 @@ void expect_collides(const std::string& file, const std::vector<std::string>& se
   const sim::RunSummary s = run(file, sets).summary;
   EXPECT_TRUE(s.collided) << describe(file, sets);
   EXPECT_LT(s.min_distance, 0.0) << describe(file, sets);
-  if (filtered) EXPECT_GT(s.min_distance_hat, 0.0) << describe(file, sets);
+  if (filtered) {
+    EXPECT_GT(s.min_distance_hat, 0.0) << describe(file, sets);
+  }
 }
 
 TEST(DoubleIntegratorBenchmark, HocbfStaysSafeWithoutError) {

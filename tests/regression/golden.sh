@@ -24,15 +24,26 @@ golden="$here/golden"
 ABS=1e-6
 REL=1e-6
 
+# The MPC's wall-clock cap (controller.max_time, 1 s by default) is a safety
+# net that the evaluation cap beats on any sane machine; a check on a
+# starved one (a loaded CI, the sanitized suite) must not depend on it, so
+# the checked runs raise it out of the way. Where it does not bind (always,
+# when the goldens were made) the output is the same bytes.
+no_clock=(--set controller.max_time=60)
+
 # run_case CASE DIR: writes CASE's CSV to DIR/CASE.csv
 run_case() {
   local name="$1" dir="$2" cfg="$root/configs/paper"
   case "$name" in
-    fig1) "$bin/hocbf-sim" run "$cfg/fig1_hocbf.yaml" -o "$dir/run" -q
+    fig1) "$bin/hocbf-sim" run "$cfg/fig1_hocbf.yaml" -o "$dir/run" -q "${no_clock[@]}"
           cp "$dir/run/trajectory.csv" "$dir/$name.csv" ;;
-    fig2) "$bin/hocbf-sim" run "$cfg/fig2_homrcbf.yaml" -o "$dir/run" -q
+    fig2) "$bin/hocbf-sim" run "$cfg/fig2_homrcbf.yaml" -o "$dir/run" -q "${no_clock[@]}"
           cp "$dir/run/trajectory.csv" "$dir/$name.csv" ;;
-    fig3) "$bin/hocbf-sim" sweep "$cfg/fig3_penalty_sweep.yaml" -o "$dir/sweep" -q -j 2
+    fig3) # The sweep file with the same cap raised (a sweep takes no --set).
+          sed -e "s|^base: fig2_homrcbf.yaml|base: $cfg/fig2_homrcbf.yaml\nset: {controller.max_time: 60}|" \
+            "$cfg/fig3_penalty_sweep.yaml" > "$dir/fig3.yaml"
+          grep -q '^set: {controller.max_time: 60}' "$dir/fig3.yaml"
+          "$bin/hocbf-sim" sweep "$dir/fig3.yaml" -o "$dir/sweep" -q -j 2
           cp "$dir/sweep/sweep.csv" "$dir/$name.csv" ;;
     fig4a|fig5)
           local file=fig4a_bound_map
@@ -46,7 +57,8 @@ run_case() {
           "$bin/hocbf-sim" filter "$cfg/$file.yaml" --states "$here/fixtures/filter_states.csv" \
             -o "$dir/$name.csv" ;;
     bench_*)
-          "$bin/hocbf-sim" run "$root/configs/benchmarks/${name#bench_}.yaml" -o "$dir/run" -q
+          "$bin/hocbf-sim" run "$root/configs/benchmarks/${name#bench_}.yaml" -o "$dir/run" -q \
+            "${no_clock[@]}"
           cp "$dir/run/trajectory.csv" "$dir/$name.csv" ;;
     *) echo "golden.sh: unknown case $name" >&2; return 2 ;;
   esac

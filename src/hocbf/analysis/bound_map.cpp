@@ -119,7 +119,12 @@ std::string bound_map_yaml(const BoundMap& map, const config::Scenario& s) {
            io::yaml_list({s.input_bounds.lo(j), s.input_bounds.hi(j)});
   }
   out += "}\n";
-  out += "obstacles: " + io::yaml_obstacles(s.obstacles) + "\n";
+  if (sys.planar()) out += "obstacles: " + io::yaml_obstacles(s.obstacles) + "\n";
+  if (!s.barriers.empty()) {
+    out += "barriers: [";
+    for (std::size_t i = 0; i < s.barriers.size(); ++i) out += (i ? ", " : "") + s.barriers[i].type;
+    out += "]\n";
+  }
   out += "penalty: " + io::yaml_list(s.filter.class_k.penalty) + "\n";
   const char* modes[] = {"analytic", "manual", "sampled"};
   out += std::string("lipschitz_mode: ") + modes[static_cast<int>(s.filter.lipschitz.mode)] + "\n";

@@ -98,9 +98,20 @@ std::string summary_yaml(const sim::RunSummary& s, const config::Scenario& scena
   out += std::string("  model: ") + scenario.model + "\n";
   out += std::string("  filter: ") + filter::filter_type_name(scenario.filter.type) + "\n";
   number("epsilon", scenario.filter.epsilon, "  ");
-  out += "  goal: [" + format_number(scenario.controller.goal.x()) + ", " +
-         format_number(scenario.controller.goal.y()) + "]\n";
-  out += "  obstacles: " + yaml_obstacles(scenario.obstacles) + "\n";
+  // A goal and circle obstacles are planar notions: a system without a plane
+  // position (ACC) has neither, and its barriers are listed by kind instead.
+  if (scenario.system_model().planar()) {
+    out += "  goal: [" + format_number(scenario.controller.goal.x()) + ", " +
+           format_number(scenario.controller.goal.y()) + "]\n";
+    out += "  obstacles: " + yaml_obstacles(scenario.obstacles) + "\n";
+  }
+  if (!scenario.barriers.empty()) {
+    out += "  barriers: [";
+    for (std::size_t i = 0; i < scenario.barriers.size(); ++i) {
+      out += (i ? ", " : "") + scenario.barriers[i].type;
+    }
+    out += "]\n";
+  }
   return out;
 }
 

@@ -3,8 +3,10 @@
 // its centre, 0.5..10 m/s, heading roughly at it, so that many solves have an
 // active constraint. Each solve is timed on its own; the counters report the
 // median and the 99th percentile in microseconds, and the share of solves
-// that needed SLSQP (slsqp_frac) or were infeasible. The *Active variants keep
-// only the estimates where SLSQP must run and a solution exists.
+// that needed SLSQP (slsqp_frac), had an active condition (active_frac) or
+// were infeasible. The *Active variants keep only the estimates where SLSQP
+// must run and a solution exists. The *Exact variants time filter.solver:
+// exact on the same estimates (the active ones judged by the SLSQP filter).
 // BM_CascadeOneInput times the one-input cascade (the adaptive cruise
 // control's wheel force, |F| <= 4856 N) on fixed random conditions of that
 // scale: closed forms only, no SLSQP.
@@ -19,6 +21,7 @@
 #include <random>
 #include <vector>
 
+#include "filter_bench_cases.hpp"
 #include "hocbf/filter/projection_cascade.hpp"
 #include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/safety_filter.hpp"
@@ -28,25 +31,9 @@ namespace hf = hocbf::filter;
 
 namespace {
 
-struct Case {
-  hocbf::State x;
-  hocbf::Input u_perf;
-};
+using Case = hocbf::bench::FilterCase;
 
-std::vector<Case> make_cases(int n) {
-  std::mt19937 rng(2024);
-  std::uniform_real_distribution<double> r(2.3, 8.0), ang(-M_PI, M_PI), v(0.5, 10.0),
-      off(-1.0, 1.0), a(-2.0, 4.0), w(-0.5, 0.5);
-  std::vector<Case> cases;
-  const hocbf::Vec2 c(10.0, 12.0);
-  while (static_cast<int>(cases.size()) < n) {
-    const double phi = ang(rng), rho = r(rng);
-    const hocbf::Vec2 p = c + rho * hocbf::Vec2(std::cos(phi), std::sin(phi));
-    const double heading = phi + M_PI + off(rng);  // towards the centre, +-57 degrees
-    cases.push_back({hocbf::State(p.x(), p.y(), v(rng), heading), hocbf::Input(a(rng), w(rng))});
-  }
-  return cases;
-}
+std::vector<Case> make_cases(int n) { return hocbf::bench::filter_bench_cases(n); }
 
 enum class Subset { kAll, kActiveFeasible };
 
@@ -60,26 +47,29 @@ void report_times(benchmark::State& state, std::vector<double>& us) {
   state.counters["max_us"] = us.back();
 }
 
-void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subset) {
+void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subset,
+         hf::FilterSolver solver = hf::FilterSolver::kSlsqp) {
   cfg::Scenario s;
   s.filter.type = type;
   s.filter.epsilon = eps;
-  auto filter = hocbf::systems::make_safety_filter(s);
   std::vector<Case> cases = make_cases(4096);
   if (subset == Subset::kActiveFeasible) {
-    // keep the solves where SLSQP has to run and a solution exists
+    // keep the solves where SLSQP has to run and a solution exists (judged by
+    // the SLSQP filter for either solver, so both time the same estimates)
+    auto slsqp = hocbf::systems::make_safety_filter(s);
     std::vector<Case> kept;
     for (const Case& c : cases) {
-      filter->reset();
-      const auto& r = filter->filter(c.x, c.u_perf);
+      slsqp->reset();
+      const auto& r = slsqp->filter(c.x, c.u_perf);
       if (r.status == hf::FilterStatus::kSolved && r.iterations > 0) kept.push_back(c);
     }
     cases.swap(kept);
-    filter->reset();
   }
+  s.filter.solver = solver;
+  auto filter = hocbf::systems::make_safety_filter(s);
   std::vector<double> us;
   us.reserve(1 << 20);
-  long slsqp = 0, infeasible = 0, solves = 0;
+  long slsqp = 0, active = 0, infeasible = 0, solves = 0;
   size_t k = 0;
   for (auto _ : state) {
     const Case& c = cases[k++ % cases.size()];
@@ -92,12 +82,14 @@ void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subse
       us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     }
     slsqp += r.status == hf::FilterStatus::kSolved && r.iterations > 0;
+    active += r.status == hf::FilterStatus::kSolved && r.stage != hf::FilterStage::kFastPath;
     infeasible += r.status != hf::FilterStatus::kSolved;
     ++solves;
   }
   if (us.empty()) return;
   report_times(state, us);
   state.counters["slsqp_frac"] = static_cast<double>(slsqp) / solves;
+  state.counters["active_frac"] = static_cast<double>(active) / solves;
   state.counters["infeasible_frac"] = static_cast<double>(infeasible) / solves;
 }
 
@@ -115,6 +107,19 @@ void BM_FilterHoMrCbfActive(benchmark::State& state) {
 }
 void BM_FilterHoMrCbfSmallEps(benchmark::State& state) {
   run(state, cfg::FilterType::kHoMrCbf, 0.2, Subset::kAll);
+}
+// filter.solver: exact on the same estimates.
+void BM_FilterHocbfExact(benchmark::State& state) {
+  run(state, cfg::FilterType::kHocbf, 0.0, Subset::kAll, hf::FilterSolver::kExact);
+}
+void BM_FilterHocbfActiveExact(benchmark::State& state) {
+  run(state, cfg::FilterType::kHocbf, 0.0, Subset::kActiveFeasible, hf::FilterSolver::kExact);
+}
+void BM_FilterHoMrCbfExact(benchmark::State& state) {
+  run(state, cfg::FilterType::kHoMrCbf, 1.0, Subset::kAll, hf::FilterSolver::kExact);
+}
+void BM_FilterHoMrCbfActiveExact(benchmark::State& state) {
+  run(state, cfg::FilterType::kHoMrCbf, 1.0, Subset::kActiveFeasible, hf::FilterSolver::kExact);
 }
 
 void BM_CascadeOneInput(benchmark::State& state) {
@@ -169,4 +174,8 @@ BENCHMARK(BM_FilterHocbfActive);
 BENCHMARK(BM_FilterHoMrCbf);
 BENCHMARK(BM_FilterHoMrCbfActive);
 BENCHMARK(BM_FilterHoMrCbfSmallEps);
+BENCHMARK(BM_FilterHocbfExact);
+BENCHMARK(BM_FilterHocbfActiveExact);
+BENCHMARK(BM_FilterHoMrCbfExact);
+BENCHMARK(BM_FilterHoMrCbfActiveExact);
 BENCHMARK(BM_CascadeOneInput);

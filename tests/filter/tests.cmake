@@ -6,6 +6,7 @@ hocbf_add_test(test_filter
   filter/test_error_bounds.cpp
   filter/test_bisection_ends.cpp
   filter/test_validate_large_numbers.cpp
-  filter/test_condition_solver.cpp)
+  filter/test_condition_solver.cpp
+  filter/test_exact_projection.cpp)
 # Its own program: it replaces the global operator new.
 hocbf_add_test(test_filter_alloc filter/test_condition_solver_alloc.cpp)

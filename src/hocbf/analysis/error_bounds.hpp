@@ -7,7 +7,14 @@
 //   eps_feasible  the exact bound: the largest eps for which some input in the
 //                 box satisfies every barrier's condition
 // Both use the Lipschitz constants for the eps in question (the scenario's
-// filter.lipschitz.mode), so both are fixed points found by bisection.
+// filter.lipschitz.mode), so both are fixed points of a search over eps. The
+// answer is defined by a bisection of [0, eps_max] (the largest end of its
+// last feasible bracket); the default search reaches the same answer with far
+// fewer evaluations: Brent's method on the continuous quantity behind the
+// predicate (the largest smallest margin, or bound(eps) - eps) brackets the
+// threshold, and the bisection is then replayed, evaluating only the midpoints
+// the bracket does not decide. For a predicate that holds up to a threshold
+// and fails after it, the two give the same double.
 #include <optional>
 
 #include "hocbf/filter/filter_problem.hpp"
@@ -15,11 +22,16 @@
 
 namespace hocbf::analysis {
 
+/// How the threshold is searched for: kBrent (the default) or the plain
+/// bisection it reproduces (kept as the reference).
+enum class ThresholdSearch { kBrent, kBisection };
+
 struct BisectionSettings {
   double eps_max = 10.0;  ///< m, upper end of the search (returned when still feasible there)
   /// m, the bracket width at which bisection stops (it also stops when the
   /// bracket is two adjacent doubles, so any tolerance, even 0, ends)
   double tolerance = 1e-6;
+  ThresholdSearch search = ThresholdSearch::kBrent;
 };
 
 /// Proposition 2 for barrier i at the true state x: the largest eps with

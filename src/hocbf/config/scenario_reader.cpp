@@ -662,6 +662,8 @@ void read_filter(MapReader& r, const model::System& sys, FilterConfig& f) {
   if (t >= 0) f.type = filter::filter_types()[static_cast<std::size_t>(t)].type;
   r.number("epsilon", f.epsilon, kNonNegative);
   r.boolean("allow_unsafe_start", f.allow_unsafe_start);
+  const int solver = r.choice("solver", {"slsqp", "exact"});
+  if (solver >= 0) f.solver = static_cast<filter::FilterSolver>(solver);
   r.number("tolerance", f.tolerance, kPositive);
   r.integer("max_iterations", f.max_iterations, rules::kSolverIterations);
   const int inf = r.choice("on_infeasible", {"least_violation", "performance", "brake"});

@@ -40,7 +40,7 @@ class BarrierSafetyFilterT final : public SafetyFilter {
       : sys_(sys),
         problem_(sys, barriers, settings, bounds, probe_center),
         cascade_(problem_.barrier_count(), problem_.lower(), problem_.upper(), settings.tolerance,
-                 settings.max_iterations),
+                 settings.max_iterations, settings.solver),
         conditions_(static_cast<size_t>(problem_.barrier_count())),
         eps_(problem_.filter_epsilon()),
         on_infeasible_(settings.on_infeasible),

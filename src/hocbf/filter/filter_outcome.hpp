@@ -17,7 +17,8 @@ enum class FilterStage {
   kPassThrough,      ///< filter.type none: u_perf clipped to the box, no condition evaluated
   kNotFinite,        ///< the estimate, u_perf or a condition was not finite (kFailed)
   kFastPath,         ///< clip(u_perf) satisfies every condition: it is the optimum, no solve
-  kExactProjection,  ///< NU = 1: the projection onto an interval, in closed form
+  kExactProjection,  ///< the exact projection: NU = 1 onto an interval in closed form; NU = 2
+                     ///< with filter.solver: exact, the active-set solve (exact_projection.hpp)
   kWarmProjection,   ///< SLSQP from the warm start (the previous solution, else clip(u_perf))
   kColdProjection,   ///< SLSQP from clip(u_perf) after the warm run stopped uncertified
   kLeastViolation,   ///< the least-violation input itself (polished): the feasible set is

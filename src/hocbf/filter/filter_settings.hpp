@@ -11,6 +11,12 @@ namespace hocbf::filter {
 
 enum class OnInfeasible { kLeastViolation, kPerformance, kBrake };
 
+/// filter.solver: how the projection with an active condition is solved.
+/// kSlsqp: NLopt SLSQP with the norm constraint, the design's default;
+/// kExact: the exact active-set solve (exact_projection.hpp), for systems of
+/// at most kExactMaxInputDim inputs. One input is exact either way.
+enum class FilterSolver { kSlsqp, kExact };
+
 struct FilterSettings {
   FilterType type = FilterType::kNone;
   barrier::ClassKSettings class_k;
@@ -20,6 +26,7 @@ struct FilterSettings {
   bool allow_unsafe_start = false;
   robust::LipschitzSettings lipschitz;
   OnInfeasible on_infeasible = OnInfeasible::kLeastViolation;
+  FilterSolver solver = FilterSolver::kSlsqp;
   double tolerance = 1e-10;  ///< SLSQP tolerance on u
   int max_iterations = 200;
 };

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "hocbf/filter/exact_projection.hpp"
 #include "hocbf/value_rules.hpp"
 
 namespace hocbf::filter {
@@ -83,7 +84,7 @@ bool check_robust_settings(const FilterSettings& f, int state_dim, Diagnostics& 
 
 }  // namespace
 
-bool check_filter_settings(const FilterSettings& f, int state_dim, Diagnostics& d) {
+bool check_filter_settings(const FilterSettings& f, int state_dim, int input_dim, Diagnostics& d) {
   const FilterTypeInfo& info = filter_type_info(f.type);
   const bool robust = info.robust;
   const std::string type = info.name;
@@ -104,6 +105,13 @@ bool check_filter_settings(const FilterSettings& f, int state_dim, Diagnostics& 
     d.error("filter.max_iterations",
             std::to_string(f.max_iterations) + " SLSQP evaluations is out of range",
             rules::kSolverIterations.expected());
+    ok = false;
+  }
+  if (f.solver == FilterSolver::kExact && input_dim > kExactMaxInputDim) {
+    d.error("filter.solver",
+            "`exact` solves systems of 1 to " + std::to_string(kExactMaxInputDim) +
+                " inputs, this one has " + std::to_string(input_dim),
+            "slsqp");
     ok = false;
   }
   if (robust) ok = check_robust_settings(f, state_dim, d) && ok;

@@ -11,8 +11,9 @@
 namespace hocbf::filter {
 
 
-/// Checks F for a system of STATE_DIM states; false (with the errors in D)
-/// when a rule is broken. Warns when epsilon is set but unused.
-bool check_filter_settings(const FilterSettings& f, int state_dim, Diagnostics& d);
+/// Checks F for a system of STATE_DIM states and INPUT_DIM inputs; false
+/// (with the errors in D) when a rule is broken. Warns when epsilon is set but
+/// unused.
+bool check_filter_settings(const FilterSettings& f, int state_dim, int input_dim, Diagnostics& d);
 
 }  // namespace hocbf::filter

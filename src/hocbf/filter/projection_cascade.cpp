@@ -4,14 +4,24 @@
 #include <cmath>
 #include <limits>
 
+#include <stdexcept>
+#include <string>
+
+#include "hocbf/filter/exact_projection.hpp"
 #include "hocbf/filter/interval_solutions.hpp"
 
 namespace hocbf::filter {
 
 template <int NU>
 ProjectionCascade<NU>::ProjectionCascade(int barrier_count, const Vec& lo, const Vec& hi,
-                                         double xtol, int max_evaluations)
-    : solver_(barrier_count, lo, hi, xtol, max_evaluations) {}
+                                         double xtol, int max_evaluations,
+                                         FilterSolver solver)
+    : solver_(barrier_count, lo, hi, xtol, max_evaluations), projection_solver_(solver) {
+  if (solver == FilterSolver::kExact && NU > kExactMaxInputDim) {
+    throw std::invalid_argument("ProjectionCascade: the exact solver covers at most " +
+                                std::to_string(kExactMaxInputDim) + " inputs");
+  }
+}
 
 template <int NU>
 CascadeResult<NU> ProjectionCascade<NU>::solve(const Condition* c, double eps, const Vec& u_perf,
@@ -66,6 +76,42 @@ CascadeResult<NU> ProjectionCascade<NU>::solve(const Condition* c, double eps, c
     }
     return res;
   } else {
+    if constexpr (NU == 2) {
+      if (projection_solver_ == FilterSolver::kExact) {
+        const ExactProjectionResult exact =
+            exact_projection(c, s.barrier_count(), eps, u_perf, s.lo(), s.hi());
+        if (exact.feasible) {
+          if (s.min_margin(c, eps, exact.u) >= -kTol &&
+              s.satisfies_kkt(c, eps, u_perf, exact.u)) {
+            res.u = exact.u;
+            res.status = FilterStatus::kSolved;
+            res.stage = FilterStage::kExactProjection;
+            return res;
+          }
+          // Not certified (rounding at a degenerate point): SLSQP decides below.
+        } else {
+          // The enumeration is complete: no input in the box satisfies every
+          // margin. Within the tolerance the feasible set may still be the
+          // least-violation input (as in the SLSQP cascade).
+          const Run least = s.maximize_min_margin(c, eps, u_box);
+          res.iterations = least.evaluations;
+          res.u = least.u;
+          if (least.solver_error) {
+            res.status = FilterStatus::kFailed;
+            res.stage = FilterStage::kProvenInfeasible;
+          } else if (least.min_margin >= -kTol) {
+            res.u = s.polish(c, eps, u_perf, least.u);
+            if (s.min_margin(c, eps, res.u) < -kTol) res.u = least.u;
+            res.status = FilterStatus::kSolved;
+            res.stage = FilterStage::kLeastViolation;
+          } else {
+            res.status = FilterStatus::kInfeasible;
+            res.stage = FilterStage::kProvenInfeasible;
+          }
+          return res;
+        }
+      }
+    }
     if (s.certainly_infeasible(c, eps)) {
       // Some barrier cannot be satisfied anywhere in the box (exact per
       // barrier): no SLSQP run can succeed, go straight to the fallback.

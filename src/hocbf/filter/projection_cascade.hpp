@@ -11,6 +11,12 @@
 //                   (exact projection); if that is empty the exact least-violation
 //                   input, solved when its smallest margin is >= -1e-8 (least
 //                   violation), else proven infeasible. No SLSQP.
+//   exact (NU = 2)  filter.solver: exact: the exact active-set solve
+//                   (exact_projection.hpp), KKT-certified (exact projection); when
+//                   it finds no feasible input, the least-violation input: solved
+//                   when its smallest margin is >= -1e-8 (least violation), else
+//                   proven infeasible. An uncertified answer (never seen) goes on
+//                   to SLSQP below.
 //   NU >= 2         proven infeasible when some barrier alone cannot hold in the box;
 //                   else SLSQP from the warm start (warm projection); from clip(u_perf)
 //                   when the warm run ended feasible but uncertified (cold projection);
@@ -23,6 +29,7 @@
 // KKT-certified end beats an uncertified one, then the lower objective wins.
 #include "hocbf/filter/condition_solver.hpp"
 #include "hocbf/filter/filter_outcome.hpp"
+#include "hocbf/filter/filter_settings.hpp"
 
 namespace hocbf::filter {
 
@@ -44,9 +51,10 @@ class ProjectionCascade {
   using Condition = BarrierConditionT<NU>;
 
   /// As ConditionSolverT: barrier_count conditions, the box, SLSQP tolerance
-  /// and evaluation limit.
+  /// and evaluation limit; the projection solver (kExact needs NU <=
+  /// kExactMaxInputDim, std::invalid_argument otherwise).
   ProjectionCascade(int barrier_count, const Vec& lo, const Vec& hi, double xtol,
-                    int max_evaluations);
+                    int max_evaluations, FilterSolver solver = FilterSolver::kSlsqp);
 
   /// One solve. `conditions` holds barrier_count() entries; `warm_start` is
   /// the previous solution, or null for none (then SLSQP starts from
@@ -55,11 +63,13 @@ class ProjectionCascade {
                           const Vec* warm_start);
 
   int barrier_count() const { return solver_.barrier_count(); }
+  FilterSolver projection_solver() const { return projection_solver_; }
   ConditionSolverT<NU>& solver() { return solver_; }
   const ConditionSolverT<NU>& solver() const { return solver_; }
 
  private:
   ConditionSolverT<NU> solver_;
+  FilterSolver projection_solver_;
 };
 
 }  // namespace hocbf::filter

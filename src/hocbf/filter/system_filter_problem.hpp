@@ -170,8 +170,32 @@ class SystemFilterProblem final : public FilterProblem {
     }
   }
 
+  /// The error-bound searches ask this for one x_hat at many eps: the
+  /// eps-independent terms (F and G, the derivative chain) are kept from the
+  /// previous call with the same x_hat (bit for bit), and only the Lipschitz
+  /// constants are recomputed.
   Feasibility feasibility(const StateVector& x_hat, double eps) override {
-    conditions(StateFixed(x_hat), eps, scratch_.data());
+    const StateFixed xs = x_hat;
+    if (!(feasibility_cached_ && (xs.array() == feasibility_x_.array()).all())) {
+      for (int i = 0; i < barrier_count(); ++i) {
+        const auto c = chain(i).condition(xs);
+        scratch_[static_cast<size_t>(i)].F = c.F;
+        scratch_[static_cast<size_t>(i)].G = c.G;
+      }
+      feasibility_x_ = xs;
+      feasibility_cached_ = xs.allFinite();
+    }
+    for (int i = 0; i < barrier_count(); ++i) {
+      Condition& b = scratch_[static_cast<size_t>(i)];
+      if (eps != 0.0) {
+        const auto l = lipschitz_fixed(i, xs, eps);
+        b.l_sum = l.l_sum;
+        b.l_g = l.l_g;
+      } else {
+        b.l_sum = 0.0;
+        b.l_g = 0.0;
+      }
+    }
     const auto run = solver_->maximize_min_margin(scratch_.data(), eps, InputFixed::Zero());
     Feasibility out;
     out.u = run.u;
@@ -192,6 +216,8 @@ class SystemFilterProblem final : public FilterProblem {
   double filter_eps_ = 0.0;
   std::unique_ptr<Solver> solver_;
   std::vector<Condition> scratch_;
+  StateFixed feasibility_x_ = StateFixed::Zero();  ///< the x_hat whose F, G scratch_ holds
+  bool feasibility_cached_ = false;
 };
 
 }  // namespace hocbf::filter

@@ -63,7 +63,7 @@ void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
   const std::string type = info.name;
   const bool robust = info.robust;
   const bool first_order = info.first_order;
-  if (!check_filter_settings(f, Sys::kStateDim, d)) return;  // the chain needs valid settings
+  if (!check_filter_settings(f, Sys::kStateDim, Sys::kInputDim, d)) return;  // the chain needs valid settings
 
   using Problem = SystemFilterProblem<Sys>;
   const barrier::ClassK k(f.class_k);

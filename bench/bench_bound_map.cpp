@@ -5,6 +5,9 @@
 // p = 1.5, analytic constants, tolerance 1e-6 m). The cells cycle over the
 // map's grid, coarsened to 41 x 41, skipping those inside the obstacle; the
 // counters give the median and 99th percentile of a cell in microseconds.
+// The *Bisection variants run the plain bisection (ThresholdSearch::kBisection)
+// that the default search (Brent's bracket, then the bisection replayed)
+// reproduces to the bit.
 //
 //   build/bin/bench_bound_map
 #include <benchmark/benchmark.h>
@@ -44,14 +47,15 @@ std::vector<hocbf::State> cells(const hocbf::config::Scenario& s, int count) {
   return out;
 }
 
-void run(benchmark::State& state, Part part) {
+void run(benchmark::State& state, Part part,
+         ha::ThresholdSearch search = ha::ThresholdSearch::kBrent) {
   const hocbf::config::Scenario scenario =
       hocbf::sim::load_scenario(HOCBF_SOURCE_DIR "/configs/paper/fig4a_bound_map.yaml", {})
           .scenario;
   const auto problem_owner = hocbf::systems::make_filter_problem(scenario);
   hocbf::filter::FilterProblem& problem = *problem_owner;
   const ha::BisectionSettings settings{scenario.bound_map.eps_max,
-                                       scenario.bound_map.eps_tolerance};
+                                       scenario.bound_map.eps_tolerance, search};
   const std::vector<hocbf::State> xs = cells(scenario, 41);
   std::vector<double> us;
   us.reserve(1 << 20);
@@ -77,9 +81,18 @@ void run(benchmark::State& state, Part part) {
 void BM_BoundMapCell(benchmark::State& state) { run(state, Part::kBoth); }
 void BM_EpsProp2(benchmark::State& state) { run(state, Part::kProp2); }
 void BM_EpsFeasible(benchmark::State& state) { run(state, Part::kFeasible); }
+// The plain bisection the default search reproduces (the reference).
+void BM_BoundMapCellBisection(benchmark::State& state) {
+  run(state, Part::kBoth, ha::ThresholdSearch::kBisection);
+}
+void BM_EpsFeasibleBisection(benchmark::State& state) {
+  run(state, Part::kFeasible, ha::ThresholdSearch::kBisection);
+}
 
 }  // namespace
 
 BENCHMARK(BM_BoundMapCell);
 BENCHMARK(BM_EpsProp2);
 BENCHMARK(BM_EpsFeasible);
+BENCHMARK(BM_BoundMapCellBisection);
+BENCHMARK(BM_EpsFeasibleBisection);

@@ -162,8 +162,8 @@ void print(const std::string& what, const Tally& t) {
 }  // namespace
 
 TEST(ExactProjection, GoldenFilterStatesAgreeWithSlsqp) {
-  const auto rows =
-      hocbf::io::read_filter_states(HOCBF_SOURCE_DIR "/tests/regression/fixtures/filter_states.csv");
+  const auto rows = hocbf::io::read_filter_states(HOCBF_SOURCE_DIR
+                                                  "/tests/regression/fixtures/filter_states.csv");
   ASSERT_EQ(rows.size(), 80u);
   for (const char* file : {"fig1_hocbf", "fig2_homrcbf"}) {
     const cfg::Scenario s =
@@ -186,10 +186,10 @@ TEST(ExactProjection, GoldenFilterStatesAgreeWithSlsqp) {
 
 TEST(ExactProjection, BenchmarkStatesAgreeWithSlsqp) {
   const auto cases = hocbf::bench::filter_bench_cases(4096);
-  for (const auto& [type, eps] : std::vector<std::pair<cfg::FilterType, double>>{
-           {cfg::FilterType::kHocbf, 0.0},
-           {cfg::FilterType::kHoMrCbf, 1.0},
-           {cfg::FilterType::kHoMrCbf, 0.2}}) {
+  for (const auto& [type, eps] :
+       std::vector<std::pair<cfg::FilterType, double>>{{cfg::FilterType::kHocbf, 0.0},
+                                                       {cfg::FilterType::kHoMrCbf, 1.0},
+                                                       {cfg::FilterType::kHoMrCbf, 0.2}}) {
     cfg::Scenario s;
     s.filter.type = type;
     s.filter.epsilon = eps;

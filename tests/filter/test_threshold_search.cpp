@@ -25,8 +25,8 @@ struct GridResult {
   double max_difference = 0.0;
 };
 
-GridResult compare_on_grid(const std::string& file, const std::vector<std::string>& sets,
-                           int count, double tolerance) {
+GridResult compare_on_grid(const std::string& file, const std::vector<std::string>& sets, int count,
+                           double tolerance) {
   const auto s = hocbf::sim::load_scenario(file, sets).scenario;
   const auto owner = hocbf::systems::make_filter_problem(s);
   hf::FilterProblem& problem = *owner;

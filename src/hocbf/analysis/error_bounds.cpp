@@ -123,7 +123,8 @@ double threshold(Eval eval, const BisectionSettings& s) {
   const Probe pmax = eval(s.eps_max);
   if (pmax.holds) return s.eps_max;
   if (s.search == ThresholdSearch::kBisection) {
-    return bisect(eval, [](double) { return -1; }, 0.0, s.eps_max, s);
+    return bisect(
+        eval, [](double) { return -1; }, 0.0, s.eps_max, s);
   }
   // Brent to a bracket narrower than the bisection's last one, then the
   // bisection replayed with the bracket deciding the midpoints outside it.

@@ -122,6 +122,61 @@ TEST(Conformance, EveryBarrierKindIsCovered) {
   }
 }
 
+// f and g of every system against finite differences: x' = f + g u (one
+// evaluation against the other), g = d x'/du, and the dual-number derivative
+// along a direction (the MPC's adjoint and the integrator use it) against a
+// central difference of x'.
+TEST(Conformance, DynamicsMatchFiniteDifferencesOnEverySystem) {
+  for (const auto& c : cases()) {
+    const cfg::Scenario s = load(c.base + "obstacles: []\n");
+    const hocbf::model::System& system = s.system_model();
+    const int n = system.state_dim(), m = system.input_dim();
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> frac(0.0, 1.0), unit(-1.0, 1.0);
+    for (int trial = 0; trial < 25; ++trial) {
+      const StateVector x = near(s.initial_state, rng, 2.0);
+      InputVector u(m);
+      for (int j = 0; j < m; ++j) {
+        u(j) = s.input_bounds.lo(j) + frac(rng) * (s.input_bounds.hi(j) - s.input_bounds.lo(j));
+      }
+      const StateVector xdot = field(system, x, u);
+      StateVector f(n);
+      system.drift(x.data(), f.data());
+      std::vector<double> g(static_cast<size_t>(n * m));
+      system.input_matrix(x.data(), g.data());
+      for (int i = 0; i < n; ++i) {
+        double fgu = f(i);
+        for (int j = 0; j < m; ++j) fgu += g[static_cast<size_t>(j * n + i)] * u(j);
+        EXPECT_NEAR(xdot(i), fgu, 1e-12 * (1.0 + std::abs(xdot(i)))) << c.type << " f + g u";
+      }
+      // The field is affine in u: a central difference in u_j is g's column j
+      // up to rounding (step scaled to the input's range).
+      for (int j = 0; j < m; ++j) {
+        const double d = 1e-3 * (s.input_bounds.hi(j) - s.input_bounds.lo(j));
+        InputVector up = u, dn = u;
+        up(j) += d;
+        dn(j) -= d;
+        const StateVector col = (field(system, x, up) - field(system, x, dn)) / (2.0 * d);
+        for (int i = 0; i < n; ++i) {
+          const double gij = g[static_cast<size_t>(j * n + i)];
+          EXPECT_NEAR(col(i), gij, 1e-7 * (1.0 + std::abs(gij))) << c.type << " g col " << j;
+        }
+      }
+      StateVector v(n);
+      for (int i = 0; i < n; ++i) v(i) = unit(rng);
+      StateVector jvp(n);
+      system.dynamics_jvp(x.data(), u.data(), v.data(), jvp.data());
+      const double d = 1e-6;
+      const StateVector fd =
+          (field(system, StateVector(x + d * v), u) - field(system, StateVector(x - d * v), u)) /
+          (2.0 * d);
+      for (int i = 0; i < n; ++i) {
+        EXPECT_NEAR(jvp(i), fd(i), 1e-6 * (1.0 + std::abs(fd(i)))) << c.type << " jvp " << i;
+      }
+    }
+  }
+}
+
 TEST(Conformance, CvodeAgreesWithFineRk4OnEverySystem) {
   for (const auto& c : cases()) {
     const cfg::Scenario s = load(c.base + "obstacles: []\n");

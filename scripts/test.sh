@@ -31,7 +31,9 @@ if [ "${1:-}" = "--sanitize" ]; then
 fi
 build_log="$(mktemp)"
 trap 'rm -f "$build_log"' EXIT
-"$root/scripts/build.sh" 2>&1 | tee "$build_log"
+# The benchmarks are not part of the suite (scripts/bench.sh builds and runs
+# them): leaving them out keeps the suite's build in its time budget.
+"$root/scripts/build.sh" -DHOCBF_BUILD_BENCH=OFF 2>&1 | tee "$build_log"
 build="${BUILD_DIR:-$root/build}"
 cd "$build"
 status=0

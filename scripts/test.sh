@@ -16,7 +16,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   # -O1 -g1 (line tables only): the sanitizers' reports keep file and line,
   # and each file compiles in half the CPU time of -O2 -g (25.8 s against
-  # 12.5 s for filter/condition_solver.cpp), which keeps .ci/run in budget.
+  # 12.5 s for filter/condition_solver.cpp).
   BUILD_DIR="$build" "$root/scripts/build.sh" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DHOCBF_SANITIZE=ON -DHOCBF_BUILD_BENCH=OFF
   cd "$build"

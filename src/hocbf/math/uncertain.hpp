@@ -52,9 +52,9 @@ struct Uncertain {
   friend Uncertain operator/(const Uncertain& a, const Uncertain& b) {
     const double r = a.v / b.v;
     const double margin = std::abs(b.v) - b.e;  // |exact b| >= margin
-    const double e =
+    const double error =
         margin > 0.0 ? (a.e + std::abs(r) * b.e) / margin : std::numeric_limits<double>::infinity();
-    return {r, e + kU * std::abs(r)};
+    return {r, error + kU * std::abs(r)};
   }
   // Comparisons look at the value only (branches pick a piece, as for Dual).
   friend bool operator<(const Uncertain& a, const Uncertain& b) { return a.v < b.v; }

@@ -26,7 +26,8 @@ if [ "${1:-}" = "--sanitize" ]; then
   echo "sanitize: not run here: label study (StudyRandomBias.*, in the normal suite);" \
     "skipped by design, since they replace operator new or malloc, which ASan owns:" \
     "test_control_alloc, test_closed_loop_alloc, test_sim_no_allocation," \
-    "SafetyFilter.NoHeapAllocationInOurSolvePath"
+    "SafetyFilter.NoHeapAllocationInOurSolvePath, StreamingAllocation.*;" \
+    "since ASan's shadow memory is the resident memory they measure: CliMemory.*"
   exit 0
 fi
 build_log="$(mktemp)"

@@ -16,10 +16,10 @@
 #include <chrono>
 #include <vector>
 
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace {
 
@@ -54,8 +54,8 @@ void run(benchmark::State& state, Part part,
           .scenario;
   const auto problem_owner = hocbf::systems::make_filter_problem(scenario);
   hocbf::filter::FilterProblem& problem = *problem_owner;
-  const ha::BisectionSettings settings{scenario.bound_map.eps_max,
-                                       scenario.bound_map.eps_tolerance, search};
+  const ha::BisectionSettings settings{scenario.bound_map.eps_max, scenario.bound_map.eps_tolerance,
+                                       search};
   const std::vector<hocbf::State> xs = cells(scenario, 41);
   std::vector<double> us;
   us.reserve(1 << 20);

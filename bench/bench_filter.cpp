@@ -23,8 +23,8 @@
 
 #include "filter_bench_cases.hpp"
 #include "hocbf/filter/projection_cascade.hpp"
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace cfg = hocbf::config;
 namespace hf = hocbf::filter;

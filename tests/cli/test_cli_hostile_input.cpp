@@ -79,9 +79,10 @@ TEST_F(CliHostileInput, AOneByteCommaDoesNotHangAnyYamlRead) {
 
 TEST_F(CliHostileInput, QuotedNewlinesAndControlBytesAreEscaped) {
   write_text(dir_ / "n.yaml", "filter: {type: \"ho\\ncbf\"}\n");
-  EXPECT_EQ(expect_one_line("validate n.yaml"),
-            "n.yaml:1:16: filter.type: unknown value the quoted string 'ho\\ncbf' (one of none, cbf, "
-            "hocbf, mr-cbf, ho-mr-cbf)\n");
+  EXPECT_EQ(
+      expect_one_line("validate n.yaml"),
+      "n.yaml:1:16: filter.type: unknown value the quoted string 'ho\\ncbf' (one of none, cbf, "
+      "hocbf, mr-cbf, ho-mr-cbf)\n");
   // So may an override's value, and its key (a real newline in the argument).
   const std::string set = expect_one_line("validate s.yaml --set 'filter.type=\"a\\nb\"'");
   EXPECT_NE(set.find("unknown value the quoted string 'a\\nb'"), std::string::npos) << set;

@@ -108,8 +108,7 @@ TEST_F(CliSweep, MergeNamesTheReasonAShardCannotBeRead) {
   std::filesystem::create_directories(dir_ / "shard0" / "sweep.csv");
   r = run_cli("merge shard0 -o merged", dir_);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("shard0/sweep.csv:1:1: (file): is a directory"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("shard0/sweep.csv:1:1: (file): is a directory"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "merged"));
 }
 

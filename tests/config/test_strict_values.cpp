@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/config/scenario_reader.hpp"
 #include "hocbf/config/value_rules.hpp"
 #include "hocbf/config/yaml_document.hpp"
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace hocbf::config {
 namespace {

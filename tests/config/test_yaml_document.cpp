@@ -83,9 +83,10 @@ std::string read_errors(const std::string& text, const std::string& name = "t.ya
 TEST(YamlDocument, EchoedValuesAndKeysStayOnOneLine) {
   // A quoted value holding a newline: one line, the newline written as \n.
   const std::string value = read_errors("filter: {type: \"ho\\ncbf\"}\n");
-  EXPECT_EQ(value,
-            "t.yaml:1:16: filter.type: unknown value the quoted string 'ho\\ncbf' (one of none, cbf, "
-            "hocbf, mr-cbf, ho-mr-cbf)");
+  EXPECT_EQ(
+      value,
+      "t.yaml:1:16: filter.type: unknown value the quoted string 'ho\\ncbf' (one of none, cbf, "
+      "hocbf, mr-cbf, ho-mr-cbf)");
   // Control bytes in a key (a terminal escape) and a carriage return.
   const std::string key = read_errors("filter: {\"ep\\esilon\": 1}\n\"a\\rb\": 2\n");
   EXPECT_EQ(std::count(key.begin(), key.end(), '\n'), 1) << key;

@@ -5,12 +5,12 @@
 #include <random>
 
 #include "closed_loop.hpp"
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/control/go_to_goal_controller.hpp"
 #include "hocbf/control/mpc_algorithm.hpp"
 #include "hocbf/control/mpc_controller.hpp"
 #include "hocbf/control/performance_controller.hpp"
+#include "hocbf/systems/system_registry.hpp"
 #include "recommended_weights.hpp"
 
 namespace hocbf::control {

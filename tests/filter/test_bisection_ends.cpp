@@ -63,7 +63,7 @@ TEST(BisectionEnds, ToleranceBelowTheSpacingOfDoublesStillEnds) {
     const ha::BisectionSettings fine{10.0, tolerance};
     EXPECT_TRUE(finishes_within(20.0, [&] {
       const auto p_owner = hocbf::systems::make_filter_problem(paper_map());
-  hf::FilterProblem& p = *p_owner;
+      hf::FilterProblem& p = *p_owner;
       (void)ha::eps_feasible(p, kCell, fine);
       (void)ha::eps_prop2(p, kCell, fine);
     })) << "the bisection did not end";

@@ -7,9 +7,9 @@
 #include <random>
 
 #include "../support/unicycle_filter.hpp"
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace ha = hocbf::analysis;
 namespace hf = hocbf::filter;

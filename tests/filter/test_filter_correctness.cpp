@@ -7,9 +7,9 @@
 #include <random>
 
 #include "../support/unicycle_filter.hpp"
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/barrier_safety_filter.hpp"
 #include "hocbf/filter/filter_problem.hpp"
+#include "hocbf/systems/system_registry.hpp"
 #include "reference_projection.hpp"
 
 namespace hf = hocbf::filter;

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace hf = hocbf::filter;
 namespace cfg = hocbf::config;

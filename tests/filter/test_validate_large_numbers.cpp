@@ -9,8 +9,8 @@
 
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/filter/filter_problem.hpp"
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace hf = hocbf::filter;
 namespace cfg = hocbf::config;

@@ -76,12 +76,11 @@ void check_plan(const hocbf::sweep::SweepFile& sweep, const hocbf::sweep::SweepP
     // Planning checked each point as its first replicate; every run of an
     // accepted plan must then expand without error (only the seed differs).
     sweep::PlannedRun full;
-    fuzz::expect_input_errors_only([&] { full = plan.runs[i]; },
-                                   [&](const std::string& message) {
-                                     fuzz::fail("run " + std::to_string(i) +
-                                                    " of an accepted plan is refused",
-                                                message);
-                                   });
+    fuzz::expect_input_errors_only(
+        [&] { full = plan.runs[i]; },
+        [&](const std::string& message) {
+          fuzz::fail("run " + std::to_string(i) + " of an accepted plan is refused", message);
+        });
     if (full.index != static_cast<int>(i) || full.values != expected_values(sweep, i) ||
         plan.runs.values(i) != full.values || full.scenario.sensing.seed != full.seed) {
       fuzz::fail("run " + std::to_string(i) + " is not the run the documented order gives", text);
@@ -120,6 +119,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const sweep::SweepPlan plan = sweep::plan_sweep(sweep);
         check_plan(sweep, plan, text);
       },
-      [&](const std::string& message) { fuzz::check_message(message, {kFile, kBase}); });
+      [&](const std::string& message) {
+        fuzz::check_message(message, {kFile, kBase});
+      });
   return 0;
 }

@@ -3,10 +3,9 @@
 // input box, and the MPC's prediction model against CVODE.
 #include <gtest/gtest.h>
 
-#include "../support/unicycle_fixtures.hpp"
-
 #include <cmath>
 
+#include "../support/unicycle_fixtures.hpp"
 #include "hocbf/control/rk4.hpp"
 #include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"

@@ -6,8 +6,8 @@
 
 #include "hocbf/errors.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
-#include "hocbf/systems/system_registry.hpp"
 #include "hocbf/sensing/worst_case.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace hocbf::sensing {
 namespace {
@@ -94,7 +94,8 @@ TEST(SensingModel, RandomBiasDirectionsCoverTheCircle) {
 
 TEST(SensingModel, UniformBallStaysInsideTheBall) {
   const double magnitude = 0.4;
-  auto m = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kUniformBall, magnitude, 3));
+  auto m =
+      hocbf::systems::make_sensing_model(scenario(SensingErrorType::kUniformBall, magnitude, 3));
   const auto xs = walk(2000);
   Vec2 previous = Vec2::Constant(1e9);
   int repeats = 0;
@@ -110,7 +111,8 @@ TEST(SensingModel, UniformBallStaysInsideTheBall) {
 
 TEST(SensingModel, UniformBallMeanRadiusIsTwoThirds) {
   const double magnitude = 2.5;
-  auto m = hocbf::systems::make_sensing_model(scenario(SensingErrorType::kUniformBall, magnitude, 17));
+  auto m =
+      hocbf::systems::make_sensing_model(scenario(SensingErrorType::kUniformBall, magnitude, 17));
   const State x(3.0, -4.0, 1.0, 0.2);
   const int n = 100000;
   double sum = 0.0;

@@ -2,11 +2,10 @@
 // re-initialisation over many periods, and the failure paths.
 #include <gtest/gtest.h>
 
-#include "../support/unicycle_fixtures.hpp"
-
 #include <cmath>
 #include <string>
 
+#include "../support/unicycle_fixtures.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
 
@@ -57,7 +56,8 @@ TEST(CvodeIntegrator, MatchesClosedFormWithZeroTurnRate) {
 TEST(CvodeIntegrator, ManyReInitialisedPeriodsStayAccurate) {
   // 20000 periods of 0.05 s: the solver is created once and re-initialised each
   // time; the chained result must still follow the closed form.
-  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(), hocbf::testing::circles({config::Obstacle{{100.0, 100.0}, 1.0}}));
+  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(),
+                        hocbf::testing::circles({config::Obstacle{{100.0, 100.0}, 1.0}}));
   const Input u(0.001, 0.2);
   const State x_start(0.0, 0.0, 1.0, 0.0);
   State x = x_start;
@@ -82,7 +82,8 @@ TEST(CvodeIntegrator, ManyReInitialisedPeriodsStayAccurate) {
 }
 
 TEST(CvodeIntegrator, ZeroLengthSegmentReturnsTheInitialState) {
-  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(), hocbf::testing::circles({config::Obstacle{{5.0, 0.0}, 1.0}}));
+  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(),
+                        hocbf::testing::circles({config::Obstacle{{5.0, 0.0}, 1.0}}));
   const State x0(0.0, 0.0, 1.0, 0.0);
   const auto& r = integ.advance(1.0, 1.0, x0, Input(1.0, 1.0));
   EXPECT_EQ(r.x_end, x0);
@@ -110,18 +111,21 @@ TEST(CvodeIntegrator, NonPositiveStepBudgetIsRejected) {
   // CVODE itself would quietly use 500 steps instead.
   config::SimulationConfig sim;
   sim.max_internal_steps = 0;
-  EXPECT_THROW(CvodeIntegrator(sim, hocbf::testing::unicycle(), hocbf::testing::circles({})), RuntimeFailure);
+  EXPECT_THROW(CvodeIntegrator(sim, hocbf::testing::unicycle(), hocbf::testing::circles({})),
+               RuntimeFailure);
 }
 
 TEST(CvodeIntegrator, StepBudgetCountsTheWholePeriodAcrossRootReturns) {
   // Every root return starts a new CVode call; the budget must still be per period.
   config::SimulationConfig sim;
-  CvodeIntegrator unlimited(sim, hocbf::testing::unicycle(), hocbf::testing::circles({config::Obstacle{{5.0, 1.0}, 2.0}}));
+  CvodeIntegrator unlimited(sim, hocbf::testing::unicycle(),
+                            hocbf::testing::circles({config::Obstacle{{5.0, 1.0}, 2.0}}));
   const State x0(0.0, 0.0, 2.0, 0.0);
   const long needed = unlimited.advance(0.0, 5.0, x0, Input::Zero()).internal_steps;
   ASSERT_GT(needed, 2);
   sim.max_internal_steps = static_cast<int>(needed - 1);
-  CvodeIntegrator limited(sim, hocbf::testing::unicycle(), hocbf::testing::circles({config::Obstacle{{5.0, 1.0}, 2.0}}));
+  CvodeIntegrator limited(sim, hocbf::testing::unicycle(),
+                          hocbf::testing::circles({config::Obstacle{{5.0, 1.0}, 2.0}}));
   EXPECT_THROW(limited.advance(0.0, 5.0, x0, Input::Zero()), RuntimeFailure);
 }
 
@@ -160,7 +164,8 @@ TEST(CvodeIntegrator, HugeStatesFailInsteadOfReturningTheInitialState) {
 TEST(CvodeIntegrator, ExceptionInACallbackIsRethrownNotLeaked) {
   // |p - c|^2 overflows: the root function throws, its wrapper catches and
   // returns -1 (CV_RTFUNC_FAIL), and advance() rethrows the original exception.
-  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(), hocbf::testing::circles({config::Obstacle{{1e300, 0.0}, 1.0}}));
+  CvodeIntegrator integ(default_sim(), hocbf::testing::unicycle(),
+                        hocbf::testing::circles({config::Obstacle{{1e300, 0.0}, 1.0}}));
   try {
     integ.advance(0.0, 1.0, State(0.0, 0.0, 1.0, 0.0), Input::Zero());
     FAIL() << "expected RuntimeFailure";

@@ -2,10 +2,9 @@
 // continuous-time closest approach even when it falls strictly inside a period.
 #include <gtest/gtest.h>
 
-#include "../support/unicycle_fixtures.hpp"
-
 #include <cmath>
 
+#include "../support/unicycle_fixtures.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
 
 namespace hocbf::sim {
@@ -16,7 +15,8 @@ using config::Obstacle;
 constexpr double kPi = 3.14159265358979323846;
 
 CvodeIntegrator make(std::vector<Obstacle> obstacles) {
-  return CvodeIntegrator(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles(std::move(obstacles)));
+  return CvodeIntegrator(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                         hocbf::testing::circles(std::move(obstacles)));
 }
 
 // Straight line along +x from the origin at 2 m/s; circle (5, 1), D = 2.

@@ -7,15 +7,14 @@
 // since ASan replaces malloc itself, and every test skips saying so.
 #include <gtest/gtest.h>
 
-#include "../support/unicycle_fixtures.hpp"
-#include "hocbf/systems/system_registry.hpp"
-
 #include <atomic>
 #include <cstddef>
 #include <cstdlib>
 
+#include "../support/unicycle_fixtures.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -75,7 +74,8 @@ TEST(NoAllocation, AdvanceWithRootsDoesNotAllocate) {
   std::vector<config::Obstacle> obstacles{config::Obstacle{{3.0, 0.5}, 1.0},
                                           config::Obstacle{{6.0, -2.5}, 2.0},
                                           config::Obstacle{{9.0, 1.0}, 0.5}};
-  sim::CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(), hocbf::testing::circles(obstacles));
+  sim::CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                             hocbf::testing::circles(obstacles));
   State x(0.0, 0.0, 2.0, 0.0);
   const Input u(0.1, 0.02);
   const double dt = 0.05;

@@ -17,7 +17,8 @@ namespace {
 
 long allocations_of_streamed_run(const std::string& duration) {
   const std::string file = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml";
-  const config::Scenario scenario = load_scenario(file, {"simulation.duration=" + duration}).scenario;
+  const config::Scenario scenario =
+      load_scenario(file, {"simulation.duration=" + duration}).scenario;
   ClosedLoop loop(scenario);
   const auto path = std::filesystem::temp_directory_path() /
                     ("hocbf-stream-alloc-" + std::to_string(::getpid()) + ".csv");

@@ -7,11 +7,11 @@
 
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
-#include "hocbf/interrupt.hpp"
 #include "hocbf/filter/filter_settings_check.hpp"
-#include "hocbf/systems/system_registry.hpp"
+#include "hocbf/interrupt.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/io/yaml_format.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace hocbf::analysis {
 namespace {
@@ -120,11 +120,7 @@ std::string bound_map_yaml(const BoundMap& map, const config::Scenario& s) {
   }
   out += "}\n";
   if (sys.planar()) out += "obstacles: " + io::yaml_obstacles(s.obstacles) + "\n";
-  if (!s.barriers.empty()) {
-    out += "barriers: [";
-    for (std::size_t i = 0; i < s.barriers.size(); ++i) out += (i ? ", " : "") + s.barriers[i].type;
-    out += "]\n";
-  }
+  if (!s.barriers.empty()) out += "barriers: " + io::yaml_barrier_kinds(s.barriers) + "\n";
   out += "penalty: " + io::yaml_list(s.filter.class_k.penalty) + "\n";
   const char* modes[] = {"analytic", "manual", "sampled"};
   out += std::string("lipschitz_mode: ") + modes[static_cast<int>(s.filter.lipschitz.mode)] + "\n";

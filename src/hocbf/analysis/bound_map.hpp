@@ -3,8 +3,8 @@
 // scenario's bound_map grid, the state (x, y, v, theta) and its two bounds,
 // eps_prop2 and eps_feasible (error_bounds.hpp). Rows run over the second
 // axis (outer) and the first (inner, fastest); the axes are two state
-// components in state order (x and y for the unicycle). Cells are split over threads, each with its own
-// FilterProblem; the result does not depend on the thread count.
+// components in state order (x and y for the unicycle). Cells are split over threads, each with its
+// own FilterProblem; the result does not depend on the thread count.
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,8 +14,8 @@
 namespace hocbf::analysis {
 
 struct BoundCell {
-  double x = 0.0;  ///< the first axis' value
-  double y = 0.0;  ///< the second axis' value
+  double x = 0.0;                      ///< the first axis' value
+  double y = 0.0;                      ///< the second axis' value
   std::optional<double> eps_prop2;     ///< empty inside an obstacle
   std::optional<double> eps_feasible;  ///< empty inside an obstacle
 };

@@ -36,9 +36,19 @@ struct AccHeadwayBarrier {
   }
 
   static std::vector<FieldInfo> fields() {
-    return {{"time_headway", FieldType::kNumber, "s", model::ParameterRule::kNonNegative, false,
-             {1.8}, "T"},
-            {"cd", FieldType::kNumber, "", model::ParameterRule::kPositive, false, {0.3},
+    return {{"time_headway",
+             FieldType::kNumber,
+             "s",
+             model::ParameterRule::kNonNegative,
+             false,
+             {1.8},
+             "T"},
+            {"cd",
+             FieldType::kNumber,
+             "",
+             model::ParameterRule::kPositive,
+             false,
+             {0.3},
              "braking deceleration as a fraction of g"}};
   }
   static std::optional<BuildError> make(const FieldValues& v, const model::System& sys,

@@ -26,15 +26,16 @@ struct KindList {
 };
 
 /// The registered kinds (the registration line).
-using BarrierKinds = KindList<CircleBarrier, EllipseBarrier, HalfPlaneBarrier, StateBoundBarrier,
-                              AccHeadwayBarrier>;
+using BarrierKinds =
+    KindList<CircleBarrier, EllipseBarrier, HalfPlaneBarrier, StateBoundBarrier, AccHeadwayBarrier>;
 
 namespace detail {
 template <class K, class = void>
 struct HasValueAt : std::false_type {};
 template <class K>
-struct HasValueAt<K, std::void_t<decltype(std::declval<const K&>().value_at(
-                         std::declval<const double*>()))>> : std::true_type {};
+struct HasValueAt<
+    K, std::void_t<decltype(std::declval<const K&>().value_at(std::declval<const double*>()))>>
+    : std::true_type {};
 }  // namespace detail
 
 /// One barrier of any kind; a barrier for DerivativeChain like each kind.

@@ -93,8 +93,9 @@ struct CircleBarrier {
   static std::optional<BuildError> make(const FieldValues& v, const model::System& sys,
                                         CircleBarrier& out) {
     if (!sys.planar()) {
-      return BuildError{"type", std::string("a circle needs a planar system, and ") + sys.type() +
-                                    " has no position in the plane",
+      return BuildError{"type",
+                        std::string("a circle needs a planar system, and ") + sys.type() +
+                            " has no position in the plane",
                         "a barrier kind that the system's states support"};
     }
     const auto& c = v.vector("center");

@@ -182,8 +182,8 @@ class DerivativeChain {
     return relative_degree(Model{}, barrier, class_k, probes);
   }
   /// The degree alone (0 when not found or not finite).
-  static int find_relative_degree(const Model& model, const Barrier& barrier,
-                                  const ClassK& class_k, const std::vector<StateVec>& probes) {
+  static int find_relative_degree(const Model& model, const Barrier& barrier, const ClassK& class_k,
+                                  const std::vector<StateVec>& probes) {
     return relative_degree(model, barrier, class_k, probes).degree;
   }
   static int find_relative_degree(const Barrier& barrier, const ClassK& class_k,
@@ -247,8 +247,8 @@ class DerivativeChain {
   }
 
   template <int I>
-  static RelativeDegree find_from(const Model& model, const Barrier& barrier,
-                                  const ClassK& class_k, const std::vector<StateVec>& probes) {
+  static RelativeDegree find_from(const Model& model, const Barrier& barrier, const ClassK& class_k,
+                                  const std::vector<StateVec>& probes) {
     if constexpr (I >= kMaxRelativeDegree) {
       return {};
     } else {

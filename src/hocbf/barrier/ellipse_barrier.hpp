@@ -44,16 +44,27 @@ struct EllipseBarrier {
 
   static std::vector<FieldInfo> fields() {
     return {{"center", FieldType::kVector2, "m", model::ParameterRule::kAny, true, {}, "[xo, yo]"},
-            {"semi_axes", FieldType::kVector2, "m", model::ParameterRule::kPositive, true, {},
+            {"semi_axes",
+             FieldType::kVector2,
+             "m",
+             model::ParameterRule::kPositive,
+             true,
+             {},
              "[a, b], both > 0"},
-            {"angle", FieldType::kNumber, "rad", model::ParameterRule::kAny, false, {0.0},
+            {"angle",
+             FieldType::kNumber,
+             "rad",
+             model::ParameterRule::kAny,
+             false,
+             {0.0},
              "of the first axis from +x"}};
   }
   static std::optional<BuildError> make(const FieldValues& v, const model::System& sys,
                                         EllipseBarrier& out) {
     if (!sys.planar()) {
-      return BuildError{"type", std::string("an ellipse needs a planar system, and ") +
-                                    sys.type() + " has no position in the plane",
+      return BuildError{"type",
+                        std::string("an ellipse needs a planar system, and ") + sys.type() +
+                            " has no position in the plane",
                         "a barrier kind that the system's states support"};
     }
     const auto& c = v.vector("center");

@@ -29,16 +29,27 @@ struct HalfPlaneBarrier {
   }
 
   static std::vector<FieldInfo> fields() {
-    return {{"normal", FieldType::kVector2, "", model::ParameterRule::kAny, true, {},
+    return {{"normal",
+             FieldType::kVector2,
+             "",
+             model::ParameterRule::kAny,
+             true,
+             {},
              "[nx, ny], not zero, pointing into the safe side (normalised)"},
-            {"offset", FieldType::kNumber, "m", model::ParameterRule::kAny, true, {},
+            {"offset",
+             FieldType::kNumber,
+             "m",
+             model::ParameterRule::kAny,
+             true,
+             {},
              "the wall is n . p = offset with n normalised"}};
   }
   static std::optional<BuildError> make(const FieldValues& v, const model::System& sys,
                                         HalfPlaneBarrier& out) {
     if (!sys.planar()) {
-      return BuildError{"type", std::string("a half-plane needs a planar system, and ") +
-                                    sys.type() + " has no position in the plane",
+      return BuildError{"type",
+                        std::string("a half-plane needs a planar system, and ") + sys.type() +
+                            " has no position in the plane",
                         "a barrier kind that the system's states support"};
     }
     const auto& n = v.vector("normal");

@@ -27,11 +27,26 @@ struct StateBoundBarrier {
   }
 
   static std::vector<FieldInfo> fields() {
-    return {{"state", FieldType::kStateName, "", model::ParameterRule::kAny, true, {},
+    return {{"state",
+             FieldType::kStateName,
+             "",
+             model::ParameterRule::kAny,
+             true,
+             {},
              "the bounded state's name"},
-            {"max", FieldType::kNumber, "(the state's)", model::ParameterRule::kAny, false, {},
+            {"max",
+             FieldType::kNumber,
+             "(the state's)",
+             model::ParameterRule::kAny,
+             false,
+             {},
              "upper bound: x_i <= max is safe"},
-            {"min", FieldType::kNumber, "(the state's)", model::ParameterRule::kAny, false, {},
+            {"min",
+             FieldType::kNumber,
+             "(the state's)",
+             model::ParameterRule::kAny,
+             false,
+             {},
              "lower bound: x_i >= min is safe"}};
   }
   static std::optional<BuildError> make(const FieldValues& v, const model::System& sys,

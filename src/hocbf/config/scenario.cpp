@@ -5,7 +5,6 @@
 namespace hocbf::config {
 
 Scenario::Scenario()
-    : system(std::make_shared<const model::SystemModel<model::Unicycle>>(
-          std::vector<double>{})) {}
+    : system(std::make_shared<const model::SystemModel<model::Unicycle>>(std::vector<double>{})) {}
 
 }  // namespace hocbf::config

@@ -363,7 +363,8 @@ void apply_system_defaults(Scenario& s, const model::System& sys) {
 }
 
 void read_state(MapReader& m, const model::System& sys, StateVector& x) {
-  for (int i = 0; i < sys.state_dim(); ++i) m.number(sys.states()[static_cast<std::size_t>(i)].name, x(i));
+  for (int i = 0; i < sys.state_dim(); ++i)
+    m.number(sys.states()[static_cast<std::size_t>(i)].name, x(i));
 }
 
 void read_input_bounds(MapReader& m, const model::System& sys, InputBounds& b) {
@@ -382,10 +383,10 @@ void read_obstacles(MapReader& r, const model::System& sys, std::vector<Obstacle
     return;
   }
   if (!sys.planar() && n.size() > 0) {
-    r.diag().error("obstacles",
-                   std::string("circles need a planar position, and model ") + sys.type() +
-                       " has none",
-                   "barriers: with a kind the system supports");
+    r.diag().error(
+        "obstacles",
+        std::string("circles need a planar position, and model ") + sys.type() + " has none",
+        "barriers: with a kind the system supports");
     return;
   }
   obstacles.clear();
@@ -534,8 +535,9 @@ bool read_components(MapReader& r, const std::string& key, const model::System& 
     }
     for (int w : values)
       if (w == v) {
-        r.diag().error(path, "component " + sys.states()[static_cast<std::size_t>(v)].name +
-                                 " repeated", expected);
+        r.diag().error(path,
+                       "component " + sys.states()[static_cast<std::size_t>(v)].name + " repeated",
+                       expected);
         ok = false;
       }
     values.push_back(v);
@@ -846,8 +848,8 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
       const double distance = nb.barrier.distance(s.initial_state.data());
       if (distance >= 0.0) continue;
       diagnostics.error("initial_state",
-                        "the start lies inside " + nb.label + " (" +
-                            io::format_number(-distance) + " m inside its boundary)",
+                        "the start lies inside " + nb.label + " (" + io::format_number(-distance) +
+                            " m inside its boundary)",
                         "a start outside every obstacle");
     } else if (h < 0.0) {
       diagnostics.error("initial_state",

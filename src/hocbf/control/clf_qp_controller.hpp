@@ -20,19 +20,19 @@
 #include <type_traits>
 #include <utility>
 
-#include "hocbf/math/dual.hpp"
 #include "hocbf/control/controller_settings.hpp"
 #include "hocbf/control/performance_controller.hpp"
-#include "hocbf/model/system_traits.hpp"
+#include "hocbf/math/dual.hpp"
 #include "hocbf/model/input_bounds.hpp"
+#include "hocbf/model/system_traits.hpp"
 
 namespace hocbf::control {
 
 template <class Sys, class = void>
 struct HasClfInputWeight : std::false_type {};
 template <class Sys>
-struct HasClfInputWeight<Sys,
-                         std::void_t<decltype(std::declval<const Sys&>().default_clf_input_weight())>>
+struct HasClfInputWeight<
+    Sys, std::void_t<decltype(std::declval<const Sys&>().default_clf_input_weight())>>
     : std::true_type {};
 
 /// The input weight w when controller.clf_qp.input_weight is not given: the
@@ -63,7 +63,7 @@ class ClfQpControllerT final : public PerformanceController {
         speed_ref_(config.speed_ref),
         rate_(config.clf_qp.rate),
         w_(config.clf_qp.input_weight >= 0.0 ? config.clf_qp.input_weight
-                                              : default_clf_input_weight(sys)),
+                                             : default_clf_input_weight(sys)),
         p_(config.clf_qp.slack_weight),
         lo_(bounds.lo),
         hi_(bounds.hi) {}

@@ -26,9 +26,9 @@ struct MpcWeights {
 /// ACC demo): min 1/2 w |u - u_ref|^2 + 1/2 p d^2 s.t.
 /// LgV u - d <= -LfV - rate V, V = (speed - speed_ref)^2.
 struct ClfQpSettings {
-  double rate = 5.0;            ///< lambda, 1/s
-  double input_weight = -1.0;   ///< w; < 0 means the system's default (acc: 2/m^2, else 1)
-  double slack_weight = 2e-2;   ///< p
+  double rate = 5.0;           ///< lambda, 1/s
+  double input_weight = -1.0;  ///< w; < 0 means the system's default (acc: 2/m^2, else 1)
+  double slack_weight = 2e-2;  ///< p
 };
 
 struct ControllerSettings {

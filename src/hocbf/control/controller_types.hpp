@@ -3,10 +3,9 @@
 // and one line in controller_types() say a type's name and what it needs of a
 // system; the reader and the validation read it from there, and the system
 // registry (systems/system_components.hpp) builds it for each system.
+#include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <stdexcept>
 
 namespace hocbf::control {
 

@@ -1,7 +1,5 @@
 #include "hocbf/control/mpc_algorithm.hpp"
 
-#include "hocbf/value_rules.hpp"
-
 #include <nlopt.h>
 
 #include <algorithm>
@@ -11,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "hocbf/value_rules.hpp"
 
 namespace hocbf::control {
 

@@ -81,8 +81,8 @@ class MpcControllerT final : public PerformanceController {
   /// config should have passed validate_controller; bounds lo <= hi. Throws
   /// InputError for a horizon < 1, a step <= 0 or an unsupported algorithm.
   /// approach_distance: see goal_approach.hpp.
-  MpcControllerT(const Sys& sys, const ControllerSettings& config,
-                 const model::InputBounds& bounds, double approach_distance)
+  MpcControllerT(const Sys& sys, const ControllerSettings& config, const model::InputBounds& bounds,
+                 double approach_distance)
       : sys_(sys),
         config_(detail::checked(config)),
         lo_(bounds.lo),

@@ -110,9 +110,9 @@ class MpcProblemT {
   std::array<double, kU> effort_{};
   std::array<double, kU> rate_weight_{};
   InputFixed u_prev_ = InputFixed::Zero();
-  std::vector<StateFixed> states_;                 // x_0 .. x_N
-  std::vector<StepStateJacobianT<Sys>> a_;         // d x_{k+1} / d x_k
-  std::vector<StepInputJacobianT<Sys>> b_;         // d x_{k+1} / d u_k
+  std::vector<StateFixed> states_;          // x_0 .. x_N
+  std::vector<StepStateJacobianT<Sys>> a_;  // d x_{k+1} / d x_k
+  std::vector<StepInputJacobianT<Sys>> b_;  // d x_{k+1} / d u_k
 };
 
 /// The paper's robot.

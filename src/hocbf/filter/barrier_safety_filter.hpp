@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "hocbf/filter/condition_solver.hpp"
-#include "hocbf/filter/projection_cascade.hpp"
 #include "hocbf/filter/filter_settings.hpp"
+#include "hocbf/filter/projection_cascade.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/filter/system_filter_problem.hpp"
 #include "hocbf/model/system_traits.hpp"

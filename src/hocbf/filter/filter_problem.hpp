@@ -71,8 +71,9 @@ class FilterProblem {
   virtual robust::LipschitzBounds lipschitz(int i, const StateVector& x_hat, double eps) const = 0;
   /// Lipschitz constants of psi_0..psi_{m-1} of barrier i over the eps-ball
   /// (analytic where derived, else sampled).
-  virtual std::array<double, barrier::kMaxRelativeDegree> psi_lipschitz(
-      int i, const StateVector& x_hat, double eps) const = 0;
+  virtual std::array<double, barrier::kMaxRelativeDegree> psi_lipschitz(int i,
+                                                                        const StateVector& x_hat,
+                                                                        double eps) const = 0;
   /// Every term of barrier i at x_hat, with the constants for eps.
   virtual BarrierTerms terms(int i, const StateVector& x_hat, double eps) const = 0;
   /// Is there an input in the box with every margin >= 0 at x_hat for eps

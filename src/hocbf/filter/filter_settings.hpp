@@ -8,7 +8,6 @@
 
 namespace hocbf::filter {
 
-
 enum class OnInfeasible { kLeastViolation, kPerformance, kBrake };
 
 /// filter.solver: how the projection with an active condition is solved.
@@ -30,7 +29,5 @@ struct FilterSettings {
   double tolerance = 1e-10;  ///< SLSQP tolerance on u
   int max_iterations = 200;
 };
-
-
 
 }  // namespace hocbf::filter

@@ -10,7 +10,6 @@
 
 namespace hocbf::filter {
 
-
 /// Checks F for a system of STATE_DIM states and INPUT_DIM inputs; false
 /// (with the errors in D) when a rule is broken. Warns when epsilon is set but
 /// unused.

@@ -3,10 +3,9 @@
 // line in filter_types() say a type's name and what it needs; the reader, the
 // validation, the outputs and the factory read it from there.
 // docs/extending.md says how to add one.
+#include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <stdexcept>
 
 namespace hocbf::filter {
 
@@ -15,10 +14,10 @@ enum class FilterType { kNone, kCbf, kHocbf, kMrCbf, kHoMrCbf };
 
 struct FilterTypeInfo {
   FilterType type;
-  const char* name;   ///< filter.type in a scenario, and in outputs
-  bool barriers;      ///< evaluates barriers (all but none)
-  bool first_order;   ///< needs every barrier to have relative degree 1 (cbf, mr-cbf)
-  bool robust;        ///< uses filter.epsilon and the Lipschitz constants
+  const char* name;     ///< filter.type in a scenario, and in outputs
+  bool barriers;        ///< evaluates barriers (all but none)
+  bool first_order;     ///< needs every barrier to have relative degree 1 (cbf, mr-cbf)
+  bool robust;          ///< uses filter.epsilon and the Lipschitz constants
   const char* instead;  ///< the type to suggest when first_order does not fit
   const char* summary;  ///< one line for the README and --help
 };

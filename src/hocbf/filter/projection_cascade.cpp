@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-
 #include <stdexcept>
 #include <string>
 
@@ -14,8 +13,7 @@ namespace hocbf::filter {
 
 template <int NU>
 ProjectionCascade<NU>::ProjectionCascade(int barrier_count, const Vec& lo, const Vec& hi,
-                                         double xtol, int max_evaluations,
-                                         FilterSolver solver)
+                                         double xtol, int max_evaluations, FilterSolver solver)
     : solver_(barrier_count, lo, hi, xtol, max_evaluations), projection_solver_(solver) {
   if (solver == FilterSolver::kExact && NU > kExactMaxInputDim) {
     throw std::invalid_argument("ProjectionCascade: the exact solver covers at most " +
@@ -81,8 +79,7 @@ CascadeResult<NU> ProjectionCascade<NU>::solve(const Condition* c, double eps, c
         const ExactProjectionResult exact =
             exact_projection(c, s.barrier_count(), eps, u_perf, s.lo(), s.hi());
         if (exact.feasible) {
-          if (s.min_margin(c, eps, exact.u) >= -kTol &&
-              s.satisfies_kkt(c, eps, u_perf, exact.u)) {
+          if (s.min_margin(c, eps, exact.u) >= -kTol && s.satisfies_kkt(c, eps, u_perf, exact.u)) {
             res.u = exact.u;
             res.status = FilterStatus::kSolved;
             res.stage = FilterStage::kExactProjection;

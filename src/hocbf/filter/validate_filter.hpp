@@ -63,7 +63,8 @@ void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
   const std::string type = info.name;
   const bool robust = info.robust;
   const bool first_order = info.first_order;
-  if (!check_filter_settings(f, Sys::kStateDim, Sys::kInputDim, d)) return;  // the chain needs valid settings
+  if (!check_filter_settings(f, Sys::kStateDim, Sys::kInputDim, d))
+    return;  // the chain needs valid settings
 
   using Problem = SystemFilterProblem<Sys>;
   const barrier::ClassK k(f.class_k);
@@ -88,9 +89,8 @@ void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
     if (first_order && m != 1) {
       d.error("filter.type",
               "`" + type + "` needs relative degree 1, but " + detail::kind_words(nb.barrier) +
-                  " of " + nb.path + " has relative degree " + std::to_string(m) +
-                  " with model " + Sys::kType + ": Lg h is identically 0 (no input moves it " +
-                  "directly)",
+                  " of " + nb.path + " has relative degree " + std::to_string(m) + " with model " +
+                  Sys::kType + ": Lg h is identically 0 (no input moves it " + "directly)",
               info.instead);
       return;
     }

@@ -15,9 +15,7 @@ namespace os_error_detail {
 [[maybe_unused]] inline const char* reason_text(int result, const char* buf) {
   return result == 0 ? buf : "unknown reason";
 }
-[[maybe_unused]] inline const char* reason_text(const char* result, const char*) {
-  return result;
-}
+[[maybe_unused]] inline const char* reason_text(const char* result, const char*) { return result; }
 }  // namespace os_error_detail
 
 /// The text of ERRNUM (an errno value), thread-safe; "unknown reason" for 0.

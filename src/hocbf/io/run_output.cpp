@@ -106,11 +106,7 @@ std::string summary_yaml(const sim::RunSummary& s, const config::Scenario& scena
     out += "  obstacles: " + yaml_obstacles(scenario.obstacles) + "\n";
   }
   if (!scenario.barriers.empty()) {
-    out += "  barriers: [";
-    for (std::size_t i = 0; i < scenario.barriers.size(); ++i) {
-      out += (i ? ", " : "") + scenario.barriers[i].type;
-    }
-    out += "]\n";
+    out += "  barriers: " + yaml_barrier_kinds(scenario.barriers) + "\n";
   }
   return out;
 }

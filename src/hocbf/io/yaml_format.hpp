@@ -26,4 +26,11 @@ inline std::string yaml_obstacles(const std::vector<config::Obstacle>& obstacles
   return out + "]";
 }
 
+/// [kind, ...]: the kinds of a scenario's `barriers:` list, in order.
+inline std::string yaml_barrier_kinds(const std::vector<barrier::BarrierSpec>& barriers) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < barriers.size(); ++i) out += (i ? ", " : "") + barriers[i].type;
+  return out + "]";
+}
+
 }  // namespace hocbf::io

@@ -50,7 +50,12 @@ struct AdaptiveCruise {
 
   AdaptiveCruise() = default;
   explicit AdaptiveCruise(const std::vector<double>& p)
-      : mass(p.at(0)), gravity(p.at(1)), f0(p.at(2)), f1(p.at(3)), f2(p.at(4)), lead_speed(p.at(5)) {}
+      : mass(p.at(0)),
+        gravity(p.at(1)),
+        f0(p.at(2)),
+        f1(p.at(3)),
+        f2(p.at(4)),
+        lead_speed(p.at(5)) {}
   std::vector<double> parameters() const { return {mass, gravity, f0, f1, f2, lead_speed}; }
 
   /// Ames et al.: start at 20 m/s, 100 m behind the lead car; |F| <= 0.3 m g.

@@ -32,9 +32,9 @@
 // registered system (systems/system_registry.cpp).
 #include <Eigen/Core>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <utility>
-#include <string>
 #include <vector>
 
 #include "hocbf/math/dual.hpp"
@@ -96,7 +96,8 @@ namespace detail {
 template <class Sys, class = void>
 struct HasEffortWeights : std::false_type {};
 template <class Sys>
-struct HasEffortWeights<Sys, std::void_t<decltype(std::declval<const Sys&>().default_effort_weights())>>
+struct HasEffortWeights<Sys,
+                        std::void_t<decltype(std::declval<const Sys&>().default_effort_weights())>>
     : std::true_type {};
 template <class Sys, class = void>
 struct HasRateWeights : std::false_type {};
@@ -149,8 +150,7 @@ class SystemModel final : public System {
     out = sys_.template input_matrix<double>(xs);
   }
 
-  void dynamics_jvp(const double* x, const double* u, const double* v,
-                    double* out) const override {
+  void dynamics_jvp(const double* x, const double* u, const double* v, double* out) const override {
     using D = math::Dual<double>;
     typename Sys::template StateT<D> xd;
     typename Sys::template InputT<D> ud;

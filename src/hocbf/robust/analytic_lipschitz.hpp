@@ -51,8 +51,9 @@ std::string analytic_unavailable(const barrier::AnyBarrier& b, barrier::ClassKTy
     return {};
   } else if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
     if (b.get_if<barrier::AccHeadwayBarrier>() == nullptr) {
-      return std::string("analytic Lipschitz constants of acc are derived for the acc_headway "
-                         "barrier only, and this barrier is a ") +
+      return std::string(
+                 "analytic Lipschitz constants of acc are derived for the acc_headway "
+                 "barrier only, and this barrier is a ") +
              b.type();
     }
     if (components != std::vector<int>{2}) {

@@ -32,9 +32,8 @@ std::array<double, 2> analytic_unicycle_circle_psi(const State& x_hat, const Vec
   return {2.0 * (d_hat.norm() + eps), (2.0 * v * n + 2.0 * p1 * d_hat).norm() + 2.0 * p1 * eps};
 }
 
-LipschitzBounds analytic_double_integrator_circle(const Eigen::Vector4d& x_hat,
-                                                  const Vec2& center, double p1, double p2,
-                                                  double eps) {
+LipschitzBounds analytic_double_integrator_circle(const Eigen::Vector4d& x_hat, const Vec2& center,
+                                                  double p1, double p2, double eps) {
   const Vec2 w = x_hat.tail<2>();
   const Vec2 d_hat = x_hat.head<2>() - center;
   LipschitzBounds out;

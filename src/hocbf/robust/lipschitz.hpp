@@ -37,9 +37,8 @@ std::array<double, 2> analytic_unicycle_circle_psi(const State& x_hat, const Vec
 /// position-only error (docs/math.md): with d = p - c and velocity w,
 ///   L[Lf^2 h] = 0, L[Lf(alpha_1 o h)] = 2 p1 |w|,
 ///   L[alpha_2 o psi_1] = p2 ||2 w + 2 p1 d_hat|| + 2 p1 p2 eps,  L[Lg Lf h] = 2.
-LipschitzBounds analytic_double_integrator_circle(const Eigen::Vector4d& x_hat,
-                                                  const Vec2& center, double p1, double p2,
-                                                  double eps);
+LipschitzBounds analytic_double_integrator_circle(const Eigen::Vector4d& x_hat, const Vec2& center,
+                                                  double p1, double p2, double eps);
 /// L[h] = 2 (||d_hat|| + eps), L[psi_1] = ||2 w + 2 p1 d_hat|| + 2 p1 eps.
 std::array<double, 2> analytic_double_integrator_circle_psi(const Eigen::Vector4d& x_hat,
                                                             const Vec2& center, double p1,

@@ -60,8 +60,7 @@ ErrorVector worst_case_error(const StateVector& x, const std::vector<barrier::An
   }
   if (nearest == nullptr || dim == 0) return e;
   const auto* circle = nearest->get_if<barrier::CircleBarrier>();
-  if (circle != nullptr && dim == 2 && components[0] == circle->ix &&
-      components[1] == circle->iy) {
+  if (circle != nullptr && dim == 2 && components[0] == circle->ix && components[1] == circle->iy) {
     const Vec2 w = away_from(Vec2(x(circle->ix), x(circle->iy)), *circle, magnitude);
     e(0) = w.x();
     e(1) = w.y();

@@ -155,8 +155,7 @@ RunSummary ClosedLoop::run(StepSink& sink) {
     if (filtered.status == filter::FilterStatus::kInfeasible) ++s.infeasible_steps;
     if (filtered.status == filter::FilterStatus::kFailed) ++s.filter_failed_steps;
     if (row.mpc_fallback) ++s.mpc_fallback_steps;
-    if (planar && s.time_to_goal < 0.0 &&
-        goal_distance(x) <= scenario_.controller.goal_tolerance) {
+    if (planar && s.time_to_goal < 0.0 && goal_distance(x) <= scenario_.controller.goal_tolerance) {
       s.time_to_goal = t;
     }
 

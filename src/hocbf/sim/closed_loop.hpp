@@ -32,12 +32,12 @@ struct RunSummary {
   double min_distance = 0.0;      ///< continuous time; negative inside an obstacle
   double min_distance_hat = 0.0;  ///< m, at the control steps
   bool collided = false;
-  double collision_time = -1.0;      ///< s, first entry into an unsafe set (-1 when none)
-  int infeasible_steps = 0;          ///< steps whose filter problem had no solution
-  int filter_failed_steps = 0;       ///< steps whose filter solver failed
-  int mpc_fallback_steps = 0;        ///< steps where the MPC used its previous plan
-  bool reached_goal = false;         ///< final true position within controller.goal_tolerance
-  double time_to_goal = -1.0;        ///< s, first step within the tolerance (-1 when never)
+  double collision_time = -1.0;       ///< s, first entry into an unsafe set (-1 when none)
+  int infeasible_steps = 0;           ///< steps whose filter problem had no solution
+  int filter_failed_steps = 0;        ///< steps whose filter solver failed
+  int mpc_fallback_steps = 0;         ///< steps where the MPC used its previous plan
+  bool reached_goal = false;          ///< final true position within controller.goal_tolerance
+  double time_to_goal = -1.0;         ///< s, first step within the tolerance (-1 when never)
   double final_goal_distance = -1.0;  ///< m (-1 for a system without a planar position)
   StateVector final_state;
   Timing timing;

@@ -72,7 +72,6 @@ constexpr int kMaxCloseRootRestarts = 100;
 }  // namespace
 
 struct CvodeIntegrator::Impl {
-
   // Declaration order is the reverse of destruction order: CVODE memory goes
   // first, the context last.
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;

@@ -56,8 +56,7 @@ class CvodeIntegrator {
   /// near t", e.g. a touch far from the origin) is stepped past by restarting
   /// CVODE there, not reported as a failure. Allocates no
   /// heap memory on success. The reference stays valid until the next call.
-  const SegmentResult& advance(double t0, double t1, const StateVector& x0,
-                               const InputVector& u);
+  const SegmentResult& advance(double t0, double t1, const StateVector& x0, const InputVector& u);
 
  private:
   struct Impl;

@@ -222,7 +222,9 @@ std::string SweepJournal::make_run_folder(int run) const {
     if (::mkdir(path.c_str(), 0777) == 0) return path;
     if (errno != EEXIST) fail("cannot create " + path, errno);
   }
-  fail("cannot create a folder for run " + std::to_string(run) + " in " + runs + " (100 random names taken)", EEXIST);
+  fail("cannot create a folder for run " + std::to_string(run) + " in " + runs +
+           " (100 random names taken)",
+       EEXIST);
 }
 
 void SweepJournal::record(int run, const std::string& row, bool failed, const std::string& folder) {

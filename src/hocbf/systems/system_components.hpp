@@ -8,12 +8,12 @@
 #include "hocbf/control/clf_qp_controller.hpp"
 #include "hocbf/control/go_to_goal_controller.hpp"
 #include "hocbf/control/mpc_controller.hpp"
-#include "hocbf/model/system_traits.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/filter/barrier_safety_filter.hpp"
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/filter/system_filter_problem.hpp"
 #include "hocbf/filter/validate_filter.hpp"
+#include "hocbf/model/system_traits.hpp"
 #include "hocbf/systems/system_registry.hpp"
 
 namespace hocbf::systems {
@@ -42,8 +42,7 @@ SystemEntry make_entry(std::string summary) {
   e.make_model = [](const std::vector<double>& p) -> std::shared_ptr<const model::System> {
     return std::make_shared<const model::SystemModel<Sys>>(p);
   };
-  e.make_filter_problem =
-      [](const config::Scenario& s) -> std::unique_ptr<filter::FilterProblem> {
+  e.make_filter_problem = [](const config::Scenario& s) -> std::unique_ptr<filter::FilterProblem> {
     return std::make_unique<filter::SystemFilterProblem<Sys>>(
         typed_system<Sys>(s), scenario_barriers(s), s.filter, s.input_bounds, s.initial_state);
   };
@@ -63,7 +62,7 @@ SystemEntry make_entry(std::string summary) {
       case control::ControllerType::kGoToGoal:
         if constexpr (control::kHasGoToGoalLaw<Sys>) {
           return std::make_unique<control::GoToGoalControllerT<Sys>>(sys, c, s.input_bounds,
-                                                                      c.approach_distance);
+                                                                     c.approach_distance);
         } else {
           throw InputError(std::string("controller.type: go_to_goal has no law for model ") +
                            Sys::kType);
@@ -82,8 +81,8 @@ SystemEntry make_entry(std::string summary) {
                                                           c.approach_distance);
   };
   e.validate_filter = [](const config::Scenario& s, Diagnostics& d) {
-    filter::validate_filter<Sys>(typed_system<Sys>(s), named_barriers(s), s.filter,
-                                 s.input_bounds, s.initial_state, d);
+    filter::validate_filter<Sys>(typed_system<Sys>(s), named_barriers(s), s.filter, s.input_bounds,
+                                 s.initial_state, d);
   };
   e.relative_degree = [](const config::Scenario& s, int i) {
     const auto barriers = scenario_barriers(s);

@@ -99,8 +99,8 @@ void validate_controller(const config::Scenario& s, Diagnostics& d) {
       if (supported(t)) others += (others.empty() ? "" : ", ") + std::string(t.name);
     }
     d.error("controller.type",
-            std::string(info.name) + (info.needs_goal_law ? " needs a go-to-goal law"
-                                                          : " tracks a speed") +
+            std::string(info.name) +
+                (info.needs_goal_law ? " needs a go-to-goal law" : " tracks a speed") +
                 ", and model " + e.type + " has none",
             "one of " + others);
   }

@@ -15,8 +15,8 @@
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/diagnostics.hpp"
 #include "hocbf/filter/filter_problem.hpp"
-#include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/filter/named_barrier.hpp"
+#include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/model/system.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 

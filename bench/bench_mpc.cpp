@@ -76,7 +76,8 @@ void BM_MpcWarmSolve(benchmark::State& state, const char* algorithm) {
   std::vector<double> solve_us, solve_cpu_us;
   solve_us.reserve(1 << 16);
   solve_cpu_us.reserve(1 << 16);
-  long evaluations = 0, fallbacks = 0;
+  long evaluations = 0, fallbacks = 0, iterations = 0;
+  int max_evaluations = 0;
   for (auto _ : state) {
     x = advance(x, u, period);
     ++step;
@@ -89,6 +90,8 @@ void BM_MpcWarmSolve(benchmark::State& state, const char* algorithm) {
     state.SetIterationTime(seconds);
     solve_us.push_back(1e6 * seconds);
     evaluations += out.iterations;
+    max_evaluations = std::max(max_evaluations, out.iterations);
+    iterations += mpc.last_summary().iterations;
     fallbacks += out.status == hocbf::control::ControllerStatus::kFallback;
     u = out.u;
     if (step == kRunSteps) {  // start the run again (untimed)
@@ -105,6 +108,9 @@ void BM_MpcWarmSolve(benchmark::State& state, const char* algorithm) {
   state.counters["max_us"] = *std::max_element(solve_us.begin(), solve_us.end());
   state.counters["evals_per_solve"] =
       static_cast<double>(evaluations) / static_cast<double>(solve_us.size());
+  state.counters["max_evals"] = max_evaluations;
+  state.counters["ddp_iterations_per_solve"] =
+      static_cast<double>(iterations) / static_cast<double>(solve_us.size());
   state.counters["fallback_fraction"] =
       static_cast<double>(fallbacks) / static_cast<double>(solve_us.size());
 }
@@ -112,6 +118,14 @@ void BM_MpcWarmSolve(benchmark::State& state, const char* algorithm) {
 // Horizon 20 is the default and the 1 ms target; 10..80 show the growth.
 // LD_SLSQP is the default algorithm; LD_LBFGS is shown for comparison.
 BENCHMARK_CAPTURE(BM_MpcWarmSolve, slsqp, "LD_SLSQP")
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->Arg(80)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(4 * kRunSteps);
+BENCHMARK_CAPTURE(BM_MpcWarmSolve, box_ddp, "box_ddp")
     ->Arg(10)
     ->Arg(20)
     ->Arg(40)

@@ -141,7 +141,7 @@ TEST_P(MpcAlgorithms, ReachTheGoal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Gradient, MpcAlgorithms,
-                         ::testing::Values("LD_SLSQP", "LD_MMA", "LD_CCSAQ", "LD_LBFGS"));
+                         ::testing::Values("box_ddp", "LD_SLSQP", "LD_MMA", "LD_CCSAQ", "LD_LBFGS"));
 
 TEST(MpcController, RejectsAnUnsupportedAlgorithm) {
   config::Scenario scenario = testing::paper_scenario();

@@ -13,7 +13,10 @@
 
 namespace hocbf::control {
 
+bool is_box_ddp(const std::string& name) { return name == kBoxDdp; }
+
 bool is_supported_mpc_algorithm(const std::string& name) {
+  if (is_box_ddp(name)) return true;
   // nlopt_algorithm_from_string returns -1 for an unknown name.
   const int code = static_cast<int>(nlopt_algorithm_from_string(name.c_str()));
   if (code < 0) return false;
@@ -74,8 +77,9 @@ void validate_controller(const ControllerSettings& c, const model::System& syste
   if (c.type != ControllerType::kMpc) return;
   if (!is_supported_mpc_algorithm(c.algorithm)) {
     diagnostics.error("controller.algorithm",
-                      "'" + c.algorithm + "' is not a supported NLopt algorithm",
-                      "a local gradient-based NLopt algorithm with bound constraints: LD_SLSQP, "
+                      "'" + c.algorithm + "' is not a supported MPC algorithm",
+                      "box_ddp or a local gradient-based NLopt algorithm with bound constraints: "
+                      "LD_SLSQP, "
                       "LD_MMA, LD_CCSAQ, LD_LBFGS, LD_TNEWTON, LD_TNEWTON_RESTART, "
                       "LD_TNEWTON_PRECOND, LD_TNEWTON_PRECOND_RESTART, LD_VAR1 or LD_VAR2");
   }

@@ -9,7 +9,11 @@
 
 namespace hocbf::control {
 
-/// True for the NLopt names of local, gradient-based algorithms that accept
+/// The box-constrained DDP solver of box_ddp.hpp (the default).
+inline constexpr const char* kBoxDdp = "box_ddp";
+bool is_box_ddp(const std::string& name);
+
+/// True for box_ddp and for the NLopt names of local, gradient-based algorithms that accept
 /// bound constraints and need no subsidiary optimizer: LD_SLSQP, LD_MMA,
 /// LD_CCSAQ, LD_LBFGS, LD_TNEWTON, LD_TNEWTON_RESTART, LD_TNEWTON_PRECOND,
 /// LD_TNEWTON_PRECOND_RESTART, LD_VAR1, LD_VAR2. Derivative-free (LN_*, GN_*),

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "hocbf/control/box_ddp.hpp"
 #include "hocbf/control/controller_settings.hpp"
 #include "hocbf/control/go_to_goal_law.hpp"
 #include "hocbf/control/mpc_algorithm.hpp"
@@ -30,8 +31,11 @@ namespace hocbf::control {
 
 /// What the last solve did (Ceres-style summary beside the status).
 struct MpcSolveSummary {
-  int nlopt_result = 0;       ///< the nlopt_result code of nlopt_optimize
-  int evaluations = 0;        ///< cost/gradient evaluations
+  bool box_ddp = false;       ///< solved by box_ddp (else by NLopt)
+  int nlopt_result = 0;       ///< the nlopt_result code of nlopt_optimize (NLopt)
+  BoxDdpStatus ddp_status = BoxDdpStatus::kNonFinite;  ///< box_ddp's status
+  int evaluations = 0;        ///< cost (and gradient) evaluations: NLopt's, or box_ddp's rollouts
+  int iterations = 0;         ///< box_ddp's backward passes (NLopt: 0)
   double cost = 0.0;          ///< cost of the solution (when not a fallback)
   bool warm_started = false;  ///< the initial guess came from a previous solve
   bool fallback = false;      ///< the previous plan, shifted, was used
@@ -90,10 +94,18 @@ class MpcControllerT final : public PerformanceController {
         approach_distance_(approach_distance),
         problem_(sys, config.horizon, config.step,
                  detail::cost_parameters(config, approach_distance)),
-        solver_(std::make_unique<Solver>()),
         plan_(static_cast<std::size_t>(problem_.num_variables()), 0.0),
         iterate_(plan_.size(), 0.0),
-        guess_(plan_.size(), 0.0) {
+        guess_(plan_.size(), 0.0),
+        start_(plan_.size(), 0.0) {
+    if (is_box_ddp(config.algorithm)) {
+      ddp_ = std::make_unique<BoxDdpT<Sys>>(config.horizon);
+      ddp_settings_.max_iterations = config.max_iterations;
+      ddp_settings_.max_time = config.max_time;
+      ddp_settings_.tolerance = config.tolerance;
+      return;
+    }
+    solver_ = std::make_unique<Solver>();
     const unsigned n = static_cast<unsigned>(problem_.num_variables());
     solver_->opt = make_nlopt(nlopt_algorithm_from_string(config.algorithm.c_str()), n, "MPC");
     solver_->problem = &problem_;
@@ -136,6 +148,9 @@ class MpcControllerT final : public PerformanceController {
   /// plan_start_time(). Meaningful when has_plan().
   const std::vector<double>& plan() const { return plan_; }
   double plan_start_time() const { return plan_start_; }
+  /// The initial guess of the last solve (the warm start), for diagnostics
+  /// and for replaying a solve (tests/control/test_mpc_optimum.cpp).
+  const std::vector<double>& last_initial_guess() const { return start_; }
   /// The states predicted by the last solve's final evaluation.
   const std::vector<StateFixed>& predicted_states() const { return problem_.predicted_states(); }
 
@@ -187,7 +202,9 @@ class MpcControllerT final : public PerformanceController {
   InputFixed lo_, hi_;
   double approach_distance_;
   MpcProblemT<Sys> problem_;
-  std::unique_ptr<Solver> solver_;
+  std::unique_ptr<Solver> solver_;          // NLopt algorithms
+  std::unique_ptr<BoxDdpT<Sys>> ddp_;       // box_ddp
+  BoxDdpSettings ddp_settings_;
   std::vector<double> plan_;  // accepted plan, sized once
   bool has_plan_ = false;
   double plan_start_ = 0.0;
@@ -198,6 +215,7 @@ class MpcControllerT final : public PerformanceController {
   bool has_iterate_ = false;
   double iterate_start_ = 0.0;
   std::vector<double> guess_;  // initial guess, overwritten by the result
+  std::vector<double> start_;  // a copy of the initial guess
   InputFixed u_prev_ = InputFixed::Zero();
   MpcSolveSummary summary_;
 };
@@ -241,20 +259,39 @@ ControllerOutput MpcControllerT<Sys>::compute(double t, const StateVector& x_hat
   if (x_hat.allFinite() && std::isfinite(t)) {
     summary_.warm_started = has_iterate_;
     warm_start(t, x_hat);
+    start_ = guess_;  // same size: no allocation
     problem_.set_initial_state(x_hat);
     problem_.set_previous_input(u_prev_);
-    solver_->bad_value = false;
+    bool converged = false, limited = false, usable = false;
     double cost = 0.0;
-    const nlopt_result r = nlopt_optimize(solver_->opt.get(), guess_.data(), &cost);
-    summary_.nlopt_result = static_cast<int>(r);
-    summary_.evaluations = nlopt_get_numevals(solver_->opt.get());
-    const bool usable = !solver_->bad_value && std::isfinite(cost) && detail::all_finite(guess_);
-    if (usable && (detail::converged(r) || detail::limited(r))) {
+    if (ddp_) {
+      const BoxDdpResult r = ddp_->solve(problem_, lo_, hi_, guess_.data(), ddp_settings_);
+      summary_.box_ddp = true;
+      summary_.ddp_status = r.status;
+      summary_.evaluations = r.rollouts;
+      summary_.iterations = r.iterations;
+      cost = r.cost;
+      converged = r.status == BoxDdpStatus::kConverged;
+      // A stalled solve still returns a plan no worse than its guess.
+      limited = r.status == BoxDdpStatus::kMaxIterations || r.status == BoxDdpStatus::kMaxTime ||
+                r.status == BoxDdpStatus::kStalled;
+      usable = r.status != BoxDdpStatus::kNonFinite && std::isfinite(cost) &&
+               detail::all_finite(guess_);
+    } else {
+      solver_->bad_value = false;
+      const nlopt_result r = nlopt_optimize(solver_->opt.get(), guess_.data(), &cost);
+      summary_.nlopt_result = static_cast<int>(r);
+      summary_.evaluations = nlopt_get_numevals(solver_->opt.get());
+      converged = detail::converged(r);
+      limited = detail::limited(r);
+      usable = !solver_->bad_value && std::isfinite(cost) && detail::all_finite(guess_);
+    }
+    if (usable && (converged || limited)) {
       iterate_ = guess_;  // same size: no allocation
       iterate_start_ = t;
       has_iterate_ = true;
     }
-    solved = usable && detail::converged(r);
+    solved = usable && converged;
     if (solved) {
       plan_ = iterate_;  // same size: no allocation
       plan_start_ = t;

@@ -81,6 +81,27 @@ class MpcProblemT {
   template <class S>
   S terminal_cost(const typename Sys::template StateT<S>& x) const;
 
+  // What a second-order solver (box_ddp.hpp) needs beyond evaluate().
+  using StateMatrix = Eigen::Matrix<double, kN, kN>;
+  const Sys& system() const { return sys_; }
+  const StateFixed& initial_state() const { return states_[0]; }
+  const InputFixed& previous_input() const { return u_prev_; }
+  /// Weights of the input terms: dt * effort_j * u_j^2 and rate_j * dt * (du_j / dt)^2.
+  const std::array<double, kU>& effort_weights() const { return effort_; }
+  const std::array<double, kU>& rate_weights() const { return rate_weight_; }
+  /// l(x) with its gradient and Hessian, by nested forward AD.
+  double state_cost_rate_hessian(const StateFixed& x, StateFixed& gradient,
+                                 StateMatrix& hessian) const {
+    const StateAd2 l = state_cost_rate<StateAd2>(seeded2(x));
+    return unpack(l, gradient, hessian);
+  }
+  /// The terminal cost with its gradient and Hessian.
+  double terminal_cost_hessian(const StateFixed& x, StateFixed& gradient,
+                               StateMatrix& hessian) const {
+    const StateAd2 l = terminal_cost<StateAd2>(seeded2(x));
+    return unpack(l, gradient, hessian);
+  }
+
  private:
   using StateAd = Eigen::AutoDiffScalar<StateFixed>;  // derivatives with respect to the state
 
@@ -88,6 +109,23 @@ class MpcProblemT {
     typename Sys::template StateT<StateAd> xa;
     for (int i = 0; i < kN; ++i) xa(i) = StateAd(x(i), kN, i);
     return xa;
+  }
+  // Second order: derivatives of derivatives (Eigen's AutoDiffScalar nests).
+  using StateAd2 = Eigen::AutoDiffScalar<Eigen::Matrix<StateAd, kN, 1>>;
+  static typename Sys::template StateT<StateAd2> seeded2(const StateFixed& x) {
+    typename Sys::template StateT<StateAd2> xa;
+    for (int i = 0; i < kN; ++i) {
+      xa(i).value() = StateAd(x(i), kN, i);
+      xa(i).derivatives().setConstant(StateAd(0.0, StateFixed::Zero()));
+      xa(i).derivatives()(i) = StateAd(1.0, StateFixed::Zero());
+    }
+    return xa;
+  }
+  static double unpack(const StateAd2& l, StateFixed& gradient, StateMatrix& hessian) {
+    gradient = l.value().derivatives();
+    for (int i = 0; i < kN; ++i) hessian.row(i) = l.derivatives()(i).derivatives().transpose();
+    hessian = 0.5 * (hessian + hessian.transpose()).eval();
+    return l.value().value();
   }
   double state_cost_rate_gradient(const StateFixed& x, StateFixed& gradient) const {
     const StateAd l = state_cost_rate<StateAd>(seeded(x));

@@ -73,3 +73,11 @@ inline State rk4_step_jacobian(const State& x, const Input& u, double dt, StepSt
 }
 
 }  // namespace hocbf::control
+
+namespace hocbf::control {
+
+template <class Sys>
+using StepHessianT = Eigen::Matrix<double, Sys::kStateDim + Sys::kInputDim,
+                                   Sys::kStateDim + Sys::kInputDim>;  ///< over w = (x, u)
+
+}  // namespace hocbf::control

@@ -1,0 +1,142 @@
+// Box DDP (box_ddp.hpp) on the MPC problem of every system with an MPC:
+// the result meets the first-order optimality conditions of the box-
+// constrained problem by the exact adjoint gradient (MpcProblemT::evaluate,
+// itself tested against finite differences), reports its own cost, stays in
+// the box, and reports limits and non-finite data by status.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "hocbf/control/box_ddp.hpp"
+#include "hocbf/model/double_integrator.hpp"
+#include "hocbf/model/dubins_car.hpp"
+#include "hocbf/model/unicycle.hpp"
+#include "recommended_weights.hpp"
+
+namespace hocbf::control {
+namespace {
+
+template <class Sys>
+struct Case {
+  using State = typename Sys::template StateT<double>;
+  using Input = typename Sys::template InputT<double>;
+  Sys sys;
+  Input lo, hi;
+  MpcCostParameters cost;
+};
+
+Case<model::Unicycle> unicycle() {
+  Case<model::Unicycle> s;
+  s.lo = Input(-3.0, -1.0);  // a tighter box than the paper's: bounds bind more often
+  s.hi = Input(1.0, 1.0);
+  s.cost.weights = testing::recommended_weights();
+  return s;
+}
+Case<model::DoubleIntegrator> double_integrator() {
+  Case<model::DoubleIntegrator> s;
+  s.lo = Eigen::Vector2d(-1.0, -1.0);
+  s.hi = Eigen::Vector2d(1.0, 1.0);
+  s.cost.weights.effort = {0.05, 0.05};
+  s.cost.weights.rate = {0.1, 0.1};
+  return s;
+}
+Case<model::DubinsCar> dubins_car() {
+  Case<model::DubinsCar> s{model::DubinsCar(std::vector<double>{1.0}), {}, {}, {}};
+  s.lo = Eigen::Matrix<double, 1, 1>(-1.0);
+  s.hi = Eigen::Matrix<double, 1, 1>(1.0);
+  s.cost.weights.effort = {0.1};
+  s.cost.weights.rate = {0.5};
+  return s;
+}
+
+// Projected gradient: zero on free variables, pointing into the box at a bound.
+template <class Sys>
+double kkt_violation(MpcProblemT<Sys>& problem, const std::vector<double>& u,
+                     const Case<Sys>& s) {
+  constexpr int kU = Sys::kInputDim;
+  std::vector<double> g(u.size());
+  problem.evaluate(u.data(), g.data());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const int j = static_cast<int>(i % kU);
+    double v = std::abs(g[i]);
+    if (u[i] <= s.lo(j)) v = std::max(0.0, -g[i]);  // at the lower bound: g >= 0
+    if (u[i] >= s.hi(j)) v = std::max(0.0, g[i]);   // at the upper bound: g <= 0
+    worst = std::max(worst, v);
+  }
+  return worst;
+}
+
+template <class Sys>
+void check_optimality(const Case<Sys>& s, unsigned seed) {
+  using State = typename Case<Sys>::State;
+  constexpr int kN = Sys::kStateDim;
+  constexpr int kU = Sys::kInputDim;
+  const int horizon = 20;
+  MpcProblemT<Sys> problem(s.sys, horizon, 0.1, s.cost);
+  BoxDdpT<Sys> ddp(horizon);
+  BoxDdpSettings settings;
+  settings.tolerance = 1e-13;
+  settings.max_iterations = 500;
+  settings.max_time = 60.0;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(-5.0, 25.0), other(-2.0, 2.0), unit(0.0, 1.0);
+  int at_bound = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    State x;
+    for (int i = 0; i < kN; ++i) x(i) = other(rng);
+    x(Sys::kPositionX) = pos(rng);
+    x(Sys::kPositionY) = pos(rng);
+    std::vector<double> u(static_cast<std::size_t>(kU * horizon));
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      const int j = static_cast<int>(i % kU);
+      u[i] = s.lo(j) + unit(rng) * (s.hi(j) - s.lo(j));
+    }
+    problem.set_initial_state(x);
+    problem.set_previous_input(Case<Sys>::Input::Zero());
+    const BoxDdpResult r = ddp.solve(problem, s.lo, s.hi, u.data(), settings);
+    ASSERT_EQ(r.status, BoxDdpStatus::kConverged) << "trial " << trial << " " << to_string(r.status);
+    EXPECT_DOUBLE_EQ(r.cost, problem.evaluate(u.data(), nullptr));
+    EXPECT_LT(kkt_violation(problem, u, s), 1e-5 * (1.0 + std::abs(r.cost))) << "trial " << trial;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      const int j = static_cast<int>(i % kU);
+      ASSERT_GE(u[i], s.lo(j));
+      ASSERT_LE(u[i], s.hi(j));
+      at_bound += u[i] == s.lo(j) || u[i] == s.hi(j);
+    }
+  }
+  EXPECT_GT(at_bound, 0) << "some inputs should end at a bound";
+}
+
+TEST(BoxDdp, UnicycleSolutionsMeetTheKktConditions) { check_optimality(unicycle(), 1); }
+TEST(BoxDdp, DoubleIntegratorSolutionsMeetTheKktConditions) {
+  check_optimality(double_integrator(), 2);
+}
+TEST(BoxDdp, DubinsCarSolutionsMeetTheKktConditions) { check_optimality(dubins_car(), 3); }
+
+TEST(BoxDdp, ReportsLimitsAndNonFiniteData) {
+  const Case<model::Unicycle> s = unicycle();
+  MpcProblemT<model::Unicycle> problem(s.sys, 20, 0.1, s.cost);
+  BoxDdpT<model::Unicycle> ddp(20);
+  BoxDdpSettings settings;
+  settings.max_iterations = 1;
+  std::vector<double> u(40, 0.0);
+  problem.set_initial_state(State(0.0, 0.0, 0.0, M_PI));  // facing away: needs many sweeps
+  BoxDdpResult r = ddp.solve(problem, s.lo, s.hi, u.data(), settings);
+  EXPECT_EQ(r.status, BoxDdpStatus::kMaxIterations);
+  EXPECT_EQ(r.iterations, 1);
+  EXPECT_DOUBLE_EQ(r.cost, problem.evaluate(u.data(), nullptr));
+
+  settings.max_iterations = 200;
+  problem.set_initial_state(State(0.0, std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0));
+  std::fill(u.begin(), u.end(), 0.0);
+  r = ddp.solve(problem, s.lo, s.hi, u.data(), settings);
+  EXPECT_EQ(r.status, BoxDdpStatus::kNonFinite);
+  for (const double v : u) EXPECT_EQ(v, 0.0) << "the plan is left as it was";
+}
+
+}  // namespace
+}  // namespace hocbf::control

@@ -1,16 +1,17 @@
-// The same optimum (issue 11): warm-start MPC problems recorded from the
-// SLSQP golden runs of the paper's and the benchmark scenarios, each solved
+// The same optimum (issue 11): warm-start MPC problems recorded from
+// LD_SLSQP runs of the paper's and the benchmark scenarios (the MPC replacing
+// the benchmarks' go-to-goal and CLF-QP controllers where they have one), each solved
 // from its recorded initial guess by box_ddp (the default), by today's
 // LD_SLSQP settings, and by a tightly converged reference (LD_SLSQP, relative
 // tolerance 1e-12, no evaluation cap). box_ddp must come within 1e-6
 // (relative) of the reference cost at least as often as SLSQP does, keep
 // every input in the box, and converge.
 //
-// Recording: the golden trajectory.csv of a run holds every estimate the MPC
-// saw (x_hat columns). Feeding them in order to a fresh LD_SLSQP controller
-// with the run's settings replays the run's MPC problems, each with the warm
-// start the run used (MpcControllerT::last_initial_guess) and the previous
-// input (the controller's own previous output).
+// Recording: a run (sim::ClosedLoop) keeps every estimate its MPC saw.
+// Feeding them in order to a fresh LD_SLSQP controller with the run's
+// settings replays the run's MPC problems, each with the warm start the run
+// used (MpcControllerT::last_initial_guess) and the previous input (the
+// controller's own previous output).
 #include <gtest/gtest.h>
 #include <nlopt.h>
 
@@ -22,11 +23,12 @@
 
 #include "hocbf/control/box_ddp.hpp"
 #include "hocbf/control/mpc_controller.hpp"
-#include "hocbf/io/csv_table.hpp"
+#include "hocbf/model/adaptive_cruise.hpp"
 #include "hocbf/model/double_integrator.hpp"
 #include "hocbf/model/dubins_car.hpp"
 #include "hocbf/model/unicycle.hpp"
 #include "hocbf/nlopt_handle.hpp"
+#include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
 #include "hocbf/systems/system_components.hpp"
 
@@ -49,7 +51,8 @@ struct Tally {
 };
 
 constexpr double kSameOptimum = 1e-6;
-constexpr int kProblemsPerRun = 84;  // six runs: 504 problems
+constexpr int kRuns = 8;
+constexpr int kProblemsPerRun = 63;  // 504 problems
 
 template <class Sys>
 struct Nlopt {
@@ -84,7 +87,7 @@ double slsqp(hocbf::control::MpcProblemT<Sys>& problem, std::vector<double>& u,
 }
 
 template <class Sys>
-void replay(const Scenario& scenario, const std::string& golden, Tally& tally) {
+void replay(const Scenario& scenario, const std::string& name, Tally& tally) {
   constexpr int kN = Sys::kStateDim;
   constexpr int kU = Sys::kInputDim;
   using State = typename Sys::template StateT<double>;
@@ -92,24 +95,21 @@ void replay(const Scenario& scenario, const std::string& golden, Tally& tally) {
   const Sys& sys = hocbf::systems::typed_system<Sys>(scenario);
   const hocbf::control::ControllerSettings& c = scenario.controller;
   ASSERT_EQ(c.algorithm, "LD_SLSQP");
-  const hocbf::io::CsvTable csv = hocbf::io::read_csv(golden);
-  std::vector<int> x_hat_columns;
-  for (const auto& s : scenario.system->states()) {
-    x_hat_columns.push_back(csv.column(s.name + "_hat"));
-    ASSERT_GE(x_hat_columns.back(), 0) << golden << ": " << s.name << "_hat";
+  std::vector<hocbf::sim::StepRecord> rows;
+  {
+    hocbf::sim::ClosedLoop loop(scenario);
+    rows = loop.run().trajectory;
   }
-  const int t_column = csv.column("t");
   const Input lo = scenario.input_bounds.lo, hi = scenario.input_bounds.hi;
 
   // Record every warm-started problem of the run.
   hocbf::control::MpcControllerT<Sys> mpc(sys, c, scenario.input_bounds, c.approach_distance);
   std::vector<Recorded> recorded;
   Input u_prev = Input::Zero();
-  for (const auto& row : csv.rows) {
-    State x_hat;
-    for (int i = 0; i < kN; ++i) x_hat(i) = row[static_cast<std::size_t>(x_hat_columns[i])];
-    const hocbf::control::ControllerOutput out =
-        mpc.compute(row[static_cast<std::size_t>(t_column)], x_hat);
+  for (const auto& row : rows) {
+    const State x_hat = row.x_hat;
+    const hocbf::control::ControllerOutput out = mpc.compute(row.t, x_hat);
+    EXPECT_EQ(Input(out.u), Input(row.u_perf)) << name << ": the replay is the run";
     if (mpc.last_summary().warm_started) {
       recorded.push_back({std::vector<double>(x_hat.data(), x_hat.data() + kN),
                           std::vector<double>(u_prev.data(), u_prev.data() + kU),
@@ -117,7 +117,7 @@ void replay(const Scenario& scenario, const std::string& golden, Tally& tally) {
     }
     u_prev = out.u;
   }
-  ASSERT_GE(recorded.size(), static_cast<std::size_t>(kProblemsPerRun)) << golden;
+  ASSERT_GE(recorded.size(), static_cast<std::size_t>(kProblemsPerRun)) << name;
 
   hocbf::control::MpcProblemT<Sys> problem(
       sys, c.horizon, c.step, hocbf::control::detail::cost_parameters(c, c.approach_distance));
@@ -159,20 +159,23 @@ void replay(const Scenario& scenario, const std::string& golden, Tally& tally) {
   }
 }
 
-void replay(const std::string& config, const std::string& golden, Tally& tally) {
+// CONFIG's run with LD_SLSQP as its MPC (and the MPC as its controller).
+void replay(const std::string& config, Tally& tally) {
   const std::string root = HOCBF_SOURCE_DIR;
-  const Scenario s = hocbf::sim::load_scenario(
-                         root + "/" + config,
-                         {"controller.algorithm=LD_SLSQP", "controller.max_time=60"})
+  const Scenario s = hocbf::sim::load_scenario(root + "/" + config,
+                                               {"controller.type=mpc",
+                                                "controller.algorithm=LD_SLSQP",
+                                                "controller.max_time=60"})
                          .scenario;
-  const std::string file = root + "/tests/regression/golden/" + golden;
   const std::string type = s.system->type();
   if (type == "unicycle") {
-    replay<hocbf::model::Unicycle>(s, file, tally);
+    replay<hocbf::model::Unicycle>(s, config, tally);
   } else if (type == "double_integrator") {
-    replay<hocbf::model::DoubleIntegrator>(s, file, tally);
+    replay<hocbf::model::DoubleIntegrator>(s, config, tally);
   } else if (type == "dubins_car") {
-    replay<hocbf::model::DubinsCar>(s, file, tally);
+    replay<hocbf::model::DubinsCar>(s, config, tally);
+  } else if (type == "acc") {
+    replay<hocbf::model::AdaptiveCruise>(s, config, tally);
   } else {
     FAIL() << config << ": no MPC replay for model " << type;
   }
@@ -180,22 +183,24 @@ void replay(const std::string& config, const std::string& golden, Tally& tally) 
 
 TEST(MpcOptimum, BoxDdpReachesTheReferenceAtLeastAsOftenAsSlsqp) {
   Tally tally;
-  replay("configs/paper/fig1_hocbf.yaml", "nlopt_slsqp/fig1.csv", tally);
-  replay("configs/paper/fig2_homrcbf.yaml", "nlopt_slsqp/fig2.csv", tally);
-  replay("configs/benchmarks/double_integrator.yaml", "nlopt_slsqp/bench_double_integrator.csv",
-         tally);
-  replay("configs/benchmarks/double_integrator_bias.yaml",
-         "nlopt_slsqp/bench_double_integrator_bias.csv", tally);
-  replay("configs/benchmarks/dubins_car.yaml", "nlopt_slsqp/bench_dubins_car.csv", tally);
-  replay("configs/benchmarks/dubins_car_bias.yaml", "nlopt_slsqp/bench_dubins_car_bias.csv",
-         tally);
+  for (const char* config :
+       {"configs/paper/fig1_hocbf.yaml", "configs/paper/fig2_homrcbf.yaml",
+        "configs/benchmarks/double_integrator.yaml", "configs/benchmarks/double_integrator_bias.yaml",
+        "configs/benchmarks/dubins_car.yaml", "configs/benchmarks/dubins_car_bias.yaml",
+        "configs/benchmarks/acc.yaml", "configs/benchmarks/acc_gap_bias.yaml"}) {
+    const Tally before = tally;
+    replay(config, tally);
+    std::printf("%s: %d problems, within: box_ddp %d, LD_SLSQP %d\n", config,
+                tally.problems - before.problems, tally.ddp_within - before.ddp_within,
+                tally.slsqp_within - before.slsqp_within);
+  }
   std::printf(
       "problems %d: within %.0e of the reference: box_ddp %d, LD_SLSQP %d; worst gap box_ddp "
       "%.3e, LD_SLSQP %.3e; box_ddp converged %d, iterations mean %.2f max %d\n",
       tally.problems, kSameOptimum, tally.ddp_within, tally.slsqp_within, tally.ddp_worst,
       tally.slsqp_worst, tally.ddp_converged,
       static_cast<double>(tally.ddp_iterations) / tally.problems, tally.ddp_max_iterations);
-  ASSERT_EQ(tally.problems, 6 * kProblemsPerRun);
+  ASSERT_EQ(tally.problems, kRuns * kProblemsPerRun);
   EXPECT_GE(tally.ddp_within, tally.slsqp_within);
   EXPECT_EQ(tally.ddp_converged, tally.problems);
   EXPECT_EQ(tally.ddp_out_of_box, 0);

@@ -3,6 +3,15 @@
 #   golden.sh check CASE       run CASE and compare it with its golden CSV
 #   golden.sh regenerate       rewrite every paper golden CSV on purpose (review the diff!)
 #   golden.sh regenerate-bench rewrite the benchmark golden CSVs only (bench_*.csv)
+#   golden.sh check-slsqp CASE run an MPC case with controller.algorithm LD_SLSQP and
+#                              compare it with golden/nlopt_slsqp/CASE.csv (the goldens
+#                              of the NLopt default before box_ddp, kept byte for byte)
+#   golden.sh solver-change CASE  run an MPC case with both solvers, check each against
+#                              its golden, print the largest difference of every column
+#                              and of min_distance between the two, and fail when
+#                              min_distance moved by more than 0.01 m or a collision
+#                              appeared or vanished
+#   golden.sh regenerate-slsqp rewrite golden/nlopt_slsqp/ (only if the NLopt path changes)
 # Cases: fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf (see run_case),
 # and the benchmark scenarios of configs/benchmarks/ (their trajectory.csv):
 # bench_acc bench_acc_gap_bias bench_double_integrator
@@ -29,20 +38,28 @@ REL=1e-6
 # starved one (a loaded CI, the sanitized suite) must not depend on it, so
 # the checked runs raise it out of the way. Where it does not bind (always,
 # when the goldens were made) the output is the same bytes.
-no_clock=(--set controller.max_time=60)
+# The cases whose result depends on the MPC solver (the others use no MPC:
+# bound maps, the filter command, ACC's CLF-QP, the Dubins car's go-to-goal law).
+mpc_cases="fig1 fig2 fig3 bench_double_integrator bench_double_integrator_bias"
 
-# run_case CASE DIR: writes CASE's CSV to DIR/CASE.csv
+# run_case CASE DIR: writes CASE's CSV to DIR/CASE.csv (and the run's summary.yaml
+# to DIR/run/, or the sweep's to DIR/sweep/). With solver=LD_SLSQP in the
+# environment the MPC runs with that NLopt algorithm instead of the default.
 run_case() {
   local name="$1" dir="$2" cfg="$root/configs/paper"
+  local no_clock=(--set controller.max_time=60)
+  [ -n "${solver:-}" ] && no_clock+=(--set "controller.algorithm=$solver")
   case "$name" in
     fig1) "$bin/hocbf-sim" run "$cfg/fig1_hocbf.yaml" -o "$dir/run" -q "${no_clock[@]}"
           cp "$dir/run/trajectory.csv" "$dir/$name.csv" ;;
     fig2) "$bin/hocbf-sim" run "$cfg/fig2_homrcbf.yaml" -o "$dir/run" -q "${no_clock[@]}"
           cp "$dir/run/trajectory.csv" "$dir/$name.csv" ;;
     fig3) # The sweep file with the same cap raised (a sweep takes no --set).
-          sed -e "s|^base: fig2_homrcbf.yaml|base: $cfg/fig2_homrcbf.yaml\nset: {controller.max_time: 60}|" \
+          local set="controller.max_time: 60"
+          [ -n "${solver:-}" ] && set="$set, controller.algorithm: $solver"
+          sed -e "s|^base: fig2_homrcbf.yaml|base: $cfg/fig2_homrcbf.yaml\nset: {$set}|" \
             "$cfg/fig3_penalty_sweep.yaml" > "$dir/fig3.yaml"
-          grep -q '^set: {controller.max_time: 60}' "$dir/fig3.yaml"
+          grep -q "^set: {$set}" "$dir/fig3.yaml"
           "$bin/hocbf-sim" sweep "$dir/fig3.yaml" -o "$dir/sweep" -q -j 2
           cp "$dir/sweep/sweep.csv" "$dir/$name.csv" ;;
     fig4a|fig5)
@@ -76,6 +93,28 @@ golden_file() {
   esac
 }
 
+# largest_differences A.csv B.csv: per column, the largest |a - b| over the rows
+# (same header and rows), largest first; non-numeric cells count only when they differ.
+largest_differences() {
+  awk -F, 'NR == FNR { a[FNR] = $0; next }
+    FNR == 1 { n = split($0, head, ","); next }
+    { split(a[FNR], x, ","); split($0, y, ",")
+      for (i = 1; i <= n; ++i) { d = x[i] - y[i]; if (d < 0) d = -d
+        if (x[i] != y[i] && d == 0) d = "text"; if (d != "text" && d > m[i]) m[i] = d } }
+    END { for (i = 1; i <= n; ++i) printf "%s %.6g\n", head[i], m[i] + 0 }' "$1" "$2" |
+    sort -k2,2 -g -r
+}
+
+# min_distances DIR CASE: the min_distance of the run (or of each sweep run)
+min_distances() {
+  if [ "$2" = fig3 ]; then
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "min_distance") c = i; next }
+      { print $c }' "$1/sweep/sweep.csv"
+  else
+    awk '$1 == "min_distance:" { print $2 }' "$1/run/summary.yaml"
+  fi
+}
+
 mode="${1:-}"
 case "$mode" in
   check)
@@ -84,6 +123,41 @@ case "$mode" in
     trap 'rm -rf "$tmp"' EXIT
     run_case "$name" "$tmp"
     "$bin/hocbf-csv-compare" "$(golden_file "$name")" "$tmp/$name.csv" --abs "$ABS" --rel "$REL"
+    ;;
+  check-slsqp)
+    name="${2:?case name}"
+    tmp="$(mktemp -d)"
+    trap 'rm -rf "$tmp"' EXIT
+    solver=LD_SLSQP run_case "$name" "$tmp"
+    "$bin/hocbf-csv-compare" "$golden/nlopt_slsqp/$name.csv" "$tmp/$name.csv" --abs "$ABS" --rel "$REL"
+    ;;
+  solver-change)
+    name="${2:?case name}"
+    tmp="$(mktemp -d)"
+    trap 'rm -rf "$tmp"' EXIT
+    mkdir -p "$tmp/ddp" "$tmp/slsqp"
+    run_case "$name" "$tmp/ddp"
+    solver=LD_SLSQP run_case "$name" "$tmp/slsqp"
+    "$bin/hocbf-csv-compare" "$(golden_file "$name")" "$tmp/ddp/$name.csv" --abs "$ABS" --rel "$REL" >/dev/null
+    "$bin/hocbf-csv-compare" "$golden/nlopt_slsqp/$name.csv" "$tmp/slsqp/$name.csv" --abs "$ABS" \
+      --rel "$REL" >/dev/null
+    echo "$name: largest |box_ddp - LD_SLSQP| per column (both runs match their goldens):"
+    largest_differences "$tmp/ddp/$name.csv" "$tmp/slsqp/$name.csv" | head -8 | sed 's/^/  /'
+    paste <(min_distances "$tmp/ddp" "$name") <(min_distances "$tmp/slsqp" "$name") |
+      awk -v name="$name" '{ d = $1 - $2; if (d < 0) d = -d; if (d > m) m = d
+          if (($1 < 0) != ($2 < 0)) flip = 1 }
+        END { printf "%s: min_distance largest |difference| %.6g m over %d run(s)\n", name, m, NR
+              if (m > 0.01) { print name ": min_distance moved by more than 0.01 m"; exit 1 }
+              if (flip) { print name ": a collision appeared or vanished"; exit 1 } }'
+    ;;
+  regenerate-slsqp)
+    tmp="$(mktemp -d)"
+    trap 'rm -rf "$tmp"' EXIT
+    for name in $mpc_cases; do
+      solver=LD_SLSQP run_case "$name" "$tmp"
+      cp "$tmp/$name.csv" "$golden/nlopt_slsqp/$name.csv"
+      echo "wrote $golden/nlopt_slsqp/$name.csv"
+    done
     ;;
   regenerate)
     tmp="$(mktemp -d)"
@@ -103,6 +177,7 @@ case "$mode" in
       echo "wrote $golden/$name.csv"
     done
     ;;
-  *) echo "usage: golden.sh check CASE | golden.sh regenerate | golden.sh regenerate-bench" >&2
+  *) echo "usage: golden.sh check CASE | check-slsqp CASE | solver-change CASE | regenerate |" \
+          "regenerate-bench | regenerate-slsqp" >&2
      exit 2 ;;
 esac

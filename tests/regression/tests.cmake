@@ -25,5 +25,16 @@ foreach(golden_case fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf
     ENVIRONMENT "HOCBF_BIN=$<TARGET_FILE_DIR:hocbf-sim>" TIMEOUT 300)
 endforeach()
 
+# The MPC solver's change (issue 11): each MPC case run with box_ddp (the default)
+# and with LD_SLSQP, each checked against its golden (golden/ and golden/nlopt_slsqp/),
+# the largest differences between the two printed; fails when min_distance moved by
+# more than 0.01 m or a collision appeared or vanished.
+foreach(solver_case fig1 fig2 fig3 bench_double_integrator bench_double_integrator_bias)
+  add_test(NAME golden.solver_change.${solver_case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/golden.sh solver-change ${solver_case})
+  set_tests_properties(golden.solver_change.${solver_case} PROPERTIES
+    ENVIRONMENT "HOCBF_BIN=$<TARGET_FILE_DIR:hocbf-sim>" TIMEOUT 300)
+endforeach()
+
 # The closed loop as a whole: safety with perfect sensing, MPC behaviour, input box.
 hocbf_add_test(test_closed_loop regression/test_closed_loop.cpp)

@@ -81,9 +81,11 @@ double us(Clock::time_point a, Clock::time_point b) {
 
 // One warm closed-loop step of the scenario FILE (relative to the source
 // tree), as described above.
-void closed_loop_step(benchmark::State& state, const char* file) {
+// OVERRIDES are --set lines.
+void closed_loop_step(benchmark::State& state, const char* file,
+                      const std::vector<std::string>& overrides = {}) {
   const hocbf::config::Scenario scenario =
-      hocbf::sim::load_scenario(std::string(HOCBF_SOURCE_DIR) + "/" + file, {}).scenario;
+      hocbf::sim::load_scenario(std::string(HOCBF_SOURCE_DIR) + "/" + file, overrides).scenario;
   auto sensing = hocbf::systems::make_sensing_model(scenario);
   hocbf::sensing::PassThroughEstimator estimator;
   auto controller = hocbf::systems::make_performance_controller(scenario);
@@ -140,6 +142,11 @@ void BM_ClosedLoopStepFig2(benchmark::State& state) {
   closed_loop_step(state, "configs/paper/fig2_homrcbf.yaml");
 }
 BENCHMARK(BM_ClosedLoopStepFig2);
+// The same with the NLopt MPC that box_ddp replaced as the default.
+void BM_ClosedLoopStepFig2Slsqp(benchmark::State& state) {
+  closed_loop_step(state, "configs/paper/fig2_homrcbf.yaml", {"controller.algorithm=LD_SLSQP"});
+}
+BENCHMARK(BM_ClosedLoopStepFig2Slsqp);
 
 // The same step on each benchmark scenario of configs/benchmarks/
 // (docs/benchmarks.md): per system, without and with its sensing error.

@@ -17,6 +17,9 @@
 #include "hocbf/control/goal_approach.hpp"
 #include "hocbf/control/mpc_controller.hpp"
 #include "hocbf/control/rk4.hpp"
+#include "hocbf/sim/closed_loop.hpp"
+#include "hocbf/sim/scenario_loading.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace {
 
@@ -116,7 +119,8 @@ void BM_MpcWarmSolve(benchmark::State& state, const char* algorithm) {
 }
 
 // Horizon 20 is the default and the 1 ms target; 10..80 show the growth.
-// LD_SLSQP is the default algorithm; LD_LBFGS is shown for comparison.
+// box_ddp is the default algorithm, LD_SLSQP the NLopt one it replaced;
+// LD_LBFGS is shown for comparison.
 BENCHMARK_CAPTURE(BM_MpcWarmSolve, slsqp, "LD_SLSQP")
     ->Arg(10)
     ->Arg(20)
@@ -141,5 +145,69 @@ BENCHMARK_CAPTURE(BM_MpcWarmSolve, lbfgs, "LD_LBFGS")
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond)
     ->Iterations(4 * kRunSteps);
+
+// Every shipped system: the MPC solves of a whole run of scenario FILE
+// (relative to the source tree) with ALGORITHM, the MPC as its controller.
+// The run is made once (untimed) with that algorithm; its estimates are then
+// fed in order to a fresh controller, which meets the run's problems with the
+// run's warm starts, cycling (the reset and the cold first solve untimed).
+void in_the_loop(benchmark::State& state, const char* file, const char* algorithm) {
+  const hocbf::config::Scenario scenario =
+      hocbf::sim::load_scenario(std::string(HOCBF_SOURCE_DIR) + "/" + file,
+                                {"controller.type=mpc", std::string("controller.algorithm=") +
+                                                            algorithm})
+          .scenario;
+  std::vector<hocbf::sim::StepRecord> rows;
+  {
+    hocbf::sim::ClosedLoop loop(scenario);
+    rows = loop.run().trajectory;
+  }
+  auto mpc = hocbf::systems::make_performance_controller(scenario);
+  std::vector<double> solve_us, solve_cpu_us;
+  solve_us.reserve(1 << 16);
+  solve_cpu_us.reserve(1 << 16);
+  std::size_t k = 0;
+  long fallbacks = 0;
+  for (auto _ : state) {
+    if (k == rows.size() || k == 0) {
+      mpc->reset();
+      mpc->compute(rows[0].t, rows[0].x_hat);  // cold, untimed
+      k = 1;
+    }
+    const auto& row = rows[k++];
+    const double cpu_start = thread_cpu_seconds();
+    const auto start = std::chrono::steady_clock::now();
+    const hocbf::control::ControllerOutput out = mpc->compute(row.t, row.x_hat);
+    const auto stop = std::chrono::steady_clock::now();
+    solve_cpu_us.push_back(1e6 * (thread_cpu_seconds() - cpu_start));
+    const double seconds = std::chrono::duration<double>(stop - start).count();
+    state.SetIterationTime(seconds);
+    solve_us.push_back(1e6 * seconds);
+    fallbacks += out.status == hocbf::control::ControllerStatus::kFallback;
+  }
+  state.counters["median_us"] = percentile(solve_us, 0.5);
+  state.counters["p99_us"] = percentile(solve_us, 0.99);
+  state.counters["median_cpu_us"] = percentile(solve_cpu_us, 0.5);
+  state.counters["p99_cpu_us"] = percentile(solve_cpu_us, 0.99);
+  state.counters["fallback_fraction"] =
+      static_cast<double>(fallbacks) / static_cast<double>(solve_us.size());
+}
+
+#define HOCBF_MPC_IN_THE_LOOP(name, file)                                                        \
+  BENCHMARK_CAPTURE(in_the_loop, name##_box_ddp, file, "box_ddp")                                \
+      ->UseManualTime()                                                                          \
+      ->Unit(benchmark::kMicrosecond)                                                            \
+      ->Iterations(2000);                                                                        \
+  BENCHMARK_CAPTURE(in_the_loop, name##_slsqp, file, "LD_SLSQP")                                 \
+      ->UseManualTime()                                                                          \
+      ->Unit(benchmark::kMicrosecond)                                                            \
+      ->Iterations(2000)
+HOCBF_MPC_IN_THE_LOOP(fig2_unicycle, "configs/paper/fig2_homrcbf.yaml");
+HOCBF_MPC_IN_THE_LOOP(double_integrator, "configs/benchmarks/double_integrator.yaml");
+HOCBF_MPC_IN_THE_LOOP(double_integrator_bias, "configs/benchmarks/double_integrator_bias.yaml");
+HOCBF_MPC_IN_THE_LOOP(dubins_car, "configs/benchmarks/dubins_car.yaml");
+HOCBF_MPC_IN_THE_LOOP(dubins_car_bias, "configs/benchmarks/dubins_car_bias.yaml");
+HOCBF_MPC_IN_THE_LOOP(acc, "configs/benchmarks/acc.yaml");
+HOCBF_MPC_IN_THE_LOOP(acc_gap_bias, "configs/benchmarks/acc_gap_bias.yaml");
 
 }  // namespace

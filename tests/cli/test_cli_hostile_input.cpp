@@ -82,7 +82,7 @@ TEST_F(CliHostileInput, QuotedNewlinesAndControlBytesAreEscaped) {
   EXPECT_EQ(
       expect_one_line("validate n.yaml"),
       "n.yaml:1:16: filter.type: unknown value the quoted string 'ho\\ncbf' (one of none, cbf, "
-      "hocbf, mr-cbf, ho-mr-cbf)\n");
+      "hocbf, mr-cbf, ho-mr-cbf, inflated, issf, tissf, rcbf, trcbf)\n");
   // So may an override's value, and its key (a real newline in the argument).
   const std::string set = expect_one_line("validate s.yaml --set 'filter.type=\"a\\nb\"'");
   EXPECT_NE(set.find("unknown value the quoted string 'a\\nb'"), std::string::npos) << set;

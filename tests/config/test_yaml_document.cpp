@@ -86,7 +86,7 @@ TEST(YamlDocument, EchoedValuesAndKeysStayOnOneLine) {
   EXPECT_EQ(
       value,
       "t.yaml:1:16: filter.type: unknown value the quoted string 'ho\\ncbf' (one of none, cbf, "
-      "hocbf, mr-cbf, ho-mr-cbf)");
+      "hocbf, mr-cbf, ho-mr-cbf, inflated, issf, tissf, rcbf, trcbf)");
   // Control bytes in a key (a terminal escape) and a carriage return.
   const std::string key = read_errors("filter: {\"ep\\esilon\": 1}\n\"a\\rb\": 2\n");
   EXPECT_EQ(std::count(key.begin(), key.end(), '\n'), 1) << key;

@@ -3,12 +3,16 @@
 #   golden.sh check CASE       run CASE and compare it with its golden CSV
 #   golden.sh regenerate       rewrite every paper golden CSV on purpose (review the diff!)
 #   golden.sh regenerate-bench rewrite the benchmark golden CSVs only (bench_*.csv)
+#   golden.sh regenerate-baselines  rewrite the baseline filters' golden CSVs only
 # Cases: fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf (see run_case),
 # and the benchmark scenarios of configs/benchmarks/ (their trajectory.csv):
 # bench_acc bench_acc_gap_bias bench_double_integrator
 # bench_double_integrator_bias bench_dubins_car bench_dubins_car_bias, and
 # bench_unicycle, which is the Fig. 2 scenario and so is compared with the
-# paper's golden/fig2.csv (no file of its own).
+# paper's golden/fig2.csv (no file of its own). The baseline filters
+# (docs/baselines.md) have one `filter` case each, on the Fig. 2 scenario
+# with the type and its parameters set (baseline_sets):
+# filter_inflated filter_issf filter_tissf filter_rcbf filter_trcbf.
 # The filter cases run `hocbf-sim filter` on fixtures/filter_states.csv: 80
 # estimates outside the obstacle, headed roughly at it, with random u_perf in
 # the box (drawn once, committed as data). Comparison: column by
@@ -30,6 +34,19 @@ REL=1e-6
 # the checked runs raise it out of the way. Where it does not bind (always,
 # when the goldens were made) the output is the same bytes.
 no_clock=(--set controller.max_time=60)
+
+# baseline_sets TYPE: the --set arguments of a baseline filter's golden case
+# (parameters of the size that makes each term matter near the obstacle).
+baseline_sets() {
+  case "$1" in
+    inflated) echo "--set filter.type=inflated" ;;
+    issf) echo "--set filter.type=issf --set filter.epsilon=0 --set filter.issf.epsilon=20" ;;
+    tissf) echo "--set filter.type=tissf --set filter.epsilon=0 --set filter.tissf.eps0=20 --set filter.tissf.beta=0.1" ;;
+    rcbf) echo "--set filter.type=rcbf --set filter.epsilon=0 --set filter.rcbf.k1=0.5 --set filter.rcbf.k2=0.02" ;;
+    trcbf) echo "--set filter.type=trcbf --set filter.epsilon=0 --set filter.trcbf.k1=0.5 --set filter.trcbf.k2=0.02" \
+                "--set filter.trcbf.eps0=1 --set filter.trcbf.beta=0.1" ;;
+  esac
+}
 
 # run_case CASE DIR: writes CASE's CSV to DIR/CASE.csv
 run_case() {
@@ -56,6 +73,11 @@ run_case() {
           [ "$name" = filter_homrcbf ] && file=fig2_homrcbf
           "$bin/hocbf-sim" filter "$cfg/$file.yaml" --states "$here/fixtures/filter_states.csv" \
             -o "$dir/$name.csv" ;;
+    filter_inflated|filter_issf|filter_tissf|filter_rcbf|filter_trcbf)
+          local sets
+          read -r -a sets <<< "$(baseline_sets "${name#filter_}")"
+          "$bin/hocbf-sim" filter "$cfg/fig2_homrcbf.yaml" --states "$here/fixtures/filter_states.csv" \
+            -o "$dir/$name.csv" "${sets[@]}" ;;
     bench_*)
           "$bin/hocbf-sim" run "$root/configs/benchmarks/${name#bench_}.yaml" -o "$dir/run" -q \
             "${no_clock[@]}"
@@ -67,6 +89,9 @@ run_case() {
 # The benchmark cases with a golden file of their own.
 bench_cases="bench_acc bench_acc_gap_bias bench_double_integrator bench_double_integrator_bias
 bench_dubins_car bench_dubins_car_bias"
+
+# The baseline filters' cases.
+baseline_cases="filter_inflated filter_issf filter_tissf filter_rcbf filter_trcbf"
 
 # golden_file CASE: the golden CSV that CASE is compared with.
 golden_file() {
@@ -103,6 +128,15 @@ case "$mode" in
       echo "wrote $golden/$name.csv"
     done
     ;;
-  *) echo "usage: golden.sh check CASE | golden.sh regenerate | golden.sh regenerate-bench" >&2
+  regenerate-baselines)
+    tmp="$(mktemp -d)"
+    trap 'rm -rf "$tmp"' EXIT
+    for name in $baseline_cases; do
+      run_case "$name" "$tmp"
+      cp "$tmp/$name.csv" "$golden/$name.csv"
+      echo "wrote $golden/$name.csv"
+    done
+    ;;
+  *) echo "usage: golden.sh check CASE | golden.sh regenerate | golden.sh regenerate-bench | golden.sh regenerate-baselines" >&2
      exit 2 ;;
 esac

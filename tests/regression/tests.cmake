@@ -15,10 +15,12 @@ hocbf_add_test(test_paper_claims regression/test_paper_claims.cpp)
 
 # Golden CSVs of the paper runs; `tests/regression/golden.sh regenerate` rewrites them.
 # The benchmark scenarios' (configs/benchmarks/) have their own,
-# `golden.sh regenerate-bench`; bench_unicycle is Fig. 2 and checks golden/fig2.csv.
+# `golden.sh regenerate-bench`; the baseline filters' (docs/baselines.md),
+# `golden.sh regenerate-baselines`; bench_unicycle is Fig. 2 and checks golden/fig2.csv.
 foreach(golden_case fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf
         bench_acc bench_acc_gap_bias bench_double_integrator bench_double_integrator_bias
-        bench_dubins_car bench_dubins_car_bias bench_unicycle)
+        bench_dubins_car bench_dubins_car_bias bench_unicycle
+        filter_inflated filter_issf filter_tissf filter_rcbf filter_trcbf)
   add_test(NAME golden.${golden_case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/golden.sh check ${golden_case})
   set_tests_properties(golden.${golden_case} PROPERTIES

@@ -47,12 +47,23 @@ class AnyBarrier {
 
   template <class S, class X>
   S value(const X& x) const {
-    return std::visit([&](const auto& b) { return b.template value<S>(x); }, kind_);
+    const S v = std::visit([&](const auto& b) { return b.template value<S>(x); }, kind_);
+    if (shift_ == 0.0) return v;
+    return v - S(shift_);
   }
+  /// This barrier minus a constant: h(x) - shift, the barrier the `inflated`
+  /// filter runs its HOCBF on (filter/inflated_barrier.hpp). value() and
+  /// value_at() subtract it; distance() and get_if() stay the kind's own.
+  AnyBarrier shifted(double shift) const {
+    AnyBarrier out = *this;
+    out.shift_ = shift;
+    return out;
+  }
+  double shift() const { return shift_; }
   /// h at a plain array of state values: the kind's value_at() when it has
   /// one (an accurate form for outputs and root finding), else value().
   double value_at(const double* x) const {
-    return std::visit(
+    const double v = std::visit(
         [&](const auto& b) -> double {
           if constexpr (detail::HasValueAt<std::decay_t<decltype(b)>>::value) {
             return b.value_at(x);
@@ -61,6 +72,7 @@ class AnyBarrier {
           }
         },
         kind_);
+    return v - shift_;  // exactly v when there is no shift
   }
   /// The kind's distance to its boundary (see each kind; negative when unsafe).
   double distance(const double* x) const {
@@ -76,6 +88,7 @@ class AnyBarrier {
 
  private:
   typename BarrierKinds::Variant kind_;
+  double shift_ = 0.0;
 };
 
 /// A kind's name and fields (for the reader and the README).

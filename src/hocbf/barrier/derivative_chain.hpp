@@ -135,6 +135,7 @@ class DerivativeChain {
   struct Condition {
     double F = 0.0;
     InputVec G = InputVec::Zero();
+    double psi = 0.0;  ///< psi_{m-1}(x), the barrier of the last condition (a by-product)
   };
 
   /// How fast each term changes with the components the error touches, at x:
@@ -275,6 +276,7 @@ class DerivativeChain {
     const auto along_f = detail::seeded(top, x, model_.template drift<double>(x));
     Condition c;
     c.F = along_f.d + class_k_.apply(M, along_f.v);
+    c.psi = along_f.v;
     const auto g = model_.template input_matrix<double>(x);
     for (int k = 0; k < kU; ++k) {
       const StateVec dir = g.col(k);

@@ -697,6 +697,23 @@ void read_filter(MapReader& r, const model::System& sys, FilterConfig& f) {
     k.number("exponent", f.class_k.exponent, rules::kClassKExponent);
   });
   read_components(r, "error_components", sys, f.error_components);
+  // The baselines' parameters (docs/baselines.md); read whatever the type,
+  // so a bad value is an error even in a block the type does not use.
+  sub_map(r, "issf", [&](MapReader& m) { m.number("epsilon", f.issf.epsilon, kPositive); });
+  sub_map(r, "tissf", [&](MapReader& m) {
+    m.number("eps0", f.tissf.eps0, kPositive);
+    m.number("beta", f.tissf.beta, kNonNegative);
+  });
+  sub_map(r, "rcbf", [&](MapReader& m) {
+    m.number("k1", f.rcbf.k1, kNonNegative);
+    m.number("k2", f.rcbf.k2, kNonNegative);
+  });
+  sub_map(r, "trcbf", [&](MapReader& m) {
+    m.number("k1", f.trcbf.k1, kNonNegative);
+    m.number("k2", f.trcbf.k2, kNonNegative);
+    m.number("eps0", f.trcbf.eps0, kPositive);
+    m.number("beta", f.trcbf.beta, kNonNegative);
+  });
   sub_map(r, "lipschitz", [&](MapReader& l) {
     const int m = l.choice("mode", {"analytic", "manual", "sampled"});
     if (m >= 0) f.lipschitz.mode = static_cast<LipschitzMode>(m);

@@ -16,6 +16,26 @@ enum class OnInfeasible { kLeastViolation, kPerformance, kBrake };
 /// at most kExactMaxInputDim inputs. One input is exact either way.
 enum class FilterSolver { kSlsqp, kExact };
 
+/// The baselines' own parameters (docs/baselines.md). eps(psi) = eps0
+/// exp(beta psi) for the tunable types.
+struct IssfSettings {
+  double epsilon = 1.0;  ///< eps_issf > 0
+};
+struct TunableIssfSettings {
+  double eps0 = 1.0;  ///< > 0
+  double beta = 1.0;  ///< >= 0
+};
+struct RcbfSettings {
+  double k1 = 1.0;  ///< >= 0, multiplies ||G||
+  double k2 = 0.0;  ///< >= 0, multiplies ||G||^2
+};
+struct TunableRcbfSettings {
+  double k1 = 1.0;
+  double k2 = 0.0;
+  double eps0 = 1.0;
+  double beta = 1.0;
+};
+
 struct FilterSettings {
   FilterType type = FilterType::kNone;
   barrier::ClassKSettings class_k;
@@ -28,6 +48,10 @@ struct FilterSettings {
   FilterSolver solver = FilterSolver::kSlsqp;
   double tolerance = 1e-10;  ///< SLSQP tolerance on u
   int max_iterations = 200;
+  IssfSettings issf;          ///< filter.issf.*
+  TunableIssfSettings tissf;  ///< filter.tissf.*
+  RcbfSettings rcbf;          ///< filter.rcbf.*
+  TunableRcbfSettings trcbf;  ///< filter.trcbf.*
 };
 
 }  // namespace hocbf::filter

@@ -82,19 +82,54 @@ bool check_robust_settings(const FilterSettings& f, int state_dim, Diagnostics& 
   return ok;
 }
 
+// The baselines' own keys (filter.issf.*, ...), for the type in use only.
+bool check_baseline_settings(const FilterSettings& f, Diagnostics& d) {
+  bool ok = true;
+  const auto check = [&](const char* path, double v, const NumberRule& rule) {
+    if (!rule.accepts(v)) {
+      d.error(path, "out of range, found " + num(v), rule.expected);
+      ok = false;
+    }
+  };
+  switch (f.type) {
+    case FilterType::kIssf:
+      check("filter.issf.epsilon", f.issf.epsilon, rules::kPositive);
+      break;
+    case FilterType::kTissf:
+      check("filter.tissf.eps0", f.tissf.eps0, rules::kPositive);
+      check("filter.tissf.beta", f.tissf.beta, rules::kNonNegative);
+      break;
+    case FilterType::kRcbf:
+      check("filter.rcbf.k1", f.rcbf.k1, rules::kNonNegative);
+      check("filter.rcbf.k2", f.rcbf.k2, rules::kNonNegative);
+      break;
+    case FilterType::kTrcbf:
+      check("filter.trcbf.k1", f.trcbf.k1, rules::kNonNegative);
+      check("filter.trcbf.k2", f.trcbf.k2, rules::kNonNegative);
+      check("filter.trcbf.eps0", f.trcbf.eps0, rules::kPositive);
+      check("filter.trcbf.beta", f.trcbf.beta, rules::kNonNegative);
+      break;
+    default:
+      break;
+  }
+  return ok;
+}
+
 }  // namespace
 
 bool check_filter_settings(const FilterSettings& f, int state_dim, int input_dim, Diagnostics& d) {
   const FilterTypeInfo& info = filter_type_info(f.type);
   const bool robust = info.robust;
+  const bool uses_epsilon = robust || info.inflates;
   const std::string type = info.name;
   bool ok = check_class_k(f.class_k, d);
   if (!rules::kNonNegative.accepts(f.epsilon)) {
     d.error("filter.epsilon", "error bound " + num(f.epsilon) + " is not a distance",
             rules::kNonNegative.expected);
     ok = false;
-  } else if (!robust && f.epsilon > 0.0) {
-    d.warning("filter.epsilon", "ignored by `" + type + "`: only mr-cbf and ho-mr-cbf use it");
+  } else if (!uses_epsilon && f.epsilon > 0.0) {
+    d.warning("filter.epsilon",
+              "ignored by `" + type + "`: only mr-cbf, ho-mr-cbf and inflated use it");
   }
   if (!rules::kPositive.accepts(f.tolerance)) {
     d.error("filter.tolerance", "SLSQP tolerance " + num(f.tolerance) + " cannot be met",
@@ -114,7 +149,8 @@ bool check_filter_settings(const FilterSettings& f, int state_dim, int input_dim
             "slsqp");
     ok = false;
   }
-  if (robust) ok = check_robust_settings(f, state_dim, d) && ok;
+  if (uses_epsilon) ok = check_robust_settings(f, state_dim, d) && ok;
+  ok = check_baseline_settings(f, d) && ok;
   return ok;
 }
 

@@ -10,7 +10,29 @@
 namespace hocbf::filter {
 
 /// The types, in the registry's order.
-enum class FilterType { kNone, kCbf, kHocbf, kMrCbf, kHoMrCbf };
+enum class FilterType {
+  kNone,
+  kCbf,
+  kHocbf,
+  kMrCbf,
+  kHoMrCbf,
+  kInflated,
+  kIssf,
+  kTissf,
+  kRcbf,
+  kTrcbf
+};
+
+/// How a type changes the HOCBF condition F + G u >= 0 at the estimate
+/// (docs/baselines.md): the last condition of the chain is
+///   kNone:        F + G u                                   (cbf, hocbf; inflated: of h - shift)
+///   kLipschitz:   F + G u - eps (L_sum + L_g ||u||)         (mr-cbf, ho-mr-cbf)
+///   kIssf:        F + G u - ||G||^2 / eps_issf              (issf)
+///   kTissf:       F + G u - ||G||^2 / eps(psi_{m-1})        (tissf)
+///   kRcbf:        F + G u - (k1 ||G|| + k2 ||G||^2)         (rcbf)
+///   kTrcbf:       F + G u - (k1 ||G|| + k2 ||G||^2) / eps(psi_{m-1})   (trcbf)
+/// with eps(psi) = eps0 exp(beta psi).
+enum class RobustTerm { kNone, kLipschitz, kIssf, kTissf, kRcbf, kTrcbf };
 
 struct FilterTypeInfo {
   FilterType type;
@@ -20,6 +42,8 @@ struct FilterTypeInfo {
   bool robust;          ///< uses filter.epsilon and the Lipschitz constants
   const char* instead;  ///< the type to suggest when first_order does not fit
   const char* summary;  ///< one line for the README and --help
+  RobustTerm term = RobustTerm::kNone;  ///< what the type subtracts from F + G u
+  bool inflates = false;  ///< runs on the barriers shifted by filter.epsilon (inflated)
 };
 
 /// Every filter type, in the order the reader lists them.
@@ -32,9 +56,23 @@ inline const std::vector<FilterTypeInfo>& filter_types() {
       {FilterType::kHocbf, "hocbf", true, false, false, "",
        "the HOCBF-QP (Xiao and Belta), any relative degree"},
       {FilterType::kMrCbf, "mr-cbf", true, true, true, "ho-mr-cbf",
-       "the measurement-robust CBF (Dean et al., Cosner et al.), relative degree 1"},
+       "the measurement-robust CBF (Dean et al., Cosner et al.), relative degree 1",
+       RobustTerm::kLipschitz},
       {FilterType::kHoMrCbf, "ho-mr-cbf", true, false, true, "",
-       "the paper's high-order measurement-robust CBF, any relative degree"},
+       "the paper's high-order measurement-robust CBF, any relative degree",
+       RobustTerm::kLipschitz},
+      {FilterType::kInflated, "inflated", true, false, false, "",
+       "the HOCBF of every barrier made conservative by filter.epsilon (baseline)",
+       RobustTerm::kNone, true},
+      {FilterType::kIssf, "issf", true, false, false, "",
+       "input-to-state safe HOCBF (Kolathaya and Ames), - ||G||^2 / filter.issf.epsilon",
+       RobustTerm::kIssf},
+      {FilterType::kTissf, "tissf", true, false, false, "",
+       "tunable ISSf (Alan et al.), - ||G||^2 / (eps0 exp(beta psi_{m-1}))", RobustTerm::kTissf},
+      {FilterType::kRcbf, "rcbf", true, false, false, "",
+       "robustifying term without a known bound, - (k1 ||G|| + k2 ||G||^2)", RobustTerm::kRcbf},
+      {FilterType::kTrcbf, "trcbf", true, false, false, "",
+       "rcbf's term divided by eps0 exp(beta psi_{m-1})", RobustTerm::kTrcbf},
   };
   return types;
 }

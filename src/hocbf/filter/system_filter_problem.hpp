@@ -15,6 +15,8 @@
 #include "hocbf/filter/filter_problem.hpp"
 #include "hocbf/filter/filter_settings.hpp"
 #include "hocbf/filter/filter_types.hpp"
+#include "hocbf/filter/inflated_barrier.hpp"
+#include "hocbf/filter/robustifying_term.hpp"
 #include "hocbf/robust/analytic_lipschitz.hpp"
 #include "hocbf/robust/ball_samples.hpp"
 #include "hocbf/robust/lipschitz.hpp"
@@ -57,10 +59,17 @@ class SystemFilterProblem final : public FilterProblem {
         lipschitz_(settings.lipschitz),
         error_components_(settings.error_components),
         robust_(filter_type_info(settings.type).robust),
-        filter_eps_(robust_ ? settings.epsilon : 0.0) {
+        filter_eps_(robust_ ? settings.epsilon : 0.0),
+        robustifying_(settings) {
     const barrier::ClassK k(settings.class_k);
     const StateFixed x0 = probe_center;
-    for (const auto& b : barriers) {
+    const bool inflates = filter_type_info(settings.type).inflates;
+    for (const auto& given : barriers) {
+      // inflated: the chain of h - c (inflated_barrier.hpp) instead of h
+      const Inflation inflation =
+          inflates ? barrier_inflation(given, settings.epsilon, error_components_) : Inflation{};
+      if (!inflation.unavailable.empty()) throw std::invalid_argument(inflation.unavailable);
+      const barrier::AnyBarrier b = inflates ? given.shifted(inflation.shift) : given;
       const int m = find_relative_degree(sys, b, k, x0);
       if (m == 0) throw std::invalid_argument("FilterProblem: barrier without a relative degree");
       chains_.emplace_back(sys, b, k, m);
@@ -157,7 +166,7 @@ class SystemFilterProblem final : public FilterProblem {
     for (int i = 0; i < barrier_count(); ++i) {
       const auto c = chain(i).condition(x_hat);
       Condition& b = out[i];
-      b.F = c.F;
+      b.F = c.F - robustifying_(c.G.squaredNorm(), c.psi);  // 0 but for the baselines
       b.G = c.G;
       if (eps != 0.0) {
         const auto l = lipschitz_fixed(i, x_hat, eps);
@@ -179,7 +188,7 @@ class SystemFilterProblem final : public FilterProblem {
     if (!(feasibility_cached_ && (xs.array() == feasibility_x_.array()).all())) {
       for (int i = 0; i < barrier_count(); ++i) {
         const auto c = chain(i).condition(xs);
-        scratch_[static_cast<size_t>(i)].F = c.F;
+        scratch_[static_cast<size_t>(i)].F = c.F - robustifying_(c.G.squaredNorm(), c.psi);
         scratch_[static_cast<size_t>(i)].G = c.G;
       }
       feasibility_x_ = xs;
@@ -214,6 +223,7 @@ class SystemFilterProblem final : public FilterProblem {
   std::unique_ptr<robust::BallSamples> samples_;
   bool robust_ = false;
   double filter_eps_ = 0.0;
+  RobustifyingTerm robustifying_;  ///< issf, tissf, rcbf, trcbf: subtracted from F
   std::unique_ptr<Solver> solver_;
   std::vector<Condition> scratch_;
   StateFixed feasibility_x_ = StateFixed::Zero();  ///< the x_hat whose F, G scratch_ holds

@@ -16,6 +16,7 @@
 #include "hocbf/diagnostics.hpp"
 #include "hocbf/filter/filter_settings.hpp"
 #include "hocbf/filter/filter_settings_check.hpp"
+#include "hocbf/filter/inflated_barrier.hpp"
 #include "hocbf/filter/named_barrier.hpp"
 #include "hocbf/filter/system_filter_problem.hpp"
 #include "hocbf/model/input_bounds.hpp"
@@ -107,6 +108,15 @@ void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
       if (!why.empty()) {
         d.error("filter.lipschitz.mode", why + " (" + nb.path + ")",
                 "lipschitz.mode sampled or manual");
+        return;
+      }
+    }
+    if (info.inflates) {
+      const std::string why =
+          barrier_inflation(nb.barrier, f.epsilon, f.error_components).unavailable;
+      if (!why.empty()) {
+        d.error("filter.type", why + " (" + nb.path + ")",
+                "filter.error_components without that state, or another filter.type");
         return;
       }
     }

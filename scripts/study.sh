@@ -7,6 +7,13 @@
 #   scripts/study.sh random_bias        one study (out/studies/random_bias/)
 #   scripts/study.sh all                every study, one after the other
 #   scripts/study.sh random_bias -j 1   extra arguments go to `hocbf-sim sweep`
+#   scripts/study.sh baselines -j 2     a folder of sweeps (configs/studies/baselines/):
+#                                       each sweep, then scripts/compare_filters.py's
+#                                       table and figure (docs/baselines.md)
+#
+# For a folder study, SEEDS=N runs every sweep with N seeds instead of the
+# file's (a trial run; the table says how many runs each point had) and
+# KEEP_TRAJECTORIES=1 keeps the runs' trajectories (mean |u - u_perf|).
 #
 # OUT_DIR (default out/studies) sets where the sweeps go. Exit status: 0 when
 # every report passed, 1 when an expectation failed or a run failed.
@@ -22,10 +29,38 @@ if [ $# -eq 0 ]; then
   for f in "$studies"/*.yaml; do
     echo "  $(basename "$f" .yaml): $(sed -n '1s/^# *//p' "$f")"
   done
+  for d in "$studies"/*/; do
+    [ -f "$d/README" ] && echo "  $(basename "$d"): $(head -1 "$d/README")"
+  done
   exit 0
 fi
 name="$1"
 shift
+
+if [ -d "$studies/$name" ]; then
+  [ -x "$build/bin/hocbf-sim" ] || { "$root/scripts/setup.sh"; "$root/scripts/build.sh"; }
+  python="$("$root/scripts/find_python.sh")"
+  mkdir -p "$out/$name"
+  status=0
+  for f in "$studies/$name"/*.yaml; do
+    sys_name="$(basename "$f" .yaml)"
+    sweep="$f"
+    if [ -n "${SEEDS:-}" ] || [ -n "${KEEP_TRAJECTORIES:-}" ]; then
+      # a copy with the overrides, its base made absolute
+      sweep="$out/$name/$sys_name.trial.yaml"
+      sed -e "s|^base: |base: $studies/$name/|" \
+          ${SEEDS:+-e "s|^seeds: .*|seeds: $SEEDS|"} "$f" > "$sweep"
+      [ -n "${KEEP_TRAJECTORIES:-}" ] && echo "keep_trajectories: true" >> "$sweep"
+    fi
+    echo "== $name/$sys_name"
+    start=$(date +%s)
+    "$build/bin/hocbf-sim" sweep "$sweep" -o "$out/$name/$sys_name" "$@" || status=1
+    echo "$name/$sys_name: $(( $(date +%s) - start )) s"
+  done
+  "$python" "$root/scripts/compare_filters.py" "$out/$name" --figure "$out/$name/compare_filters.png" \
+    | tee "$out/$name/table.txt" || status=1
+  exit $status
+fi
 
 if [ "$name" = all ]; then
   names=()

@@ -48,7 +48,7 @@ def error_label(text):
     if "magnitude" in t:
         return kind + " " + t.split("magnitude:")[1].strip(" }")
     if "bias" in t:
-        return kind + " " + t.split("bias:")[1].strip(" }").replace(" ", "")
+        return kind + " " + t.split("bias:")[1].strip(" {}").replace(" ", "")
     return kind
 
 

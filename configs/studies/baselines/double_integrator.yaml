@@ -11,10 +11,10 @@
 #   scripts/study.sh baselines
 base: ../../benchmarks/double_integrator_bias.yaml
 set:
-  filter.issf.epsilon: ISSF_EPSILON
-  filter.tissf: {eps0: TISSF_EPS0, beta: 0.1}
-  filter.rcbf: {k1: RCBF_K1, k2: 0.0}
-  filter.trcbf: {k1: TRCBF_K1, k2: 0.0, eps0: 1.0, beta: 0.1}
+  filter.issf.epsilon: 3.0
+  filter.tissf: {eps0: 3.0, beta: 0.1}
+  filter.rcbf: {k1: 3.0, k2: 0.0}
+  filter.trcbf: {k1: 3.0, k2: 0.0, eps0: 1.0, beta: 0.1}
 grid:
   sensing.error:
     - {type: constant_bias, bias: {x: 0.0, y: -0.9}}

@@ -14,7 +14,7 @@ set:
   filter.issf.epsilon: 30.0
   filter.tissf: {eps0: 10.0, beta: 0.1}
   filter.rcbf: {k1: 1.0, k2: 0.0}
-  filter.trcbf: {k1: T1.0, k2: 0.0, eps0: 1.0, beta: 0.1}
+  filter.trcbf: {k1: 1.0, k2: 0.0, eps0: 1.0, beta: 0.1}
 grid:
   sensing.error:
     - {type: constant_bias, bias: {x: 0.0, y: -0.9}}

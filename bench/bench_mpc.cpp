@@ -153,9 +153,9 @@ BENCHMARK_CAPTURE(BM_MpcWarmSolve, lbfgs, "LD_LBFGS")
 // run's warm starts, cycling (the reset and the cold first solve untimed).
 void in_the_loop(benchmark::State& state, const char* file, const char* algorithm) {
   const hocbf::config::Scenario scenario =
-      hocbf::sim::load_scenario(std::string(HOCBF_SOURCE_DIR) + "/" + file,
-                                {"controller.type=mpc", std::string("controller.algorithm=") +
-                                                            algorithm})
+      hocbf::sim::load_scenario(
+          std::string(HOCBF_SOURCE_DIR) + "/" + file,
+          {"controller.type=mpc", std::string("controller.algorithm=") + algorithm})
           .scenario;
   std::vector<hocbf::sim::StepRecord> rows;
   {
@@ -193,14 +193,14 @@ void in_the_loop(benchmark::State& state, const char* file, const char* algorith
       static_cast<double>(fallbacks) / static_cast<double>(solve_us.size());
 }
 
-#define HOCBF_MPC_IN_THE_LOOP(name, file)                                                        \
-  BENCHMARK_CAPTURE(in_the_loop, name##_box_ddp, file, "box_ddp")                                \
-      ->UseManualTime()                                                                          \
-      ->Unit(benchmark::kMicrosecond)                                                            \
-      ->Iterations(2000);                                                                        \
-  BENCHMARK_CAPTURE(in_the_loop, name##_slsqp, file, "LD_SLSQP")                                 \
-      ->UseManualTime()                                                                          \
-      ->Unit(benchmark::kMicrosecond)                                                            \
+#define HOCBF_MPC_IN_THE_LOOP(name, file)                         \
+  BENCHMARK_CAPTURE(in_the_loop, name##_box_ddp, file, "box_ddp") \
+      ->UseManualTime()                                           \
+      ->Unit(benchmark::kMicrosecond)                             \
+      ->Iterations(2000);                                         \
+  BENCHMARK_CAPTURE(in_the_loop, name##_slsqp, file, "LD_SLSQP")  \
+      ->UseManualTime()                                           \
+      ->Unit(benchmark::kMicrosecond)                             \
       ->Iterations(2000)
 HOCBF_MPC_IN_THE_LOOP(fig2_unicycle, "configs/paper/fig2_homrcbf.yaml");
 HOCBF_MPC_IN_THE_LOOP(double_integrator, "configs/benchmarks/double_integrator.yaml");

@@ -54,8 +54,7 @@ Case<model::DubinsCar> dubins_car() {
 
 // Projected gradient: zero on free variables, pointing into the box at a bound.
 template <class Sys>
-double kkt_violation(MpcProblemT<Sys>& problem, const std::vector<double>& u,
-                     const Case<Sys>& s) {
+double kkt_violation(MpcProblemT<Sys>& problem, const std::vector<double>& u, const Case<Sys>& s) {
   constexpr int kU = Sys::kInputDim;
   std::vector<double> g(u.size());
   problem.evaluate(u.data(), g.data());
@@ -98,7 +97,8 @@ void check_optimality(const Case<Sys>& s, unsigned seed) {
     problem.set_initial_state(x);
     problem.set_previous_input(Case<Sys>::Input::Zero());
     const BoxDdpResult r = ddp.solve(problem, s.lo, s.hi, u.data(), settings);
-    ASSERT_EQ(r.status, BoxDdpStatus::kConverged) << "trial " << trial << " " << to_string(r.status);
+    ASSERT_EQ(r.status, BoxDdpStatus::kConverged)
+        << "trial " << trial << " " << to_string(r.status);
     EXPECT_DOUBLE_EQ(r.cost, problem.evaluate(u.data(), nullptr));
     EXPECT_LT(kkt_violation(problem, u, s), 1e-5 * (1.0 + std::abs(r.cost))) << "trial " << trial;
     for (std::size_t i = 0; i < u.size(); ++i) {

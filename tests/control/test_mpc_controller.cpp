@@ -91,6 +91,7 @@ TEST(MpcController, FallsBackToThePreviousPlanShifted) {
 
 TEST(MpcController, IterationLimitGivesFallbackInsideTheBox) {
   config::Scenario scenario = testing::paper_scenario();
+  scenario.controller.algorithm = "LD_SLSQP";
   scenario.controller.max_iterations = 1;      // every solve hits the limit
   scenario.input_bounds.lo = Input(0.5, 0.1);  // zero is outside the box
   scenario.input_bounds.hi = Input(2.0, 0.4);
@@ -104,8 +105,39 @@ TEST(MpcController, IterationLimitGivesFallbackInsideTheBox) {
   EXPECT_FALSE(mpc.has_plan());
 }
 
+// box_ddp's cap counts sweeps, and one Newton sweep can converge a warm
+// solve; facing away from the goal at rest, no solve converges in one.
+TEST(MpcController, BoxDdpSweepLimitGivesFallbackInsideTheBox) {
+  config::Scenario scenario = testing::paper_scenario();
+  ASSERT_EQ(scenario.controller.algorithm, "box_ddp");
+  scenario.controller.max_iterations = 1;
+  scenario.input_bounds.lo = Input(-0.5, -0.1);
+  scenario.input_bounds.hi = Input(2.0, 0.4);
+  MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
+  const auto samples = testing::run_closed_loop(mpc, State(0.0, 0.0, 0.0, M_PI + M_PI / 4), 1.0);
+  for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
+    EXPECT_EQ(samples[i].status, ControllerStatus::kFallback) << "step " << i;
+    EXPECT_TRUE(in_box(samples[i].u, scenario.input_bounds)) << samples[i].u.transpose();
+  }
+  EXPECT_TRUE(mpc.last_summary().box_ddp);
+  EXPECT_EQ(mpc.last_summary().ddp_status, BoxDdpStatus::kMaxIterations);
+  EXPECT_EQ(mpc.last_summary().iterations, 1);
+  EXPECT_FALSE(mpc.has_plan());
+}
+
+TEST(MpcController, BoxDdpTimeLimitGivesFallback) {
+  config::Scenario scenario = testing::paper_scenario();
+  scenario.controller.max_time = 1e-9;
+  MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
+  const ControllerOutput out = mpc.compute(0.0, State(0.0, 0.0, 0.0, 0.0));
+  EXPECT_EQ(out.status, ControllerStatus::kFallback);
+  EXPECT_TRUE(in_box(out.u, scenario.input_bounds));
+  EXPECT_EQ(mpc.last_summary().ddp_status, BoxDdpStatus::kMaxTime);
+}
+
 TEST(MpcController, TimeLimitGivesFallback) {
   config::Scenario scenario = testing::paper_scenario();
+  scenario.controller.algorithm = "LD_SLSQP";
   scenario.controller.max_time = 1e-9;
   scenario.controller.horizon = 80;
   MpcController mpc(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
@@ -141,7 +173,8 @@ TEST_P(MpcAlgorithms, ReachTheGoal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Gradient, MpcAlgorithms,
-                         ::testing::Values("box_ddp", "LD_SLSQP", "LD_MMA", "LD_CCSAQ", "LD_LBFGS"));
+                         ::testing::Values("box_ddp", "LD_SLSQP", "LD_MMA", "LD_CCSAQ",
+                                           "LD_LBFGS"));
 
 TEST(MpcController, RejectsAnUnsupportedAlgorithm) {
   config::Scenario scenario = testing::paper_scenario();

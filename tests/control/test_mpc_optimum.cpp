@@ -127,8 +127,7 @@ void replay(const Scenario& scenario, const std::string& name, Tally& tally) {
   settings.max_time = c.max_time;
   settings.tolerance = c.tolerance;
   for (int p = 0; p < kProblemsPerRun; ++p) {
-    const Recorded& r =
-        recorded[static_cast<std::size_t>(p) * recorded.size() / kProblemsPerRun];
+    const Recorded& r = recorded[static_cast<std::size_t>(p) * recorded.size() / kProblemsPerRun];
     problem.set_initial_state(Eigen::Map<const State>(r.x_hat.data()));
     problem.set_previous_input(Eigen::Map<const Input>(r.u_prev.data()));
 
@@ -162,11 +161,11 @@ void replay(const Scenario& scenario, const std::string& name, Tally& tally) {
 // CONFIG's run with LD_SLSQP as its MPC (and the MPC as its controller).
 void replay(const std::string& config, Tally& tally) {
   const std::string root = HOCBF_SOURCE_DIR;
-  const Scenario s = hocbf::sim::load_scenario(root + "/" + config,
-                                               {"controller.type=mpc",
-                                                "controller.algorithm=LD_SLSQP",
-                                                "controller.max_time=60"})
-                         .scenario;
+  const Scenario s =
+      hocbf::sim::load_scenario(
+          root + "/" + config,
+          {"controller.type=mpc", "controller.algorithm=LD_SLSQP", "controller.max_time=60"})
+          .scenario;
   const std::string type = s.system->type();
   if (type == "unicycle") {
     replay<hocbf::model::Unicycle>(s, config, tally);
@@ -185,9 +184,10 @@ TEST(MpcOptimum, BoxDdpReachesTheReferenceAtLeastAsOftenAsSlsqp) {
   Tally tally;
   for (const char* config :
        {"configs/paper/fig1_hocbf.yaml", "configs/paper/fig2_homrcbf.yaml",
-        "configs/benchmarks/double_integrator.yaml", "configs/benchmarks/double_integrator_bias.yaml",
-        "configs/benchmarks/dubins_car.yaml", "configs/benchmarks/dubins_car_bias.yaml",
-        "configs/benchmarks/acc.yaml", "configs/benchmarks/acc_gap_bias.yaml"}) {
+        "configs/benchmarks/double_integrator.yaml",
+        "configs/benchmarks/double_integrator_bias.yaml", "configs/benchmarks/dubins_car.yaml",
+        "configs/benchmarks/dubins_car_bias.yaml", "configs/benchmarks/acc.yaml",
+        "configs/benchmarks/acc_gap_bias.yaml"}) {
     const Tally before = tally;
     replay(config, tally);
     std::printf("%s: %d problems, within: box_ddp %d, LD_SLSQP %d\n", config,

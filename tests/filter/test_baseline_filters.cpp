@@ -287,7 +287,9 @@ void check_against_closed_form(const SystemCase& sc, const Baseline& b, const st
   }
   // The states must exercise the active condition, and the box in 2-D.
   EXPECT_GE(active, 20) << sc.file << " " << b.type;
-  if (lo.size() == 2) EXPECT_GE(clipped_by_box, 3) << sc.file << " " << b.type;
+  if (lo.size() == 2) {
+    EXPECT_GE(clipped_by_box, 3) << sc.file << " " << b.type;
+  }
   (void)infeasible;
 }
 
@@ -487,7 +489,9 @@ TEST(InflatedBarrier, ShiftCoversEveryStateWithinEps) {
       }
     }
     EXPECT_GT(checked, 1000) << k.b.type();
-    if (k.tight) EXPECT_LT(closest, 0.2) << k.b.type() << ": the shift is far from tight";
+    if (k.tight) {
+      EXPECT_LT(closest, 0.2) << k.b.type() << ": the shift is far from tight";
+    }
   }
   // The circle's shift is the circle of radius D + eps, to rounding.
   barrier::CircleBarrier bigger = circle;

@@ -67,9 +67,9 @@ struct BoxDdpSettings {
 
 struct BoxDdpResult {
   BoxDdpStatus status = BoxDdpStatus::kNonFinite;
-  int iterations = 0;       ///< backward passes (the failed ones included)
-  int rollouts = 0;         ///< forward sweeps (cost evaluations)
-  double cost = 0.0;        ///< of the returned plan
+  int iterations = 0;           ///< backward passes (the failed ones included)
+  int rollouts = 0;             ///< forward sweeps (cost evaluations)
+  double cost = 0.0;            ///< of the returned plan
   double regularisation = 0.0;  ///< mu at the end
 };
 
@@ -106,9 +106,7 @@ class BoxDdpT {
                      double* u, const BoxDdpSettings& settings) noexcept;
 
  private:
-  InputFixed knot(const double* u, int k) const {
-    return Eigen::Map<const InputFixed>(u + kU * k);
-  }
+  InputFixed knot(const double* u, int k) const { return Eigen::Map<const InputFixed>(u + kU * k); }
   // Rolls out u_trial_ = clamp(u + alpha k + K (z - z_bar)) into x_trial_ and
   // returns its cost (the same sums, in the same order, as evaluate()).
   double forward(const MpcProblemT<Sys>& problem, const double* u, double alpha,
@@ -128,7 +126,7 @@ class BoxDdpT {
   std::vector<double> u_trial_;  // the trial plan, flat like u
   std::vector<StepStateJacobianT<Sys>> a_;
   std::vector<StepInputJacobianT<Sys>> b_;
-  std::vector<StateFixed> lx_;   // gradient of the state cost on x_k (k = 1..N; N: with Phi)
+  std::vector<StateFixed> lx_;    // gradient of the state cost on x_k (k = 1..N; N: with Phi)
   std::vector<StateMatrix> lxx_;  // its Hessian
   std::vector<InputFixed> k_;     // feedforward steps
   std::vector<UZ> gain_;          // feedback gains on z_k - z_bar_k
@@ -207,8 +205,8 @@ bool BoxDdpT<Sys>::linearise(const MpcProblemT<Sys>& problem, const double* u) {
 }
 
 template <class Sys>
-bool BoxDdpT<Sys>::backward(const MpcProblemT<Sys>& problem, const double* u,
-                            const InputFixed& lo, const InputFixed& hi, double mu) {
+bool BoxDdpT<Sys>::backward(const MpcProblemT<Sys>& problem, const double* u, const InputFixed& lo,
+                            const InputFixed& hi, double mu) {
   const double dt = problem.step();
   const auto& effort = problem.effort_weights();
   const auto& rate_weight = problem.rate_weights();

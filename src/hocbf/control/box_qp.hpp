@@ -16,9 +16,9 @@ namespace hocbf::control {
 
 template <int M>
 struct BoxQpSolution {
-  Eigen::Matrix<double, M, 1> d;           ///< the minimiser
-  std::array<bool, M> free{};              ///< coordinate strictly inside its bounds' face
-  bool ok = false;                         ///< H was positive definite
+  Eigen::Matrix<double, M, 1> d;  ///< the minimiser
+  std::array<bool, M> free{};     ///< coordinate strictly inside its bounds' face
+  bool ok = false;                ///< H was positive definite
 };
 
 /// Solves the stage QP. `free` marks the coordinates of the chosen face that

@@ -47,7 +47,7 @@ struct ControllerSettings {
   double step = 0.1;  ///< s per horizon step
   MpcWeights weights;
   std::string algorithm = "box_ddp";  ///< box_ddp or a gradient-based NLopt algorithm name
-  int max_iterations = 200;            ///< cap on NLopt cost/gradient evaluations per solve
+  int max_iterations = 200;           ///< cap on NLopt cost/gradient evaluations per solve
   /// s per solve. A safety net only: a solve stopped by the clock depends on
   /// the machine's load, so runs are reproducible only while the evaluation
   /// cap binds first (it does, by far, at the defaults).

@@ -31,8 +31,8 @@ namespace hocbf::control {
 
 /// What the last solve did (Ceres-style summary beside the status).
 struct MpcSolveSummary {
-  bool box_ddp = false;       ///< solved by box_ddp (else by NLopt)
-  int nlopt_result = 0;       ///< the nlopt_result code of nlopt_optimize (NLopt)
+  bool box_ddp = false;  ///< solved by box_ddp (else by NLopt)
+  int nlopt_result = 0;  ///< the nlopt_result code of nlopt_optimize (NLopt)
   BoxDdpStatus ddp_status = BoxDdpStatus::kNonFinite;  ///< box_ddp's status
   int evaluations = 0;        ///< cost (and gradient) evaluations: NLopt's, or box_ddp's rollouts
   int iterations = 0;         ///< box_ddp's backward passes (NLopt: 0)
@@ -202,8 +202,8 @@ class MpcControllerT final : public PerformanceController {
   InputFixed lo_, hi_;
   double approach_distance_;
   MpcProblemT<Sys> problem_;
-  std::unique_ptr<Solver> solver_;          // NLopt algorithms
-  std::unique_ptr<BoxDdpT<Sys>> ddp_;       // box_ddp
+  std::unique_ptr<Solver> solver_;     // NLopt algorithms
+  std::unique_ptr<BoxDdpT<Sys>> ddp_;  // box_ddp
   BoxDdpSettings ddp_settings_;
   std::vector<double> plan_;  // accepted plan, sized once
   bool has_plan_ = false;
@@ -275,8 +275,8 @@ ControllerOutput MpcControllerT<Sys>::compute(double t, const StateVector& x_hat
       // A stalled solve still returns a plan no worse than its guess.
       limited = r.status == BoxDdpStatus::kMaxIterations || r.status == BoxDdpStatus::kMaxTime ||
                 r.status == BoxDdpStatus::kStalled;
-      usable = r.status != BoxDdpStatus::kNonFinite && std::isfinite(cost) &&
-               detail::all_finite(guess_);
+      usable =
+          r.status != BoxDdpStatus::kNonFinite && std::isfinite(cost) && detail::all_finite(guess_);
     } else {
       solver_->bad_value = false;
       const nlopt_result r = nlopt_optimize(solver_->opt.get(), guess_.data(), &cost);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "hocbf/barrier/acc_headway_barrier.hpp"
@@ -229,5 +230,42 @@ TEST(LipschitzAcc, TheConditionMovesWithTheGapExactlyAsTheConstantsSay) {
     const auto cx = chain.condition(x), cy = chain.condition(y);
     EXPECT_NEAR(cy.F - cx.F, p * delta, 1e-9 * (1 + std::abs(cx.F))) << "trial " << trial;
     EXPECT_EQ(cy.G(0), cx.G(0)) << "trial " << trial;
+  }
+}
+
+// Issue 11: the constants as functions of eps (LipschitzInEps, kept across the
+// probes of the error-bound searches) are, at every eps, the doubles of the
+// formulas as they were written out before (here term for term).
+TEST(LipschitzInEps, AtEpsIsBitForBitTheFormulaWrittenOut) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> pen(0.2, 3.0), eps_d(0.0, 5.0);
+  const hocbf::Vec2 c(10.0, 12.0);
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; };
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double p1 = pen(rng), p2 = pen(rng);
+    const hocbf::State x = random_state(rng);
+    const Eigen::Vector4d xd = random_di_state(rng);
+    const hr::LipschitzInEps u = hr::analytic_unicycle_circle_in_eps(x, c, p1, p2);
+    const hr::LipschitzInEps d = hr::analytic_double_integrator_circle_in_eps(xd, c, p1, p2);
+    for (const double eps : {0.0, 1e-9, 0.5, 1.0, eps_d(rng)}) {
+      // unicycle, as lipschitz.cpp had it
+      const double v = x(2);
+      const hocbf::Vec2 n(std::cos(x(3)), std::sin(x(3)));
+      const hocbf::Vec2 dh = x.head<2>() - c;
+      const double u_sum = 0.0 + 2.0 * p1 * std::abs(v) +
+                           (p2 * (2.0 * v * n + 2.0 * p1 * dh).norm() + 2.0 * p1 * p2 * eps);
+      EXPECT_TRUE(same(u.at(eps).l_sum, u_sum)) << trial << " eps " << eps;
+      EXPECT_TRUE(same(u.at(eps).l_g, 2.0 * std::max(1.0, std::abs(v))));
+      EXPECT_TRUE(same(hr::analytic_unicycle_circle(x, c, p1, p2, eps).l_sum, u_sum));
+      // double integrator
+      const hocbf::Vec2 w = xd.tail<2>(), dd = xd.head<2>() - c;
+      const double d_sum =
+          2.0 * p1 * w.norm() + p2 * (2.0 * w + 2.0 * p1 * dd).norm() + 2.0 * p1 * p2 * eps;
+      EXPECT_TRUE(same(d.at(eps).l_sum, d_sum)) << trial << " eps " << eps;
+      EXPECT_TRUE(same(d.at(eps).l_g, 2.0));
+      // acc
+      EXPECT_TRUE(same(hr::analytic_acc_headway_gap_in_eps(p1).at(eps).l_sum, p1));
+      EXPECT_TRUE(same(hr::analytic_acc_headway_gap_in_eps(p1).at(eps).l_g, 0.0));
+    }
   }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "hocbf/filter/margin_geometry.hpp"
 
@@ -149,8 +150,10 @@ double eps_prop2_barrier(const filter::FilterProblem& problem, int i, const Stat
   const double g_norm = c.G.norm();
   const double r_max = problem.input_bounds().hi.norm();
   const double r_min = problem.input_bounds().lo.norm();
+  // The constants' eps-independent terms once for all probes, where the mode allows.
+  const std::optional<robust::LipschitzInEps> in_eps = problem.lipschitz_in_eps(i, x);
   auto bound = [&](double eps) {
-    const auto l = problem.lipschitz(i, x, eps);
+    const auto l = in_eps ? in_eps->at(eps) : problem.lipschitz(i, x, eps);
     auto A = [&](double r) {
       const double num = r * g_norm + c.F;
       const double den = 2.0 * (l.l_sum + r * l.l_g);

@@ -14,6 +14,7 @@
 // implements it once for every registered system, and the registry's
 // make_filter_problem builds the one a scenario needs.
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "hocbf/barrier/class_k.hpp"
@@ -69,6 +70,11 @@ class FilterProblem {
   virtual ConditionValue condition(int i, const StateVector& x) const = 0;
   /// L_sum and L_g of barrier i over the eps-ball around x_hat (filter.lipschitz.mode).
   virtual robust::LipschitzBounds lipschitz(int i, const StateVector& x_hat, double eps) const = 0;
+  /// The same constants as functions of eps, where the mode gives them so
+  /// (analytic, manual): at(eps) is lipschitz(i, x_hat, eps), the same double.
+  /// Empty in sampled mode (the samples move with eps).
+  virtual std::optional<robust::LipschitzInEps> lipschitz_in_eps(
+      int i, const StateVector& x_hat) const = 0;
   /// Lipschitz constants of psi_0..psi_{m-1} of barrier i over the eps-ball
   /// (analytic where derived, else sampled).
   virtual std::array<double, barrier::kMaxRelativeDegree> psi_lipschitz(int i,

@@ -4,6 +4,7 @@
 // constants, and the typed conditions the safety filter solves. Instantiated
 // once per registered system (systems/).
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -75,6 +76,7 @@ class SystemFilterProblem final : public FilterProblem {
     solver_ = std::make_unique<Solver>(barrier_count(), lo_, hi_, settings.tolerance,
                                        settings.max_iterations);
     scratch_.resize(chains_.size());
+    scratch_in_eps_.resize(chains_.size());
   }
 
   const Chain& chain(int i) const { return chains_[static_cast<size_t>(i)]; }
@@ -119,6 +121,28 @@ class SystemFilterProblem final : public FilterProblem {
     if (!samples_) return {};
     return robust::sampled_lipschitz(c, x_hat, eps, error_components_, *samples_,
                                      lipschitz_.safety_factor);
+  }
+
+  std::optional<robust::LipschitzInEps> lipschitz_in_eps(int i,
+                                                         const StateVector& x_hat) const override {
+    return lipschitz_in_eps_fixed(i, StateFixed(x_hat));
+  }
+
+  std::optional<robust::LipschitzInEps> lipschitz_in_eps_fixed(int i,
+                                                               const StateFixed& x_hat) const {
+    const Chain& c = chain(i);
+    switch (lipschitz_.mode) {
+      case robust::LipschitzMode::kManual:
+        return robust::LipschitzInEps{lipschitz_.l_sum, 0.0, 0.0, lipschitz_.l_g};
+      case robust::LipschitzMode::kAnalytic:
+        if (analytic_ok_[static_cast<size_t>(i)]) {
+          return robust::analytic_bounds_in_eps<Sys>(c.barrier(), c.class_k(), x_hat);
+        }
+        [[fallthrough]];  // as in lipschitz_fixed: sampled
+      case robust::LipschitzMode::kSampled:
+        break;
+    }
+    return std::nullopt;
   }
 
   std::array<double, barrier::kMaxRelativeDegree> psi_lipschitz(int i, const StateVector& x_hat,
@@ -171,9 +195,10 @@ class SystemFilterProblem final : public FilterProblem {
   }
 
   /// The error-bound searches ask this for one x_hat at many eps: the
-  /// eps-independent terms (F and G, the derivative chain) are kept from the
-  /// previous call with the same x_hat (bit for bit), and only the Lipschitz
-  /// constants are recomputed.
+  /// eps-independent terms (F and G, the derivative chain, and the constants
+  /// as functions of eps where the mode gives them: lipschitz_in_eps) are
+  /// kept from the previous call with the same x_hat, bit for bit, and only
+  /// what depends on eps is evaluated (sampled constants in full).
   Feasibility feasibility(const StateVector& x_hat, double eps) override {
     const StateFixed xs = x_hat;
     if (!(feasibility_cached_ && (xs.array() == feasibility_x_.array()).all())) {
@@ -181,6 +206,7 @@ class SystemFilterProblem final : public FilterProblem {
         const auto c = chain(i).condition(xs);
         scratch_[static_cast<size_t>(i)].F = c.F;
         scratch_[static_cast<size_t>(i)].G = c.G;
+        scratch_in_eps_[static_cast<size_t>(i)] = lipschitz_in_eps_fixed(i, xs);
       }
       feasibility_x_ = xs;
       feasibility_cached_ = xs.allFinite();
@@ -188,7 +214,8 @@ class SystemFilterProblem final : public FilterProblem {
     for (int i = 0; i < barrier_count(); ++i) {
       Condition& b = scratch_[static_cast<size_t>(i)];
       if (eps != 0.0) {
-        const auto l = lipschitz_fixed(i, xs, eps);
+        const auto& in_eps = scratch_in_eps_[static_cast<size_t>(i)];
+        const auto l = in_eps ? in_eps->at(eps) : lipschitz_fixed(i, xs, eps);
         b.l_sum = l.l_sum;
         b.l_g = l.l_g;
       } else {
@@ -216,6 +243,8 @@ class SystemFilterProblem final : public FilterProblem {
   double filter_eps_ = 0.0;
   std::unique_ptr<Solver> solver_;
   std::vector<Condition> scratch_;
+  /// per barrier: the constants of feasibility_x_ as functions of eps, where the mode gives them
+  std::vector<std::optional<robust::LipschitzInEps>> scratch_in_eps_;
   StateFixed feasibility_x_ = StateFixed::Zero();  ///< the x_hat whose F, G scratch_ holds
   bool feasibility_cached_ = false;
 };

@@ -66,22 +66,30 @@ std::string analytic_unavailable(const barrier::AnyBarrier& b, barrier::ClassKTy
   }
 }
 
+/// L_sum and L_g over the eps-ball around x_hat as functions of eps (the pair
+/// must be available).
+template <class Sys>
+LipschitzInEps analytic_bounds_in_eps(const barrier::AnyBarrier& b, const barrier::ClassK& k,
+                                      const typename Sys::template StateT<double>& x_hat) {
+  if constexpr (std::is_same_v<Sys, model::Unicycle>) {
+    const auto* c = b.get_if<barrier::CircleBarrier>();
+    return analytic_unicycle_circle_in_eps(x_hat, c->center, k.penalty(1), k.penalty(2));
+  } else if constexpr (std::is_same_v<Sys, model::DoubleIntegrator>) {
+    const auto* c = b.get_if<barrier::CircleBarrier>();
+    return analytic_double_integrator_circle_in_eps(x_hat, c->center, k.penalty(1), k.penalty(2));
+  } else if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
+    return analytic_acc_headway_gap_in_eps(k.penalty(1));
+  } else {
+    (void)b, (void)k, (void)x_hat;
+    return {};
+  }
+}
+
 /// L_sum and L_g over the eps-ball around x_hat (the pair must be available).
 template <class Sys>
 LipschitzBounds analytic_bounds(const barrier::AnyBarrier& b, const barrier::ClassK& k,
                                 const typename Sys::template StateT<double>& x_hat, double eps) {
-  if constexpr (std::is_same_v<Sys, model::Unicycle>) {
-    const auto* c = b.get_if<barrier::CircleBarrier>();
-    return analytic_unicycle_circle(x_hat, c->center, k.penalty(1), k.penalty(2), eps);
-  } else if constexpr (std::is_same_v<Sys, model::DoubleIntegrator>) {
-    const auto* c = b.get_if<barrier::CircleBarrier>();
-    return analytic_double_integrator_circle(x_hat, c->center, k.penalty(1), k.penalty(2), eps);
-  } else if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
-    return analytic_acc_headway_gap(k.penalty(1));
-  } else {
-    (void)b, (void)k, (void)x_hat, (void)eps;
-    return {};
-  }
+  return analytic_bounds_in_eps<Sys>(b, k, x_hat).at(eps);
 }
 
 /// Lipschitz constants of psi_0..psi_{m-1} over the eps-ball (same pairs).

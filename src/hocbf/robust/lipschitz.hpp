@@ -20,6 +20,19 @@ struct LipschitzBounds {
   double l_g = 0.0;
 };
 
+/// The constants at one estimate as functions of eps, where only one term of
+/// L_sum grows with eps, linearly (the analytic constants; manual ones do
+/// not grow): the error-bound searches ask for many eps at one estimate and
+/// evaluate only at() per eps, not the trigonometry and norms behind it.
+/// at(eps) is the same double as the formula written out for that eps.
+struct LipschitzInEps {
+  double fixed = 0.0;  ///< the terms of L_sum that do not depend on eps
+  double grown = 0.0;  ///< the eps-independent part of the term that grows with eps
+  double slope = 0.0;  ///< its growth per metre of eps
+  double l_g = 0.0;    ///< L[Lg Lf^{m-1} h] (does not depend on eps here)
+  LipschitzBounds at(double eps) const { return {fixed + (grown + slope * eps), l_g}; }
+};
+
 /// Exact local bounds for the unicycle, one circle and linear class-K
 /// (alpha_i(s) = p_i s), position-only error, over the eps-ball around x_hat:
 ///   L[Lf^2 h] = 0, L[Lf(alpha_1 o h)] = 2 p1 |v|,
@@ -27,6 +40,9 @@ struct LipschitzBounds {
 ///   L[Lg Lf h] = 2 max(1, |v|).
 LipschitzBounds analytic_unicycle_circle(const State& x_hat, const Vec2& center, double p1,
                                          double p2, double eps);
+/// The same as a function of eps (analytic_unicycle_circle is its at(eps)).
+LipschitzInEps analytic_unicycle_circle_in_eps(const State& x_hat, const Vec2& center, double p1,
+                                               double p2);
 
 /// Lipschitz constants of psi_0 = h and psi_1 over the same ball (for the
 /// start check): L[h] = 2 (||d_hat|| + eps), L[psi_1] = ||2 v n + 2 p1 d_hat|| + 2 p1 eps.
@@ -39,6 +55,9 @@ std::array<double, 2> analytic_unicycle_circle_psi(const State& x_hat, const Vec
 ///   L[alpha_2 o psi_1] = p2 ||2 w + 2 p1 d_hat|| + 2 p1 p2 eps,  L[Lg Lf h] = 2.
 LipschitzBounds analytic_double_integrator_circle(const Eigen::Vector4d& x_hat, const Vec2& center,
                                                   double p1, double p2, double eps);
+/// The same as a function of eps (analytic_double_integrator_circle is its at(eps)).
+LipschitzInEps analytic_double_integrator_circle_in_eps(const Eigen::Vector4d& x_hat,
+                                                        const Vec2& center, double p1, double p2);
 /// L[h] = 2 (||d_hat|| + eps), L[psi_1] = ||2 w + 2 p1 d_hat|| + 2 p1 eps.
 std::array<double, 2> analytic_double_integrator_circle_psi(const Eigen::Vector4d& x_hat,
                                                             const Vec2& center, double p1,
@@ -49,6 +68,7 @@ std::array<double, 2> analytic_double_integrator_circle_psi(const Eigen::Vector4
 /// Lf h and Lg h do not depend on z, so L[Lf h] = 0, L[alpha_1 o h] = p1,
 /// L[Lg h] = 0 (exact, global). L[h] = 1.
 inline LipschitzBounds analytic_acc_headway_gap(double p1) { return {p1, 0.0}; }
+inline LipschitzInEps analytic_acc_headway_gap_in_eps(double p1) { return {p1, 0.0, 0.0, 0.0}; }
 
 /// x_hat + eps e for a unit-ball point e laid over the listed components.
 template <class StateVec>

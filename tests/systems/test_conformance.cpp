@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -274,6 +275,43 @@ TEST(Conformance, ChainMatchesNestedFiniteDifferencesAndRelativeDegree) {
       }
     }
   }
+}
+
+// Issue 11: the condition F, G is computed in one pass of a multi-tangent
+// dual number (math/multi_dual.hpp) instead of one Dual<double> per
+// direction; terms() still seeds one Dual per direction. The two must be the
+// same doubles (the SLSQP filter's answers, and so the goldens, rest on it),
+// on every system and barrier kind, linear and power class-K.
+TEST(Conformance, ConditionInOnePassIsBitForBitOneDualPerDirection) {
+  int compared = 0;
+  for (const auto& c : cases()) {
+    for (const auto& [barrier, declared] : c.barriers) {
+      const std::string penalty = declared == 2 ? "[1.3, 0.8]" : "1.3";
+      for (const std::string& class_k :
+           {"{type: linear, penalty: " + penalty + "}",
+            "{type: power, penalty: " + penalty + ", exponent: 1.7}"}) {
+        const cfg::Scenario s = load(
+            with_barriers(c, {barrier}, (c.type == "unicycle" ? "obstacles: []\n" : "")),
+            {"filter.type=hocbf", "filter.class_k=" + class_k, "filter.allow_unsafe_start=true"});
+        const std::string what = c.type + " " + barrier + " " + class_k;
+        const auto problem = sys::make_filter_problem(s);
+        std::mt19937 rng(5);
+        for (int trial = 0; trial < 200; ++trial) {
+          const StateVector x = near(s.initial_state, rng, 3.0);
+          const auto cond = problem->condition(0, x);
+          const auto terms = problem->terms(0, x, 0.0);
+          ASSERT_EQ(std::memcmp(&cond.F, &terms.F, sizeof(double)), 0)
+              << what << ": F " << cond.F << " vs " << terms.F;
+          for (int j = 0; j < cond.G.size(); ++j) {
+            ASSERT_EQ(std::memcmp(&cond.G(j), &terms.lg_lf_m1_h(j), sizeof(double)), 0)
+                << what << ": G_" << j << " " << cond.G(j) << " vs " << terms.lg_lf_m1_h(j);
+          }
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 2 * 200 * 15);
 }
 
 TEST(Conformance, SensingModelsAreReproducibleAndBounded) {

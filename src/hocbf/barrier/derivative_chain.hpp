@@ -22,6 +22,7 @@
 
 #include "hocbf/barrier/class_k.hpp"
 #include "hocbf/math/dual.hpp"
+#include "hocbf/math/multi_dual.hpp"
 #include "hocbf/math/uncertain.hpp"
 
 namespace hocbf::barrier {
@@ -269,17 +270,27 @@ class DerivativeChain {
     }
   }
 
+  // psi_{m-1} along f and along every column of g in one pass: tangent 0 is
+  // the drift, tangent 1 + k column k of g (multi_dual.hpp). Each is the same
+  // double as a Dual seeded with that one direction (terms_at computes them
+  // so), and the value and the lower levels are computed once, not 1 + kU
+  // times.
   template <int M>
   Condition condition_at(const StateVec& x) const {
+    using Jet = math::MultiDual<1 + kU>;
     const detail::Psi<Model, Barrier, M - 1> top{&model_, &barrier_, &class_k_};
-    const auto along_f = detail::seeded(top, x, model_.template drift<double>(x));
-    Condition c;
-    c.F = along_f.d + class_k_.apply(M, along_f.v);
+    const StateVec f = model_.template drift<double>(x);
     const auto g = model_.template input_matrix<double>(x);
-    for (int k = 0; k < kU; ++k) {
-      const StateVec dir = g.col(k);
-      c.G(k) = detail::seeded(top, x, dir).d;
+    StateT<Jet> xj;
+    for (int j = 0; j < kN; ++j) {
+      xj(j) = Jet(x(j));
+      xj(j).d[0] = f(j);
+      for (int k = 0; k < kU; ++k) xj(j).d[static_cast<size_t>(1 + k)] = g(j, k);
     }
+    const Jet r = top(xj);
+    Condition c;
+    c.F = r.d[0] + class_k_.apply(M, r.v);
+    for (int k = 0; k < kU; ++k) c.G(k) = r.d[static_cast<size_t>(1 + k)];
     return c;
   }
 

@@ -35,8 +35,13 @@ class Selection {
       if (raw(a) < lo_(a) - box_slack_(a) || raw(a) > hi_(a) + box_slack_(a)) return false;
     }
     const Vec u = raw.cwiseMax(lo_).cwiseMin(hi_);
+    // condition_margin's expression with |u| once per candidate, and none
+    // when eps = 0 (the norm term is then 0 * (l_sum + l_g |u|) = 0 anyway)
+    const double u_norm = eps_ != 0.0 ? u.norm() : 0.0;
     for (int i = 0; i < n_; ++i) {
-      if (condition_margin(c_[i], eps_, u) < -margin_slack(c_[i], eps_, u)) return false;
+      const Condition& c = c_[i];
+      const double m = c.F + c.G.dot(u) - eps_ * (c.l_sum + c.l_g * u_norm);
+      if (m < 0.0 && m < -margin_slack(c, eps_, u)) return false;  // the slack only if needed
     }
     const double objective = (u - p_).squaredNorm();
     if (!found_ || objective < best_objective_) {
@@ -83,6 +88,10 @@ bool project_onto_margin(const Vec& G, double c, double k, const Vec& p, Vec* ou
     *out = p - (m0 / a) * G;
     return true;
   }
+  // G u <= |G| |u| <= k |u| when |G| <= k: every margin is at most c (at
+  // u = 0), so with c < 0 the set is empty. Said at once: the doubling below
+  // would not bracket a root and would end only after its 200 steps.
+  if (c < 0.0 && a <= k * k) return false;
   const auto phi = [&](double l, double* slope) {
     const Vec q = p + l * G;
     const double n = q.norm();
@@ -91,8 +100,10 @@ bool project_onto_margin(const Vec& G, double c, double k, const Vec& p, Vec* ou
       return c;
     }
     const double s = G.dot(q);
-    *slope = a - 2.0 * k * s / n - l * k * (a * n * n - s * s) / (n * n * n) + k * k;
-    return s * (1.0 - l * k / n) + c - k * (n - l * k);
+    const double inv_n = 1.0 / n;  // one division (the loop's latency is its divisions)
+    const double t = l * k * inv_n;
+    *slope = a - 2.0 * k * s * inv_n - t * (a - s * s * inv_n * inv_n) + k * k;
+    return s * (1.0 - t) + c - k * (n - l * k);
   };
   double lo = 0.0, hi = -m0 / (a + k * k), slope = 0.0;
   double f_hi = phi(hi, &slope);
@@ -188,7 +199,14 @@ ExactProjectionResult exact_projection(const Condition* cond, int n, double eps,
     for (const double f : {lo(a), hi(a)}) {
       for (int i = 0; i < n; ++i) {
         const double g = cond[i].G(b), k = k_of(i), cc = c_of(i) + cond[i].G(a) * f;
+        // A root well outside the edge stays outside after the polish (a few
+        // roundings of the quadratic): not polished, not offered.
+        const double edge_slack = 1e-6 * (1.0 + std::abs(lo(b)) + std::abs(hi(b)));
         const auto offer_t = [&](double t) {
+          if (!(t >= lo(b) - edge_slack - 1e-6 * std::abs(t) &&
+                t <= hi(b) + edge_slack + 1e-6 * std::abs(t))) {
+            return;
+          }
           Vec u;
           u(a) = f;
           u(b) = k > 0.0 ? polish_edge_root(g, cc, k, f, t) : t;

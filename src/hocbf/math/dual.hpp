@@ -11,6 +11,15 @@
 #include <cmath>
 #include <type_traits>
 
+// The operations are a handful of instructions; inlined into the chain's
+// nested expressions they cost that, called out of line (which GCC chose at
+// -O3 for the deeper nestings) they cost copies of both operands too.
+#if defined(__GNUC__)
+#define HOCBF_DUAL_INLINE __attribute__((always_inline)) inline
+#else
+#define HOCBF_DUAL_INLINE inline
+#endif
+
 namespace hocbf::math {
 
 template <class T>
@@ -24,50 +33,56 @@ struct Dual {
   template <class U, class = std::enable_if_t<std::is_convertible_v<U, T>>>
   Dual(const U& c) : v(static_cast<T>(c)), d(T(0)) {}  // NOLINT: implicit by design
 
-  Dual& operator+=(const Dual& b) { return *this = *this + b; }
-  Dual& operator-=(const Dual& b) { return *this = *this - b; }
-  Dual& operator*=(const Dual& b) { return *this = *this * b; }
-  Dual& operator/=(const Dual& b) { return *this = *this / b; }
+  HOCBF_DUAL_INLINE Dual& operator+=(const Dual& b) { return *this = *this + b; }
+  HOCBF_DUAL_INLINE Dual& operator-=(const Dual& b) { return *this = *this - b; }
+  HOCBF_DUAL_INLINE Dual& operator*=(const Dual& b) { return *this = *this * b; }
+  HOCBF_DUAL_INLINE Dual& operator/=(const Dual& b) { return *this = *this / b; }
 
-  friend Dual operator+(const Dual& a, const Dual& b) { return {a.v + b.v, a.d + b.d}; }
-  friend Dual operator-(const Dual& a, const Dual& b) { return {a.v - b.v, a.d - b.d}; }
-  friend Dual operator-(const Dual& a) { return {-a.v, -a.d}; }
-  friend Dual operator+(const Dual& a) { return a; }
-  friend Dual operator*(const Dual& a, const Dual& b) { return {a.v * b.v, a.d * b.v + a.v * b.d}; }
-  friend Dual operator/(const Dual& a, const Dual& b) {
+  HOCBF_DUAL_INLINE friend Dual operator+(const Dual& a, const Dual& b) {
+    return {a.v + b.v, a.d + b.d};
+  }
+  HOCBF_DUAL_INLINE friend Dual operator-(const Dual& a, const Dual& b) {
+    return {a.v - b.v, a.d - b.d};
+  }
+  HOCBF_DUAL_INLINE friend Dual operator-(const Dual& a) { return {-a.v, -a.d}; }
+  HOCBF_DUAL_INLINE friend Dual operator+(const Dual& a) { return a; }
+  HOCBF_DUAL_INLINE friend Dual operator*(const Dual& a, const Dual& b) {
+    return {a.v * b.v, a.d * b.v + a.v * b.d};
+  }
+  HOCBF_DUAL_INLINE friend Dual operator/(const Dual& a, const Dual& b) {
     const T inv = T(1) / b.v;
     return {a.v * inv, (a.d - a.v * inv * b.d) * inv};
   }
   // Comparisons look at the value only (branches in h or alpha pick a piece).
-  friend bool operator<(const Dual& a, const Dual& b) { return a.v < b.v; }
-  friend bool operator>(const Dual& a, const Dual& b) { return a.v > b.v; }
-  friend bool operator<=(const Dual& a, const Dual& b) { return a.v <= b.v; }
-  friend bool operator>=(const Dual& a, const Dual& b) { return a.v >= b.v; }
-  friend bool operator==(const Dual& a, const Dual& b) { return a.v == b.v; }
-  friend bool operator!=(const Dual& a, const Dual& b) { return a.v != b.v; }
+  HOCBF_DUAL_INLINE friend bool operator<(const Dual& a, const Dual& b) { return a.v < b.v; }
+  HOCBF_DUAL_INLINE friend bool operator>(const Dual& a, const Dual& b) { return a.v > b.v; }
+  HOCBF_DUAL_INLINE friend bool operator<=(const Dual& a, const Dual& b) { return a.v <= b.v; }
+  HOCBF_DUAL_INLINE friend bool operator>=(const Dual& a, const Dual& b) { return a.v >= b.v; }
+  HOCBF_DUAL_INLINE friend bool operator==(const Dual& a, const Dual& b) { return a.v == b.v; }
+  HOCBF_DUAL_INLINE friend bool operator!=(const Dual& a, const Dual& b) { return a.v != b.v; }
 
-  friend Dual sin(const Dual& a) {
+  HOCBF_DUAL_INLINE friend Dual sin(const Dual& a) {
     using std::cos;
     using std::sin;
     return {sin(a.v), cos(a.v) * a.d};
   }
-  friend Dual cos(const Dual& a) {
+  HOCBF_DUAL_INLINE friend Dual cos(const Dual& a) {
     using std::cos;
     using std::sin;
     return {cos(a.v), -sin(a.v) * a.d};
   }
-  friend Dual exp(const Dual& a) {
+  HOCBF_DUAL_INLINE friend Dual exp(const Dual& a) {
     using std::exp;
     const T e = exp(a.v);
     return {e, e * a.d};
   }
-  friend Dual sqrt(const Dual& a) {
+  HOCBF_DUAL_INLINE friend Dual sqrt(const Dual& a) {
     using std::sqrt;
     const T s = sqrt(a.v);
     return {s, a.d / (T(2) * s)};
   }
   /// |a|, with the derivative sign(a) a' (0 at a = 0: a valid subgradient).
-  friend Dual abs(const Dual& a) {
+  HOCBF_DUAL_INLINE friend Dual abs(const Dual& a) {
     if (a.v > T(0)) return a;
     if (a.v < T(0)) return -a;
     return {a.v, T(0)};
@@ -109,10 +124,10 @@ Dual<T> abs_power(const Dual<T>& s, double k) {
 
 // The barrier chain's historical names.
 namespace hocbf::barrier {
-using math::Dual;
-using math::value_of;
-using math::signed_power;
 using math::abs_power;
+using math::Dual;
+using math::signed_power;
+using math::value_of;
 }  // namespace hocbf::barrier
 
 namespace Eigen {

@@ -1,0 +1,162 @@
+#pragma once
+// A forward-mode dual number with K tangents, a + sum_k b_k e_k (e_i e_j = 0):
+// K directional derivatives of one function in one pass, the value part
+// computed once instead of K times. The derivative chain's condition needs
+// psi_{m-1} along f and along every column of g (1 + kU directions at the
+// same state): with one Dual<double> per direction the value and every
+// lower-level derivative was recomputed for each.
+//
+// Every operation computes each tangent with exactly the expression that
+// Dual<double> (dual.hpp) uses for its one tangent, so tangent k is the same
+// double as a Dual<double> seeded with direction k would give (IEEE
+// arithmetic is deterministic, and each tangent depends only on the values
+// and on its own tangents): switching between the two changes no bit
+// (tests/barrier/test_multi_dual.cpp checks this on every system).
+// It nests under Dual (Dual<MultiDual<K>>) like a double does.
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+
+#include "hocbf/math/dual.hpp"
+
+namespace hocbf::math {
+
+// Inlined as Dual's operations are (HOCBF_DUAL_INLINE, dual.hpp).
+template <int K>
+struct MultiDual {
+  double v = 0.0;             ///< value
+  std::array<double, K> d{};  ///< the derivatives along the K seeded directions
+
+  MultiDual() = default;
+  /// A constant (no tangent).
+  MultiDual(double c) : v(c) {}  // NOLINT: implicit by design, as Dual's
+
+  HOCBF_DUAL_INLINE MultiDual& operator+=(const MultiDual& b) { return *this = *this + b; }
+  HOCBF_DUAL_INLINE MultiDual& operator-=(const MultiDual& b) { return *this = *this - b; }
+  HOCBF_DUAL_INLINE MultiDual& operator*=(const MultiDual& b) { return *this = *this * b; }
+  HOCBF_DUAL_INLINE MultiDual& operator/=(const MultiDual& b) { return *this = *this / b; }
+
+  HOCBF_DUAL_INLINE friend MultiDual operator+(const MultiDual& a, const MultiDual& b) {
+    MultiDual r(a.v + b.v);
+    for (int k = 0; k < K; ++k) r.d[k] = a.d[k] + b.d[k];
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual operator-(const MultiDual& a, const MultiDual& b) {
+    MultiDual r(a.v - b.v);
+    for (int k = 0; k < K; ++k) r.d[k] = a.d[k] - b.d[k];
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual operator-(const MultiDual& a) {
+    MultiDual r(-a.v);
+    for (int k = 0; k < K; ++k) r.d[k] = -a.d[k];
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual operator+(const MultiDual& a) { return a; }
+  HOCBF_DUAL_INLINE friend MultiDual operator*(const MultiDual& a, const MultiDual& b) {
+    MultiDual r(a.v * b.v);
+    for (int k = 0; k < K; ++k) r.d[k] = a.d[k] * b.v + a.v * b.d[k];
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual operator/(const MultiDual& a, const MultiDual& b) {
+    const double inv = 1.0 / b.v;
+    MultiDual r(a.v * inv);
+    for (int k = 0; k < K; ++k) r.d[k] = (a.d[k] - a.v * inv * b.d[k]) * inv;
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend bool operator<(const MultiDual& a, const MultiDual& b) {
+    return a.v < b.v;
+  }
+  HOCBF_DUAL_INLINE friend bool operator>(const MultiDual& a, const MultiDual& b) {
+    return a.v > b.v;
+  }
+  HOCBF_DUAL_INLINE friend bool operator<=(const MultiDual& a, const MultiDual& b) {
+    return a.v <= b.v;
+  }
+  HOCBF_DUAL_INLINE friend bool operator>=(const MultiDual& a, const MultiDual& b) {
+    return a.v >= b.v;
+  }
+  HOCBF_DUAL_INLINE friend bool operator==(const MultiDual& a, const MultiDual& b) {
+    return a.v == b.v;
+  }
+  HOCBF_DUAL_INLINE friend bool operator!=(const MultiDual& a, const MultiDual& b) {
+    return a.v != b.v;
+  }
+
+  HOCBF_DUAL_INLINE friend MultiDual sin(const MultiDual& a) {
+    const double c = std::cos(a.v);
+    MultiDual r(std::sin(a.v));
+    for (int k = 0; k < K; ++k) r.d[k] = c * a.d[k];
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual cos(const MultiDual& a) {
+    const double ms = -std::sin(a.v);
+    MultiDual r(std::cos(a.v));
+    for (int k = 0; k < K; ++k) r.d[k] = ms * a.d[k];
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual exp(const MultiDual& a) {
+    const double e = std::exp(a.v);
+    MultiDual r(e);
+    for (int k = 0; k < K; ++k) r.d[k] = e * a.d[k];
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual sqrt(const MultiDual& a) {
+    const double s = std::sqrt(a.v);
+    MultiDual r(s);
+    for (int k = 0; k < K; ++k) r.d[k] = a.d[k] / (2.0 * s);
+    return r;
+  }
+  /// |a|, with the derivatives sign(a) a' (0 at a = 0), as Dual's abs.
+  HOCBF_DUAL_INLINE friend MultiDual abs(const MultiDual& a) {
+    if (a.v > 0.0) return a;
+    if (a.v < 0.0) return -a;
+    return MultiDual(a.v);
+  }
+};
+
+template <int K>
+double value_of(const MultiDual<K>& x) {
+  return x.v;
+}
+
+/// sign(s) |s|^k and |s|^k, as for Dual<double> (dual.hpp).
+template <int K>
+MultiDual<K> signed_power(const MultiDual<K>& s, double k) {
+  const double slope = k * abs_power(s.v, k - 1.0);
+  MultiDual<K> r(signed_power(s.v, k));
+  for (int j = 0; j < K; ++j) r.d[j] = slope * s.d[j];
+  return r;
+}
+template <int K>
+MultiDual<K> abs_power(const MultiDual<K>& s, double k) {
+  if (k == 0.0) return MultiDual<K>(1.0);
+  const double slope = k * signed_power(s.v, k - 1.0);
+  MultiDual<K> r(abs_power(s.v, k));
+  for (int j = 0; j < K; ++j) r.d[j] = slope * s.d[j];
+  return r;
+}
+
+}  // namespace hocbf::math
+
+namespace Eigen {
+// Lets Eigen's fixed-size matrices hold multi-tangent dual numbers.
+template <int K>
+struct NumTraits<hocbf::math::MultiDual<K>> : NumTraits<double> {
+  using Real = hocbf::math::MultiDual<K>;
+  using NonInteger = hocbf::math::MultiDual<K>;
+  using Nested = hocbf::math::MultiDual<K>;
+  using Literal = hocbf::math::MultiDual<K>;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = (K + 1) * NumTraits<double>::ReadCost,
+    AddCost = (K + 1) * NumTraits<double>::AddCost,
+    MulCost = (2 * K + 1) * NumTraits<double>::MulCost + K * NumTraits<double>::AddCost
+  };
+  static inline Real epsilon() { return Real(NumTraits<double>::epsilon()); }
+  static inline Real dummy_precision() { return Real(NumTraits<double>::dummy_precision()); }
+  static inline int digits10() { return NumTraits<double>::digits10(); }
+};
+}  // namespace Eigen

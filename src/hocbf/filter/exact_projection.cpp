@@ -27,7 +27,8 @@ class Selection {
   }
 
   /// Keeps u when it is in the box and satisfies every margin (within the
-  /// slacks) with a lower objective than the best so far; true when feasible.
+  /// slacks) with a lower objective than the best so far; true when kept
+  /// (before the first feasible candidate: true when feasible).
   bool offer(const Vec& raw) {
     ++count_;
     if (!raw.allFinite()) return false;
@@ -35,6 +36,10 @@ class Selection {
       if (raw(a) < lo_(a) - box_slack_(a) || raw(a) > hi_(a) + box_slack_(a)) return false;
     }
     const Vec u = raw.cwiseMax(lo_).cwiseMin(hi_);
+    const double objective = (u - p_).squaredNorm();
+    // Not better than the best so far: it cannot be chosen, its margins do
+    // not matter. (Only after a feasible candidate, so a first one is judged.)
+    if (found_ && !(objective < best_objective_)) return false;
     // condition_margin's expression with |u| once per candidate, and none
     // when eps = 0 (the norm term is then 0 * (l_sum + l_g |u|) = 0 anyway)
     const double u_norm = eps_ != 0.0 ? u.norm() : 0.0;
@@ -43,7 +48,6 @@ class Selection {
       const double m = c.F + c.G.dot(u) - eps_ * (c.l_sum + c.l_g * u_norm);
       if (m < 0.0 && m < -margin_slack(c, eps_, u)) return false;  // the slack only if needed
     }
-    const double objective = (u - p_).squaredNorm();
     if (!found_ || objective < best_objective_) {
       found_ = true;
       best_objective_ = objective;
@@ -138,7 +142,7 @@ double polish_edge_root(double g, double cc, double k, double f, double t) {
     const double d = r > 0.0 ? g - k * t / r : g;
     if (m == 0.0 || d == 0.0) break;
     const double next = t - m / d;
-    if (!std::isfinite(next)) break;
+    if (!std::isfinite(next) || next == t) break;  // converged: another step repeats it
     t = next;
   }
   return t;
@@ -207,6 +211,9 @@ ExactProjectionResult exact_projection(const Condition* cond, int n, double eps,
                 t <= hi(b) + edge_slack + 1e-6 * std::abs(t))) {
             return;
           }
+          // A root of the squared form with g t + cc = -k sqrt(t^2 + f^2) < 0
+          // is the other branch (margin -2 k sqrt(.)), clearly: not a candidate.
+          if (k > 0.0 && g * t + cc < -1e-6 * (std::abs(g * t) + std::abs(cc))) return;
           Vec u;
           u(a) = f;
           u(b) = k > 0.0 ? polish_edge_root(g, cc, k, f, t) : t;

@@ -10,6 +10,14 @@ endif()
 function(hocbf_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hocbf::core GTest::gtest GTest::gtest_main)
+  # The test programs are compiled at -O1 (the library and hocbf-sim keep the
+  # build type's flags): they instantiate the templated models, MPC and
+  # filters again, and at -O3 compiling them was half of the suite's 10
+  # minutes. x86-64 without -march has no FMA contraction, so the doubles do
+  # not depend on the level (the bit-for-bit tests check that).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT HOCBF_SANITIZE)
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   target_compile_definitions(${name} PRIVATE
     HOCBF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HOCBF_CLI="$<TARGET_FILE:hocbf-sim>")

@@ -428,3 +428,21 @@ BoxDdpResult BoxDdpT<Sys>::solve(MpcProblemT<Sys>& problem, const InputFixed& lo
 }
 
 }  // namespace hocbf::control
+
+// Instantiated once, in box_ddp.cpp, for every shipped system: the nested
+// automatic differentiation of the cost makes each instantiation cost about
+// 10 s of compile time, which every file using the MPC would otherwise pay.
+#include "hocbf/model/adaptive_cruise.hpp"
+#include "hocbf/model/double_integrator.hpp"
+#include "hocbf/model/dubins_car.hpp"
+
+namespace hocbf::control {
+extern template class MpcProblemT<model::Unicycle>;
+extern template class MpcProblemT<model::DoubleIntegrator>;
+extern template class MpcProblemT<model::DubinsCar>;
+extern template class MpcProblemT<model::AdaptiveCruise>;
+extern template class BoxDdpT<model::Unicycle>;
+extern template class BoxDdpT<model::DoubleIntegrator>;
+extern template class BoxDdpT<model::DubinsCar>;
+extern template class BoxDdpT<model::AdaptiveCruise>;
+}  // namespace hocbf::control

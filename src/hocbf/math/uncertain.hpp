@@ -112,9 +112,9 @@ inline Uncertain abs_power(const Uncertain& s, double k) {
 
 // The barrier chain's historical names.
 namespace hocbf::barrier {
-using math::Uncertain;
-using math::signed_power;
 using math::abs_power;
+using math::signed_power;
+using math::Uncertain;
 }  // namespace hocbf::barrier
 
 namespace Eigen {

@@ -138,20 +138,7 @@ template <class Sys>
 double BoxDdpT<Sys>::cost_of(const MpcProblemT<Sys>& problem, const double* u_flat,
                              const std::vector<StateFixed>& x) const {
   const double dt = problem.step();
-  const auto& effort = problem.effort_weights();
-  const auto& rate_weight = problem.rate_weights();
-  double cost = 0.0;
-  InputFixed previous = problem.previous_input();
-  for (int k = 0; k < n_; ++k) {
-    const InputFixed uk = knot(u_flat, k);
-    const InputFixed du = uk - previous;
-    double e = effort[0] * uk(0) * uk(0);
-    for (int j = 1; j < kU; ++j) e += effort[j] * uk(j) * uk(j);
-    double term = dt * e;
-    for (int j = 0; j < kU; ++j) term += (rate_weight[j] / dt) * du(j) * du(j);
-    cost += term;
-    previous = uk;
-  }
+  double cost = problem.input_cost(u_flat);
   for (int k = 0; k < n_; ++k) {
     cost += dt * problem.template state_cost_rate<double>(x[k + 1]);
   }

@@ -71,6 +71,10 @@ class MpcProblemT {
   /// writes dJ/du there (num_variables() values).
   double evaluate(const double* u, double* gradient) noexcept;
 
+  /// The effort and rate terms of the plan u: the part of the cost that does
+  /// not depend on the states (evaluate() adds the state terms to it).
+  double input_cost(const double* u) const noexcept;
+
   /// The predicted states x_0..x_N of the last evaluate().
   const std::vector<StateFixed>& predicted_states() const { return states_; }
 
@@ -196,14 +200,8 @@ S MpcProblemT<Sys>::terminal_cost(const typename Sys::template StateT<S>& x) con
 }
 
 template <class Sys>
-double MpcProblemT<Sys>::evaluate(const double* u, double* gradient) noexcept {
+double MpcProblemT<Sys>::input_cost(const double* u) const noexcept {
   const double dt = step_;
-  // Input rate as a time derivative: dt * w_rate * ((u_k - u_{k-1}) / dt)^2.
-  std::array<double, kU> rate{};
-  for (int j = 0; j < kU; ++j) rate[j] = rate_weight_[j] / dt;
-
-  // The sums run in this order so that every system's cost is evaluated the
-  // same way (and the unicycle's exactly as it always was).
   double cost = 0.0;
   InputFixed previous = u_prev_;
   for (int k = 0; k < horizon_; ++k) {
@@ -212,10 +210,24 @@ double MpcProblemT<Sys>::evaluate(const double* u, double* gradient) noexcept {
     double effort = effort_[0] * uk(0) * uk(0);
     for (int j = 1; j < kU; ++j) effort += effort_[j] * uk(j) * uk(j);
     double term = dt * effort;
-    for (int j = 0; j < kU; ++j) term += rate[j] * du(j) * du(j);
+    for (int j = 0; j < kU; ++j) term += (rate_weight_[j] / dt) * du(j) * du(j);
     cost += term;
     previous = uk;
   }
+  return cost;
+}
+
+template <class Sys>
+double MpcProblemT<Sys>::evaluate(const double* u, double* gradient) noexcept {
+  const double dt = step_;
+  // Input rate as a time derivative: dt * w_rate * ((u_k - u_{k-1}) / dt)^2.
+  std::array<double, kU> rate{};
+  for (int j = 0; j < kU; ++j) rate[j] = rate_weight_[j] / dt;
+
+  // The input terms first, then the state terms: every system's cost is
+  // summed the same way (and the unicycle's exactly as it always was).
+  double cost = input_cost(u);
+  InputFixed previous = u_prev_;
 
   if (gradient == nullptr) {
     for (int k = 0; k < horizon_; ++k) {

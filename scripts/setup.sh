@@ -4,7 +4,7 @@
 #   scripts/setup.sh --slurm   also Slurm and munge, for scripts/slurm_local.sh (ctest -L slurm)
 set -euo pipefail
 PACKAGES=(
-  cmake g++ make pkg-config
+  cmake g++ make ninja-build pkg-config
   libeigen3-dev libsundials-dev libnlopt-dev libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev

@@ -10,6 +10,11 @@ endif()
 function(hocbf_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hocbf::core GTest::gtest GTest::gtest_main)
+  # A program's files compile as one translation unit: each included gtest,
+  # Eigen and the library's templated filters, models and MPC, and
+  # instantiated the same templates again (docs/testing.md, "The build's
+  # time"). File-local names must therefore differ between a program's files.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   # The test programs are compiled at -O1 (the library and hocbf-sim keep the
   # build type's flags): they instantiate the templated models, MPC and
   # filters again, and at -O3 compiling them was half of the suite's 10

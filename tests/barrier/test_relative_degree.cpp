@@ -17,7 +17,7 @@ using UnicycleChain = hb::DerivativeChain<Unicycle, hb::CircleBarrier>;
 
 namespace {
 
-hb::ClassK linear(double p1, double p2) { return hb::ClassK::linear({p1, p2, p2, p2}); }
+hb::ClassK linear_class_k(double p1, double p2) { return hb::ClassK::linear({p1, p2, p2, p2}); }
 
 const auto kProbes = UnicycleChain::default_probes(Eigen::Vector4d(0.0, 10.0, 2.5, 0.0));
 
@@ -53,9 +53,9 @@ TEST(RelativeDegree, TheCircleHasDegreeTwoWhateverThePenalties) {
   const hb::CircleBarrier circle({10.0, 12.0}, 2.0);
   for (double p : {1e-12, 1.5, 1e10, 1e11, 1e12, 1e20, 1e40}) {
     SCOPED_TRACE(p);
-    EXPECT_EQ(UnicycleChain::find_relative_degree(circle, linear(p, p), kProbes), 2);
-    EXPECT_EQ(UnicycleChain::find_relative_degree(circle, linear(p, 1.5), kProbes), 2);
-    EXPECT_EQ(UnicycleChain::find_relative_degree(circle, linear(1.5, p), kProbes), 2);
+    EXPECT_EQ(UnicycleChain::find_relative_degree(circle, linear_class_k(p, p), kProbes), 2);
+    EXPECT_EQ(UnicycleChain::find_relative_degree(circle, linear_class_k(p, 1.5), kProbes), 2);
+    EXPECT_EQ(UnicycleChain::find_relative_degree(circle, linear_class_k(1.5, p), kProbes), 2);
   }
   for (double k : {1.0, 2.0, 3.5}) {
     const auto power = hb::ClassK::power({1e11, 1.5, 1.5, 1.5}, k);
@@ -87,14 +87,14 @@ TEST(RelativeDegree, ARoundOffResidueIsNotAWayIn) {
     residue = residue || CancellingBarrier{}.value<D>(xd).d != 0.0;
   }
   EXPECT_TRUE(residue);
-  const auto found = C::relative_degree(CancellingBarrier{}, linear(1.0, 1.0), probes);
+  const auto found = C::relative_degree(CancellingBarrier{}, linear_class_k(1.0, 1.0), probes);
   EXPECT_EQ(found.degree, 2);
   EXPECT_FALSE(found.not_finite);
 }
 
 TEST(RelativeDegree, OverflowIsNotFiniteNotADegree) {
   const hb::CircleBarrier far({1e200, 12.0}, 2.0);
-  const auto found = UnicycleChain::relative_degree(far, linear(1.5, 1.5), kProbes);
+  const auto found = UnicycleChain::relative_degree(far, linear_class_k(1.5, 1.5), kProbes);
   EXPECT_TRUE(found.not_finite);
   EXPECT_EQ(found.degree, 0);
 }

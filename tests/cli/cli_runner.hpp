@@ -6,10 +6,24 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
 namespace hocbf::testing {
+
+/// The paper's Fig. 2 scenario (configs/paper/fig2_homrcbf.yaml).
+inline const std::string kFig2 = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml";
+
+/// The names in DIR (none when it cannot be read).
+inline std::set<std::string> folder_entries(const std::filesystem::path& dir) {
+  std::set<std::string> names;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    names.insert(it->path().filename().string());
+  }
+  return names;
+}
 
 struct CliResult {
   int exit_code = -1;

@@ -10,7 +10,7 @@
 namespace hocbf::testing {
 namespace {
 
-const char* kScenario = R"(initial_state: {x: 0, y: 10, v: 2, theta: 0}
+const char* kHostileScenario = R"(initial_state: {x: 0, y: 10, v: 2, theta: 0}
 simulation: {duration: 1, control_period: 0.05}
 obstacles:
   - {center: [10, 12], radius: 2}
@@ -23,7 +23,7 @@ class CliHostileInput : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-    write_text(dir_ / "s.yaml", kScenario);
+    write_text(dir_ / "s.yaml", kHostileScenario);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 

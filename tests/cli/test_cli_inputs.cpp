@@ -13,8 +13,6 @@
 namespace hocbf::testing {
 namespace {
 
-const std::string kFig2 = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml";
-
 class CliInputs : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -16,9 +16,7 @@ namespace hocbf::testing {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kFig2 = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml";
-
-const char* kScenario = R"(initial_state: {x: 0, y: 10, v: 2, theta: 0}
+const char* kOutputsScenario = R"(initial_state: {x: 0, y: 10, v: 2, theta: 0}
 simulation: {duration: 1, control_period: 0.05}
 obstacles:
   - {center: [10, 12], radius: 2}
@@ -27,18 +25,9 @@ controller: {type: go_to_goal, goal: [20, 10]}
 filter: {type: hocbf, class_k: {penalty: 1.5}}
 )";
 
-std::set<std::string> entries(const fs::path& dir) {
-  std::set<std::string> names;
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    names.insert(it->path().filename().string());
-  }
-  return names;
-}
-
 std::set<std::string> hidden(const fs::path& dir) {
   std::set<std::string> names;
-  for (const auto& n : entries(dir))
+  for (const auto& n : folder_entries(dir))
     if (n[0] == '.') names.insert(n);
   return names;
 }
@@ -65,7 +54,7 @@ class CliOutputs : public ::testing::Test {
   void SetUp() override {
     dir_ = fresh_dir(std::string("outputs-") +
                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    write_text(dir_ / "s.yaml", kScenario);
+    write_text(dir_ / "s.yaml", kOutputsScenario);
     write_text(dir_ / "victim.txt", "precious\n");
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -129,7 +118,8 @@ TEST_F(CliOutputs, KillAtAnyStepOfTheCommitLeavesTheOldOrTheNewOutput) {
       const std::string sum = without_timing(read_text(dir_ / "out/summary.yaml"));
       EXPECT_TRUE((csv == a_csv && sum == a_sum) || (csv == b_csv && sum == b_sum))
           << at << ": out/ holds neither run A's files nor run B's";
-      EXPECT_EQ(entries(dir_ / "out"), (std::set<std::string>{"trajectory.csv", "summary.yaml"}))
+      EXPECT_EQ(folder_entries(dir_ / "out"),
+                (std::set<std::string>{"trajectory.csv", "summary.yaml"}))
           << at;
       std::size_t staging = 0;
       for (const auto& h : hidden(dir_)) {
@@ -172,7 +162,7 @@ TEST_F(CliOutputs, KilledSweepWritePhaseLeavesOneStagingFolderThatTheNextRunRemo
     }
     EXPECT_LE(staging, 1u) << at;
     // out/ is the old folder (only the journal) or the complete new one.
-    const auto out = entries(dir_ / "out");
+    const auto out = folder_entries(dir_ / "out");
     EXPECT_TRUE(out == (std::set<std::string>{"sweep.partial"}) ||
                 out == (std::set<std::string>{"sweep.csv", "shard.yaml", "runs"}))
         << at;
@@ -180,8 +170,8 @@ TEST_F(CliOutputs, KilledSweepWritePhaseLeavesOneStagingFolderThatTheNextRunRemo
     ASSERT_EQ(resumed.exit_code, 0) << at << ": " << resumed.err;
     EXPECT_EQ(hidden(dir_), std::set<std::string>{}) << at;
     EXPECT_EQ(read_text(dir_ / "out/sweep.csv"), read_text(dir_ / "whole/sweep.csv")) << at;
-    EXPECT_EQ(entries(dir_ / "out/runs"), entries(dir_ / "whole/runs")) << at;
-    for (const auto& run : entries(dir_ / "whole/runs")) {
+    EXPECT_EQ(folder_entries(dir_ / "out/runs"), folder_entries(dir_ / "whole/runs")) << at;
+    for (const auto& run : folder_entries(dir_ / "whole/runs")) {
       EXPECT_EQ(read_text(dir_ / "out/runs" / run / "trajectory.csv"),
                 read_text(dir_ / "whole/runs" / run / "trajectory.csv"))
           << at << " " << run;
@@ -243,7 +233,7 @@ TEST_F(CliOutputs, LinksPlantedAtTheNamesInUseAreNeverFollowed) {
   write_text(dir_ / "victim_dir/keep.txt", "precious\n");
   const auto victims_unchanged = [&](const std::string& at) {
     EXPECT_EQ(read_text(dir_ / "victim.txt"), "precious\n") << at;
-    EXPECT_EQ(entries(dir_ / "victim_dir"), std::set<std::string>{"keep.txt"}) << at;
+    EXPECT_EQ(folder_entries(dir_ / "victim_dir"), std::set<std::string>{"keep.txt"}) << at;
     EXPECT_EQ(read_text(dir_ / "victim_dir/keep.txt"), "precious\n") << at;
   };
   // The lock file beside the folder.
@@ -317,7 +307,7 @@ TEST_F(CliOutputs, OtherFilesInTheFolderStayAndOtherFoldersAreRefused) {
   ASSERT_EQ(run_cli("run s.yaml -o out -q", dir_).exit_code, 0);
   EXPECT_EQ(read_text(dir_ / "out/notes.txt"), "mine\n");
   EXPECT_TRUE(fs::is_symlink(dir_ / "out/link"));
-  EXPECT_EQ(entries(dir_ / "out"),
+  EXPECT_EQ(folder_entries(dir_ / "out"),
             (std::set<std::string>{"notes.txt", "link", "trajectory.csv", "summary.yaml"}));
   fs::create_directories(dir_ / "out/plots");
   const CliResult r = run_cli("run s.yaml -o out -q --set sensing.seed=9", dir_);
@@ -340,9 +330,10 @@ TEST_F(CliOutputs, GridLargerThanTheCapIsRefusedBeforeItsProductWraps) {
   for (int k = 0; k < 64; ++k) {
     obstacles += "  - {center: [" + std::to_string(100 + 10 * k) + ", 100], radius: 1}\n";
   }
-  write_text(dir_ / "many.yaml",
-             std::string(kScenario).substr(0, std::string(kScenario).find("obstacles:")) +
-                 obstacles + "controller: {type: go_to_goal, goal: [20, 10]}\n");
+  write_text(
+      dir_ / "many.yaml",
+      std::string(kOutputsScenario).substr(0, std::string(kOutputsScenario).find("obstacles:")) +
+          obstacles + "controller: {type: go_to_goal, goal: [20, 10]}\n");
   std::string grid = "base: many.yaml\ngrid:\n";
   for (int k = 0; k < 64; ++k) grid += "  obstacles." + std::to_string(k) + ".radius: [1, 2]\n";
   write_text(dir_ / "wide.yaml", grid);

@@ -15,10 +15,8 @@ namespace hocbf::testing {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kFig2 = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml";
-
 // Short MPC runs (40 steps), so that a sweep of them is interrupted mid-way.
-const char* kBase = R"(initial_state: {x: 0, y: 10, v: 2, theta: 0}
+const char* kSignalsBase = R"(initial_state: {x: 0, y: 10, v: 2, theta: 0}
 simulation: {duration: 2, control_period: 0.05}
 obstacles:
   - {center: [10, 12], radius: 2}
@@ -26,15 +24,6 @@ sensing: {error: {type: random_bias, magnitude: 1}}
 controller: {type: mpc, goal: [20, 10]}
 filter: {type: hocbf, class_k: {penalty: 1.5}}
 )";
-
-std::set<std::string> entries(const fs::path& dir) {
-  std::set<std::string> names;
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    names.insert(it->path().filename().string());
-  }
-  return names;
-}
 
 long journal_rows(const fs::path& out) {
   const std::string j = read_text(out / "sweep.partial/journal.csv");
@@ -51,7 +40,7 @@ class CliSignals : public ::testing::TestWithParam<int> {
     std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     std::replace(name.begin(), name.end(), '/', '-');
     dir_ = fresh_dir("signals-" + name);
-    write_text(dir_ / "base.yaml", kBase);
+    write_text(dir_ / "base.yaml", kSignalsBase);
   }
   void TearDown() override { fs::remove_all(dir_); }
   ChildProcess start(const std::vector<std::string>& args) {
@@ -77,7 +66,7 @@ TEST_P(CliSignals, RunIsAbandonedWithNothingWritten) {
   // Stopped once rows are being written into the staging folder.
   ASSERT_TRUE(wait_until(
       [&] {
-        for (const auto& n : entries(dir_ / "out")) {
+        for (const auto& n : folder_entries(dir_ / "out")) {
           if (n.rfind(".fig2.hocbf-staging-", 0) == 0) {
             std::error_code ec;
             return fs::file_size(dir_ / "out" / n / "trajectory.csv", ec) > 1000 && !ec;
@@ -95,7 +84,7 @@ TEST_P(CliSignals, RunIsAbandonedWithNothingWritten) {
       << err;
   EXPECT_NE(err.find(" of 40000; nothing written\n"), std::string::npos) << err;
   // Nothing at all: no staging folder, no lock, not even the out/ it created.
-  EXPECT_EQ(entries(dir_), (std::set<std::string>{"base.yaml"}));
+  EXPECT_EQ(folder_entries(dir_), (std::set<std::string>{"base.yaml"}));
 }
 
 TEST_P(CliSignals, BoundMapIsAbandonedWithNothingWritten) {
@@ -116,7 +105,7 @@ TEST_P(CliSignals, BoundMapIsAbandonedWithNothingWritten) {
       0u)
       << err;
   EXPECT_NE(err.find(" of 1001 rows of cells; nothing written\n"), std::string::npos) << err;
-  EXPECT_EQ(entries(dir_), (std::set<std::string>{"base.yaml"}));
+  EXPECT_EQ(folder_entries(dir_), (std::set<std::string>{"base.yaml"}));
 }
 
 // A sweep interrupted mid-way keeps exactly its journal; without --resume
@@ -151,13 +140,13 @@ void interrupt_and_resume(const fs::path& dir, int signal, bool keep) {
   EXPECT_GE(kept, 3);
   EXPECT_LT(kept, 32) << "the signal came too late to test anything";
   // Only the documented journal is left: no lock, no staging, no sweep.csv.
-  EXPECT_EQ(entries(dir), (std::set<std::string>{"base.yaml", "s.yaml", "whole", "out"}));
-  EXPECT_EQ(entries(dir / "out"), (std::set<std::string>{"sweep.partial"}));
+  EXPECT_EQ(folder_entries(dir), (std::set<std::string>{"base.yaml", "s.yaml", "whole", "out"}));
+  EXPECT_EQ(folder_entries(dir / "out"), (std::set<std::string>{"sweep.partial"}));
   std::set<std::string> journal = {"journal.csv"};
   if (keep) journal.insert("runs");
-  EXPECT_EQ(entries(dir / "out/sweep.partial"), journal);
+  EXPECT_EQ(folder_entries(dir / "out/sweep.partial"), journal);
   if (keep) {
-    for (const auto& n : entries(dir / "out/sweep.partial/runs")) {
+    for (const auto& n : folder_entries(dir / "out/sweep.partial/runs")) {
       EXPECT_EQ(n.rfind("run-", 0), 0u) << "a run in flight left " << n;
     }
   }
@@ -183,17 +172,17 @@ void interrupt_and_resume(const fs::path& dir, int signal, bool keep) {
   EXPECT_EQ(read_text(dir / "out/shard.yaml"), read_text(dir / "whole/shard.yaml"));
   std::set<std::string> outputs = {"sweep.csv", "shard.yaml"};
   if (keep) outputs.insert("runs");
-  EXPECT_EQ(entries(dir / "out"), outputs);
+  EXPECT_EQ(folder_entries(dir / "out"), outputs);
   if (keep) {
-    EXPECT_EQ(entries(dir / "out/runs"), entries(dir / "whole/runs"));
-    for (const auto& run : entries(dir / "whole/runs")) {
+    EXPECT_EQ(folder_entries(dir / "out/runs"), folder_entries(dir / "whole/runs"));
+    for (const auto& run : folder_entries(dir / "whole/runs")) {
       EXPECT_EQ(read_text(dir / "out/runs" / run / "trajectory.csv"),
                 read_text(dir / "whole/runs" / run / "trajectory.csv"))
           << run;
       EXPECT_TRUE(fs::exists(dir / "out/runs" / run / "summary.yaml")) << run;
     }
   }
-  EXPECT_EQ(entries(dir), (std::set<std::string>{"base.yaml", "s.yaml", "whole", "out"}));
+  EXPECT_EQ(folder_entries(dir), (std::set<std::string>{"base.yaml", "s.yaml", "whole", "out"}));
 }
 
 TEST_P(CliSignals, SweepKeepsFinishedRunsAndResumesToTheSameBytes) {
@@ -223,7 +212,7 @@ TEST_P(CliSignals, LongRunsInsideASweepStopPromptly) {
   EXPECT_LT(after, 10.0);
   EXPECT_EQ(single_line(exit.err), "hocbf-sim: interrupted (" + name_of(signal) +
                                        "): sweep abandoned after 0 of 2 runs; nothing written\n");
-  EXPECT_EQ(entries(dir_), (std::set<std::string>{"base.yaml", "long.yaml"}));
+  EXPECT_EQ(folder_entries(dir_), (std::set<std::string>{"base.yaml", "long.yaml"}));
 }
 
 TEST_P(CliSignals, PlanningShowsProgressAndIsAbandonedWithNothingWritten) {
@@ -250,7 +239,7 @@ TEST_P(CliSignals, PlanningShowsProgressAndIsAbandonedWithNothingWritten) {
             0u)
       << exit.err;
   EXPECT_NE(last.find(" of 100000 checked); nothing written\n"), std::string::npos) << last;
-  EXPECT_EQ(entries(dir_), (std::set<std::string>{"base.yaml", "big.yaml"}));
+  EXPECT_EQ(folder_entries(dir_), (std::set<std::string>{"base.yaml", "big.yaml"}));
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, CliSignals, ::testing::Values(SIGINT, SIGTERM),
@@ -261,7 +250,7 @@ INSTANTIATE_TEST_SUITE_P(Signals, CliSignals, ::testing::Values(SIGINT, SIGTERM)
 
 TEST(CliSignalsKill, SweepKilledWithSigkillResumesToTheSameBytes) {
   const auto dir = fresh_dir("signals-sigkill");
-  write_text(dir / "base.yaml", kBase);
+  write_text(dir / "base.yaml", kSignalsBase);
   write_text(dir / "s.yaml", "base: base.yaml\nseeds: 24\nseed: 9\n");
   ASSERT_EQ(run_cli("sweep s.yaml -o whole -q -j 2", dir).exit_code, 0);
   ChildOptions options;
@@ -276,7 +265,7 @@ TEST(CliSignalsKill, SweepKilledWithSigkillResumesToTheSameBytes) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_text(dir / "out/sweep.csv"), read_text(dir / "whole/sweep.csv"));
   // The killed writer's lock file went with the resumed sweep.
-  EXPECT_EQ(entries(dir), (std::set<std::string>{"base.yaml", "s.yaml", "whole", "out"}));
+  EXPECT_EQ(folder_entries(dir), (std::set<std::string>{"base.yaml", "s.yaml", "whole", "out"}));
   fs::remove_all(dir);
 }
 

@@ -21,17 +21,18 @@
 namespace hocbf::config {
 namespace {
 
-struct ReadOutcome {
+struct StrictReadOutcome {
   Scenario scenario;
   std::string errors;  // formatted, one a line
   bool ok = false;
 };
 
-ReadOutcome read(const std::string& text, const std::vector<std::string>& overrides = {}) {
+StrictReadOutcome read_strict(const std::string& text,
+                              const std::vector<std::string>& overrides = {}) {
   YamlDocument doc = YamlDocument::from_string(text, "test.yaml");
   Diagnostics diagnostics;
   for (const auto& o : overrides) doc.apply_override(o, diagnostics);
-  ReadOutcome out;
+  StrictReadOutcome out;
   out.scenario = read_scenario(doc, diagnostics);
   out.errors = format_errors(doc, diagnostics);
   out.ok = diagnostics.ok();
@@ -64,7 +65,7 @@ TEST(OverridePath, EmptyComponentsAreRefusedWherever) {
   for (const std::string path :
        {"filter.epsilon.", "controller.", "filter..epsilon", ".filter", "obstacles.0.", "a.b.c."}) {
     SCOPED_TRACE(path);
-    const ReadOutcome r = read("", {path + "=1"});
+    const StrictReadOutcome r = read_strict("", {path + "=1"});
     EXPECT_FALSE(r.ok);
     EXPECT_TRUE(contains(r.errors, "--set:1:" + std::to_string(path.size() + 2) + ": " + path +
                                        ": empty component in the key path"))
@@ -73,7 +74,7 @@ TEST(OverridePath, EmptyComponentsAreRefusedWherever) {
     EXPECT_EQ(r.errors.find('\n'), std::string::npos) << r.errors;
   }
   // The same keys without the stray dot are fine.
-  EXPECT_TRUE(read("", {"filter.epsilon=0"}).ok);
+  EXPECT_TRUE(read_strict("", {"filter.epsilon=0"}).ok);
 }
 
 // --- null values ---------------------------------------------------------------
@@ -82,17 +83,17 @@ TEST(NullValues, AnOverrideOfNullDoesNotResetABlockToItsDefaults) {
   const std::string file = "simulation: {duration: 3, control_period: 0.1}\n";
   for (const std::string null_text : {"null", "~", "Null", "NULL"}) {
     SCOPED_TRACE(null_text);
-    const ReadOutcome r = read(file, {"simulation=" + null_text});
+    const StrictReadOutcome r = read_strict(file, {"simulation=" + null_text});
     EXPECT_FALSE(r.ok) << "simulation was reset to " << r.scenario.simulation.duration;
     EXPECT_TRUE(contains(r.errors, "--set:1:12: simulation: expected a map, found nothing (null)"))
         << r.errors;
   }
   // A scalar key given null is not a number either.
-  const ReadOutcome r = read(file, {"filter.epsilon=~"});
+  const StrictReadOutcome r = read_strict(file, {"filter.epsilon=~"});
   EXPECT_TRUE(contains(r.errors, "filter.epsilon: expected a number, found nothing (null)"))
       << r.errors;
   // An empty map is the explicit way to ask for the defaults.
-  const ReadOutcome reset = read(file, {"simulation={}"});
+  const StrictReadOutcome reset = read_strict(file, {"simulation={}"});
   ASSERT_TRUE(reset.ok) << reset.errors;
   EXPECT_EQ(reset.scenario.simulation.duration, SimulationConfig{}.duration);
 }
@@ -100,22 +101,22 @@ TEST(NullValues, AnOverrideOfNullDoesNotResetABlockToItsDefaults) {
 TEST(NullValues, AKeyWithoutAValueInTheFileIsAnError) {
   for (const std::string text : {"simulation:\n", "simulation: ~\n", "simulation: null\n"}) {
     SCOPED_TRACE(text);
-    const ReadOutcome r = read(text);
+    const StrictReadOutcome r = read_strict(text);
     EXPECT_FALSE(r.ok);
     EXPECT_TRUE(contains(r.errors, "simulation: expected a map, found nothing (null)")) << r.errors;
   }
-  EXPECT_TRUE(contains(read("filter: {epsilon: }\n").errors,
+  EXPECT_TRUE(contains(read_strict("filter: {epsilon: }\n").errors,
                        "test.yaml:1:19: filter.epsilon: expected a number, found nothing"));
 }
 
 TEST(NullValues, OnlyAFileWithoutContentIsTheEmptyScenario) {
   for (const std::string text : {"", "\n\n", "# only a comment\n", "   \n# two\n"}) {
     SCOPED_TRACE(text);
-    EXPECT_TRUE(read(text).ok) << read(text).errors;
+    EXPECT_TRUE(read_strict(text).ok) << read_strict(text).errors;
   }
   for (const std::string text : {"~\n", "null\n"}) {
     SCOPED_TRACE(text);
-    const ReadOutcome r = read(text);
+    const StrictReadOutcome r = read_strict(text);
     EXPECT_FALSE(r.ok);
     EXPECT_TRUE(contains(r.errors, "test.yaml:1:1: (document): expected a map")) << r.errors;
   }
@@ -138,11 +139,11 @@ TEST(Anchors, AreRefusedEvenWithoutAnAlias) {
         << e;
   }
   // In an override's value too.
-  const ReadOutcome r = read("", {"filter.epsilon=&a 1"});
+  const StrictReadOutcome r = read_strict("", {"filter.epsilon=&a 1"});
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(contains(r.errors, "YAML anchors are not supported")) << r.errors;
   // A '&' inside a quoted string is just a character.
-  EXPECT_TRUE(read("controller: {algorithm: \"LD_SLSQP\"}\nfilter: {type: 'none'}\n").ok);
+  EXPECT_TRUE(read_strict("controller: {algorithm: \"LD_SLSQP\"}\nfilter: {type: 'none'}\n").ok);
 }
 
 // --- quoted scalars ----------------------------------------------------------
@@ -169,23 +170,24 @@ TEST(QuotedScalars, AreStringsNotNumbers) {
   };
   for (const auto& [text, message] : cases) {
     SCOPED_TRACE(text);
-    const ReadOutcome r = read(text);
+    const StrictReadOutcome r = read_strict(text);
     EXPECT_FALSE(r.ok);
     EXPECT_TRUE(contains(r.errors, message)) << r.errors;
   }
   // Through --set: the shell passes the quotes to YAML.
-  const ReadOutcome r = read("", {"filter.epsilon='1'"});
+  const StrictReadOutcome r = read_strict("", {"filter.epsilon='1'"});
   EXPECT_TRUE(contains(r.errors,
                        "--set:1:16: filter.epsilon: expected a number, found the quoted "
                        "string '1'"))
       << r.errors;
   // Strings may be quoted where a string is expected.
-  const ReadOutcome s = read("filter: {type: \"hocbf\"}\ncontroller: {algorithm: 'LD_MMA'}\n");
+  const StrictReadOutcome s =
+      read_strict("filter: {type: \"hocbf\"}\ncontroller: {algorithm: 'LD_MMA'}\n");
   ASSERT_TRUE(s.ok) << s.errors;
   EXPECT_EQ(s.scenario.filter.type, FilterType::kHocbf);
   EXPECT_EQ(s.scenario.controller.algorithm, "LD_MMA");
   // And plain numbers are still numbers.
-  EXPECT_EQ(read("filter: {epsilon: 1.5}\n").scenario.filter.epsilon, 1.5);
+  EXPECT_EQ(read_strict("filter: {epsilon: 1.5}\n").scenario.filter.epsilon, 1.5);
 }
 
 // --- one domain a key ----------------------------------------------------------
@@ -193,15 +195,16 @@ TEST(QuotedScalars, AreStringsNotNumbers) {
 TEST(OneRule, ClassKExponentIsAtLeastOneInTheReaderToo) {
   for (const std::string type : {"linear", "power"}) {
     SCOPED_TRACE(type);
-    const ReadOutcome r = read("filter: {class_k: {type: " + type + ", exponent: 0.5}}\n");
+    const StrictReadOutcome r =
+        read_strict("filter: {class_k: {type: " + type + ", exponent: 0.5}}\n");
     EXPECT_FALSE(r.ok);
     EXPECT_TRUE(contains(r.errors,
                          "filter.class_k.exponent: out of range, found '0.5' (a finite number >= "
                          "1: below 1 the chain's derivatives of alpha are unbounded at psi = 0)"))
         << r.errors;
   }
-  EXPECT_TRUE(read("filter: {class_k: {type: power, exponent: 1}}\n").ok);
-  EXPECT_TRUE(read("filter: {class_k: {type: power, exponent: 2.5}}\n").ok);
+  EXPECT_TRUE(read_strict("filter: {class_k: {type: power, exponent: 1}}\n").ok);
+  EXPECT_TRUE(read_strict("filter: {class_k: {type: power, exponent: 2.5}}\n").ok);
 }
 
 // Every key whose domain both the reader and a math-side validation check:
@@ -297,7 +300,7 @@ TEST(OneRule, ReaderAndValidationsAgreeOnEveryValue) {
   int refused = 0;
   for (const Case& c : cases) {
     SCOPED_TRACE(c.yaml);
-    const ReadOutcome r = read(c.yaml);
+    const StrictReadOutcome r = read_strict(c.yaml);
     const bool reader_refuses = contains(r.errors, c.key + ": ");
     Scenario s;
     c.set(s);
@@ -317,17 +320,18 @@ TEST(OneRule, ReaderAndValidationsAgreeOnEveryValue) {
 // --- bound_map.eps_tolerance against eps_max (finding 2) ------------------------
 
 TEST(BoundMapTolerance, BelowTheSpacingOfDoublesNearEpsMaxIsRefused) {
-  ReadOutcome r = read("bound_map: {eps_tolerance: 1.0e-16}\n");  // eps_max 10: spacing 1.8e-15
+  StrictReadOutcome r =
+      read_strict("bound_map: {eps_tolerance: 1.0e-16}\n");  // eps_max 10: spacing 1.8e-15
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(contains(r.errors,
                        "test.yaml:1:28: bound_map.eps_tolerance: below the spacing of "
                        "doubles near eps_max"))
       << r.errors;
-  r = read("bound_map: {eps_max: 1.0e-3, eps_tolerance: 1.0e-18}\n");
+  r = read_strict("bound_map: {eps_max: 1.0e-3, eps_tolerance: 1.0e-18}\n");
   EXPECT_TRUE(r.ok) << r.errors;  // relative to eps_max: 1e-3 * 2^-52 = 2.2e-19
-  r = read("bound_map: {eps_max: 1.0e6, eps_tolerance: 1.0e-10}\n");
+  r = read_strict("bound_map: {eps_max: 1.0e6, eps_tolerance: 1.0e-10}\n");
   EXPECT_TRUE(contains(r.errors, "bound_map.eps_tolerance: below the spacing")) << r.errors;
-  EXPECT_TRUE(read("bound_map: {eps_tolerance: 2.3e-15}\n").ok);
+  EXPECT_TRUE(read_strict("bound_map: {eps_tolerance: 2.3e-15}\n").ok);
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ namespace hocbf::control {
 namespace {
 
 template <class Sys>
-struct Case {
+struct DdpCase {
   using State = typename Sys::template StateT<double>;
   using Input = typename Sys::template InputT<double>;
   Sys sys;
@@ -28,23 +28,23 @@ struct Case {
   MpcCostParameters cost;
 };
 
-Case<model::Unicycle> unicycle() {
-  Case<model::Unicycle> s;
+DdpCase<model::Unicycle> unicycle() {
+  DdpCase<model::Unicycle> s;
   s.lo = Input(-3.0, -1.0);  // a tighter box than the paper's: bounds bind more often
   s.hi = Input(1.0, 1.0);
   s.cost.weights = testing::recommended_weights();
   return s;
 }
-Case<model::DoubleIntegrator> double_integrator() {
-  Case<model::DoubleIntegrator> s;
+DdpCase<model::DoubleIntegrator> double_integrator() {
+  DdpCase<model::DoubleIntegrator> s;
   s.lo = Eigen::Vector2d(-1.0, -1.0);
   s.hi = Eigen::Vector2d(1.0, 1.0);
   s.cost.weights.effort = {0.05, 0.05};
   s.cost.weights.rate = {0.1, 0.1};
   return s;
 }
-Case<model::DubinsCar> dubins_car() {
-  Case<model::DubinsCar> s{model::DubinsCar(std::vector<double>{1.0}), {}, {}, {}};
+DdpCase<model::DubinsCar> dubins_car() {
+  DdpCase<model::DubinsCar> s{model::DubinsCar(std::vector<double>{1.0}), {}, {}, {}};
   s.lo = Eigen::Matrix<double, 1, 1>(-1.0);
   s.hi = Eigen::Matrix<double, 1, 1>(1.0);
   s.cost.weights.effort = {0.1};
@@ -54,7 +54,8 @@ Case<model::DubinsCar> dubins_car() {
 
 // Projected gradient: zero on free variables, pointing into the box at a bound.
 template <class Sys>
-double kkt_violation(MpcProblemT<Sys>& problem, const std::vector<double>& u, const Case<Sys>& s) {
+double kkt_violation(MpcProblemT<Sys>& problem, const std::vector<double>& u,
+                     const DdpCase<Sys>& s) {
   constexpr int kU = Sys::kInputDim;
   std::vector<double> g(u.size());
   problem.evaluate(u.data(), g.data());
@@ -70,8 +71,8 @@ double kkt_violation(MpcProblemT<Sys>& problem, const std::vector<double>& u, co
 }
 
 template <class Sys>
-void check_optimality(const Case<Sys>& s, unsigned seed) {
-  using State = typename Case<Sys>::State;
+void check_optimality(const DdpCase<Sys>& s, unsigned seed) {
+  using State = typename DdpCase<Sys>::State;
   constexpr int kN = Sys::kStateDim;
   constexpr int kU = Sys::kInputDim;
   const int horizon = 20;
@@ -95,7 +96,7 @@ void check_optimality(const Case<Sys>& s, unsigned seed) {
       u[i] = s.lo(j) + unit(rng) * (s.hi(j) - s.lo(j));
     }
     problem.set_initial_state(x);
-    problem.set_previous_input(Case<Sys>::Input::Zero());
+    problem.set_previous_input(DdpCase<Sys>::Input::Zero());
     const BoxDdpResult r = ddp.solve(problem, s.lo, s.hi, u.data(), settings);
     ASSERT_EQ(r.status, BoxDdpStatus::kConverged)
         << "trial " << trial << " " << to_string(r.status);
@@ -118,7 +119,7 @@ TEST(BoxDdp, DoubleIntegratorSolutionsMeetTheKktConditions) {
 TEST(BoxDdp, DubinsCarSolutionsMeetTheKktConditions) { check_optimality(dubins_car(), 3); }
 
 TEST(BoxDdp, ReportsLimitsAndNonFiniteData) {
-  const Case<model::Unicycle> s = unicycle();
+  const DdpCase<model::Unicycle> s = unicycle();
   MpcProblemT<model::Unicycle> problem(s.sys, 20, 0.1, s.cost);
   BoxDdpT<model::Unicycle> ddp(20);
   BoxDdpSettings settings;

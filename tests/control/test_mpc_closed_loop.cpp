@@ -16,14 +16,14 @@
 namespace hocbf::control {
 namespace {
 
-struct Case {
+struct LoopCase {
   const char* name;
   State start;
 };
 // Names the case in test output instead of dumping its bytes.
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const LoopCase& c, std::ostream* os) { *os << c.name; }
 
-class MpcClosedLoop : public ::testing::TestWithParam<Case> {};
+class MpcClosedLoop : public ::testing::TestWithParam<LoopCase> {};
 
 TEST_P(MpcClosedLoop, ReachesAndSettlesAtTheGoal) {
   const config::Scenario scenario = testing::paper_scenario();
@@ -78,12 +78,12 @@ TEST_P(MpcClosedLoop, ReachesAndSettlesAtTheGoal) {
 
 INSTANTIATE_TEST_SUITE_P(
     Starts, MpcClosedLoop,
-    ::testing::Values(Case{"paper", State(0.0, 0.0, 2.0, M_PI / 4)},
-                      Case{"at_rest", State(0.0, 0.0, 0.0, M_PI / 4)},
-                      Case{"facing_away", State(2.0, 0.0, 0.0, -3.0 * M_PI / 4)},
-                      Case{"wrapped_heading", State(0.0, 5.0, 1.0, 4.0 * M_PI)},
-                      Case{"fast_side_on", State(25.0, 5.0, 4.0, M_PI)}),
-    [](const ::testing::TestParamInfo<Case>& param_info) {
+    ::testing::Values(LoopCase{"paper", State(0.0, 0.0, 2.0, M_PI / 4)},
+                      LoopCase{"at_rest", State(0.0, 0.0, 0.0, M_PI / 4)},
+                      LoopCase{"facing_away", State(2.0, 0.0, 0.0, -3.0 * M_PI / 4)},
+                      LoopCase{"wrapped_heading", State(0.0, 5.0, 1.0, 4.0 * M_PI)},
+                      LoopCase{"fast_side_on", State(25.0, 5.0, 4.0, M_PI)}),
+    [](const ::testing::TestParamInfo<LoopCase>& param_info) {
       return std::string(param_info.param.name);
     });
 

@@ -17,6 +17,10 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+// Not inlined: in the program's single translation unit (the unity build)
+// GCC would pair the inlined free with the allocations of the library's
+// operator new and warn (-Wmismatched-new-delete), although these two
+// replacements are consistent (tests/support/counting_new.hpp).
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 #endif

@@ -31,7 +31,7 @@ namespace hf = hocbf::filter;
 
 namespace {
 
-using Problem = hf::SystemFilterProblem<hocbf::model::Unicycle>;
+using UnicycleProblem = hf::SystemFilterProblem<hocbf::model::Unicycle>;
 
 // analytic_unicycle_circle before the issue, term for term.
 hocbf::robust::LipschitzBounds old_unicycle_circle(const hocbf::State& x_hat,
@@ -68,11 +68,11 @@ double old_bisect(Holds holds, const ha::BisectionSettings& s) {
 /// probe from scratch. Circles only, analytic constants (Fig. 4a, 5).
 struct OldCell {
   const hocbf::config::Scenario& s;
-  const Problem& problem;
+  const UnicycleProblem& problem;
   hf::ConditionSolverT<2> solver;
   std::vector<hf::BarrierConditionT<2>> scratch;
 
-  OldCell(const hocbf::config::Scenario& sc, const Problem& p)
+  OldCell(const hocbf::config::Scenario& sc, const UnicycleProblem& p)
       : s(sc),
         problem(p),
         solver(p.barrier_count(), p.lower(), p.upper(), sc.filter.tolerance,
@@ -132,7 +132,7 @@ void compare_full_map(const std::string& file) {
   ASSERT_EQ(s.bound_map.axes[0].count, 201);
   ASSERT_EQ(s.bound_map.axes[1].count, 201);
   const auto owner = hocbf::systems::make_filter_problem(s);
-  const auto& problem = dynamic_cast<const Problem&>(*owner);
+  const auto& problem = dynamic_cast<const UnicycleProblem&>(*owner);
   OldCell old(s, problem);
   const ha::BisectionSettings settings{s.bound_map.eps_max, s.bound_map.eps_tolerance};
   const ha::BoundMap map = ha::compute_bound_map(s, 1);  // what `hocbf-sim bound-map` computes

@@ -19,7 +19,7 @@ namespace {
 
 using config::Obstacle;
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPiGrazing = 3.14159265358979323846;
 
 struct Tangent {
   double cx, cy, radius;
@@ -208,7 +208,7 @@ TEST(CvodeGrazing, TangentFarFromTheOrigin) {
 // min_distance agree.
 TEST(CvodeGrazing, ObliqueTangentsFinishAndAgreeWithThemselves) {
   int cases = 0;
-  for (double heading : {0.3, 1.0, kPi / 4, kPi / 2, 2.5, -0.7, kPi}) {
+  for (double heading : {0.3, 1.0, kPiGrazing / 4, kPiGrazing / 2, 2.5, -0.7, kPiGrazing}) {
     for (double radius : {0.5, 2.0, 9.0}) {
       for (int side : {-1, 1}) {
         SCOPED_TRACE("heading " + std::to_string(heading) + ", radius " + std::to_string(radius) +

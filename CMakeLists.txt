@@ -14,6 +14,7 @@ option(HOCBF_BUILD_TESTS "Build the tests" ON)
 option(HOCBF_BUILD_BENCH "Build the benchmarks" ON)
 option(HOCBF_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HOCBF_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+option(HOCBF_BUILD_PYTHON "Build the Python module hocbf when pybind11 and numpy are found" ON)
 
 # scripts/test.sh --sanitize: memory errors, leaks and undefined behaviour
 # fail the test that meets them (no recovery from UB).
@@ -49,6 +50,12 @@ endif()
 add_subdirectory(src)
 add_subdirectory(apps/hocbf-sim)
 add_subdirectory(tools/csv_compare)
+# cmake --install: the library, public headers, hocbf-sim, the package config.
+include(cmake/install.cmake)
+# The Python module (python/CMakeLists.txt says when it is skipped).
+if(HOCBF_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(HOCBF_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -38,6 +38,7 @@ foreach(source IN LISTS HOCBF_CORE_SOURCES)
   list(APPEND HOCBF_LAYER_${layer}_SOURCES ${source})
 endforeach()
 
+include(GNUInstallDirs)
 # hocbf_<layer> (alias hocbf::<layer>): a static library when the layer has
 # sources, an INTERFACE library when it is headers only. It links only the
 # layers it builds on; the include root is src/ for all, so the include check
@@ -53,7 +54,8 @@ foreach(layer IN LISTS HOCBF_LAYERS)
     set(scope INTERFACE)
   endif()
   add_library(hocbf::${layer} ALIAS ${target})
-  target_include_directories(${target} ${scope} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   foreach(dep IN LISTS HOCBF_LAYER_${layer}_DEPS)
     target_link_libraries(${target} ${scope} hocbf_${dep})
   endforeach()

@@ -1,0 +1,30 @@
+#pragma once
+// What the translation units of the Python module `hocbf` share: the
+// scenario object, the error translation, and how long work runs with the
+// GIL released and stays interruptible by Ctrl-C. Each .cpp binds one
+// concern (scenario and run, the safety filter, sweep and bound map), so
+// that no single file carries the whole of pybind11's template weight.
+#include <pybind11/pybind11.h>
+
+#include <functional>
+
+namespace hocbf::python {
+
+namespace py = pybind11;
+
+/// The module's exception type hocbf.ScenarioError (set by bind_errors).
+PyObject* scenario_error_type();
+
+/// Runs WORK with the GIL released, on a thread of its own, while the
+/// calling thread waits with the GIL and checks for signals every 50 ms: on
+/// Ctrl-C (a pending KeyboardInterrupt) the library's stop request is made,
+/// WORK ends at its next check (a step, a run, a row of cells) and the
+/// Python exception is raised. Exceptions of WORK are rethrown here.
+void run_interruptible(const std::function<void()>& work);
+
+void bind_errors(py::module_& m);
+void bind_scenario_and_run(py::module_& m);
+void bind_safety_filter(py::module_& m);
+void bind_sweep_and_bound_map(py::module_& m);
+
+}  // namespace hocbf::python

@@ -1,0 +1,21 @@
+# The Python module's tests (docs/python.md), one ctest test a file, run by
+# the interpreter the module was built for (python/CMakeLists.txt finds one
+# with numpy) with pytest when Debian's python3-pytest is there, else with
+# run_plain.py. Skipped when the module is not built.
+if(NOT HOCBF_PYTHON_FOUND)
+  return()
+endif()
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest"
+                RESULT_VARIABLE hocbf_no_pytest OUTPUT_QUIET ERROR_QUIET)
+foreach(python_test filter run sweep errors inputs)
+  set(file ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${python_test}.py)
+  if(hocbf_no_pytest)
+    set(command ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_plain.py ${file})
+  else()
+    set(command ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+  endif()
+  add_test(NAME python.${python_test} COMMAND ${command})
+  set_tests_properties(python.${python_test} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${HOCBF_PYTHON_MODULE_DIR};HOCBF_SOURCE_DIR=${PROJECT_SOURCE_DIR};HOCBF_BIN=$<TARGET_FILE_DIR:hocbf-sim>;PYTHONDONTWRITEBYTECODE=1"
+    LABELS python TIMEOUT 300)
+endforeach()

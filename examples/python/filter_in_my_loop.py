@@ -36,10 +36,12 @@ def rk4(x, u, dt):
 
 
 def go_to_goal(x_hat, goal, speed=2.5):
-    """A performance controller that knows nothing of the obstacle."""
+    """A performance controller that knows nothing of the obstacle: full
+    speed at the goal, slowing down over its last 2 m."""
+    distance = np.hypot(goal[0] - x_hat[0], goal[1] - x_hat[1])
     heading = np.arctan2(goal[1] - x_hat[1], goal[0] - x_hat[0])
     error = np.arctan2(np.sin(heading - x_hat[3]), np.cos(heading - x_hat[3]))
-    return np.array([1.0 * (speed - x_hat[2]), 2.0 * error])
+    return np.array([1.0 * (speed * min(1.0, distance / 2.0) - x_hat[2]), 2.0 * error])
 
 
 def simulate(safety_filter, steps, dt, x0, goal, bias):

@@ -1,5 +1,5 @@
 # A wrong-way include is a build error: a copy of the project (library, app,
-# tools; no tests or benchmarks) is configured; building the layer check
+# tools; no tests, benchmarks or Python module) is configured; building the layer check
 # passes; with filter/ including config/ the build of the filter layer fails
 # naming the file and line, before any of its sources compile; without it the
 # check passes again.
@@ -25,7 +25,7 @@ endfunction()
 
 step("configure" ${CMAKE_COMMAND} -S "${project}" -B "${build}" -G "${GENERATOR}"
      -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX}
-     -DHOCBF_BUILD_TESTS=OFF -DHOCBF_BUILD_BENCH=OFF)
+     -DHOCBF_BUILD_TESTS=OFF -DHOCBF_BUILD_BENCH=OFF -DHOCBF_BUILD_PYTHON=OFF)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "configuring the copy failed:\n${out}")
 endif()

@@ -16,8 +16,7 @@
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/model/unicycle.hpp"
-#include "hocbf/sensing/estimator.hpp"
-#include "hocbf/sensing/sensing_model.hpp"
+#include "hocbf/sensing/estimation_pipeline.hpp"
 #include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
@@ -86,8 +85,14 @@ void closed_loop_step(benchmark::State& state, const char* file,
                       const std::vector<std::string>& overrides = {}) {
   const hocbf::config::Scenario scenario =
       hocbf::sim::load_scenario(std::string(HOCBF_SOURCE_DIR) + "/" + file, overrides).scenario;
-  auto sensing = hocbf::systems::make_sensing_model(scenario);
-  hocbf::sensing::PassThroughEstimator estimator;
+  hocbf::sensing::EstimationSetup setup;
+  setup.sensing = scenario.sensing;
+  setup.estimator = scenario.estimator;
+  setup.barriers = hocbf::systems::scenario_barriers(scenario);
+  setup.initial_state = scenario.initial_state;
+  setup.error_components = scenario.filter.error_components;
+  hocbf::sensing::EstimationPipeline estimation(scenario.system_model(), setup);
+  estimation.reset();
   auto controller = hocbf::systems::make_performance_controller(scenario);
   auto filter = hocbf::systems::make_safety_filter(scenario);
   hocbf::sim::CvodeIntegrator integrator(scenario.simulation, scenario.system_model(),
@@ -96,14 +101,14 @@ void closed_loop_step(benchmark::State& state, const char* file,
   const double period = scenario.simulation.control_period;
 
   hocbf::StateVector x = scenario.initial_state;
+  hocbf::InputVector u_applied = hocbf::InputVector::Zero(scenario.system_model().input_dim());
   int k = 0;
   double mpc = 0, safety = 0, integ = 0, other = 0;
   long n = 0;
   for (auto _ : state) {
     if (k == steps) {
       state.PauseTiming();
-      sensing->reset();
-      estimator.reset();
+      estimation.reset();
       controller->reset();
       filter->reset();
       x = scenario.initial_state;
@@ -112,7 +117,7 @@ void closed_loop_step(benchmark::State& state, const char* file,
     }
     const double t = k * period;
     const auto t0 = Clock::now();
-    const hocbf::StateVector x_hat = estimator.estimate(t, sensing->measure(x));
+    const hocbf::StateVector x_hat = estimation.step(k, t, x, u_applied, period).x_hat;
     const auto t1 = Clock::now();
     const auto perf = controller->compute(t, x_hat);
     const auto t2 = Clock::now();
@@ -121,6 +126,7 @@ void closed_loop_step(benchmark::State& state, const char* file,
     const auto& segment = integrator.advance(t, t + period, x, filtered.u);
     const auto t4 = Clock::now();
     x = segment.x_end;
+    u_applied = filtered.u;
     benchmark::DoNotOptimize(x.data());
     ++k;
     other += us(t0, t1);

@@ -49,7 +49,8 @@ void register_run(CLI::App& app, Action& action) {
       io::OutputFolder out(dir, {"trajectory.csv", "summary.yaml"});
       sim::ClosedLoop loop(loaded.scenario);
       io::OutputFile trajectory = out.create("trajectory.csv");
-      io::TrajectoryWriter writer(trajectory, loaded.scenario.system_model());
+      io::TrajectoryWriter writer(trajectory, loaded.scenario.system_model(),
+                                   io::trajectory_columns(loaded.scenario));
       sim::RunSummary s;
       try {
         s = loop.run(writer);

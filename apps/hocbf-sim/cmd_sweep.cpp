@@ -66,10 +66,10 @@ void parse_shard(const std::string& text, int& shard, int& shards) {
 // removed unless released to the journal.
 class KeptRun : public sim::StepSink {
  public:
-  KeptRun(std::string folder, const model::System& system)
+  KeptRun(std::string folder, const config::Scenario& scenario)
       : folder_(std::move(folder)),
         trajectory_(io::OutputFile::create(folder_ + "/trajectory.csv")),
-        writer_(trajectory_, system) {}
+        writer_(trajectory_, scenario.system_model(), io::trajectory_columns(scenario)) {}
   ~KeptRun() override {
     if (!folder_.empty()) {
       std::error_code ignored;
@@ -107,8 +107,7 @@ class JournalObserver : public sweep::RunObserver {
 
   std::unique_ptr<sim::StepSink> open(const sweep::PlannedRun& run) override {
     if (!keep_) return nullptr;
-    return std::make_unique<KeptRun>(journal_.make_run_folder(run.index),
-                                     run.scenario.system_model());
+    return std::make_unique<KeptRun>(journal_.make_run_folder(run.index), run.scenario);
   }
 
   void finished(const sweep::PlannedRun& run, const sweep::RunOutcome& outcome,

@@ -57,5 +57,11 @@ inline constexpr IntegerRule kGridCount{1, 100000};
 /// clf_qp rate and weights.
 inline constexpr NumberRule kClfRate{[](double v) { return v > 0.0; }, "a finite number > 0 (1/s)"};
 
+/// estimator.false_alarm_rate and sensing.attack.false_alarm_rate.
+inline constexpr NumberRule kProbability{[](double v) { return v > 0.0 && v < 1.0; },
+                                         "a number in (0, 1)"};
+/// sensing.measurements[i].every (control steps between measurements).
+inline constexpr IntegerRule kMeasurementEvery{1, 1000000};
+
 }  // namespace rules
 }  // namespace hocbf

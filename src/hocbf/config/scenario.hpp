@@ -17,6 +17,7 @@
 #include "hocbf/model/input_bounds.hpp"
 #include "hocbf/model/system.hpp"
 #include "hocbf/robust/lipschitz_settings.hpp"
+#include "hocbf/sensing/estimator_settings.hpp"
 #include "hocbf/sensing/sensing_settings.hpp"
 #include "hocbf/sim/simulation_settings.hpp"
 #include "hocbf/types.hpp"
@@ -63,6 +64,8 @@ struct Scenario {
   /// barriers: every other barrier, any kind (barrier/barrier_kinds.hpp).
   std::vector<barrier::BarrierSpec> barriers;
   SensingConfig sensing;
+  /// estimator.*: none (the estimate is the measurement), ekf or ukf.
+  sensing::EstimatorSettings estimator;
   ControllerConfig controller;
   FilterConfig filter;
   BoundMapConfig bound_map;

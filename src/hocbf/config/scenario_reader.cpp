@@ -11,6 +11,7 @@
 #include "hocbf/control/controller_types.hpp"
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/io/number_format.hpp"
+#include "hocbf/sensing/measurement_model.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/systems/system_registry.hpp"
 
@@ -546,8 +547,280 @@ bool read_components(MapReader& r, const std::string& key, const model::System& 
   return ok;
 }
 
+// The measurement kinds (sensing.measurements[i].type), in the README's order.
+struct MeasurementKindInfo {
+  sensing::MeasurementKind kind;
+  const char* name;
+  const char* noise;  ///< what noise_std holds, for messages
+};
+const std::vector<MeasurementKindInfo>& measurement_kinds() {
+  using K = sensing::MeasurementKind;
+  static const std::vector<MeasurementKindInfo> kinds = {
+      {K::kFullState, "full_state", "one per state"},
+      {K::kPosition, "position", "[x, y] in m"},
+      {K::kSpeed, "speed", "m/s"},
+      {K::kHeading, "heading", "rad"},
+      {K::kGap, "gap", "m"},
+      {K::kRangeBearing, "range_bearing", "[range in m, bearing in rad]"},
+  };
+  return kinds;
+}
+
+// The states a kind reads for SYS, or an empty list with WHY set when SYS
+// has none to offer.
+std::vector<int> measured_states(sensing::MeasurementKind kind, const model::System& sys,
+                                 std::string& why) {
+  using K = sensing::MeasurementKind;
+  const std::string model = sys.type();
+  switch (kind) {
+    case K::kFullState: {
+      std::vector<int> all;
+      for (int i = 0; i < sys.state_dim(); ++i) all.push_back(i);
+      return all;
+    }
+    case K::kPosition:
+    case K::kRangeBearing:
+      if (!sys.planar()) {
+        why = "needs a planar position, and model " + model + " has none";
+        return {};
+      }
+      if (kind == K::kPosition) return {sys.position_x(), sys.position_y()};
+      return {sys.position_x(), sys.position_y(), sys.state_index("theta")};
+    case K::kSpeed:
+      if (sys.state_index("v") < 0) {
+        why = "needs a speed state v, and model " + model + " has none";
+        return {};
+      }
+      return {sys.state_index("v")};
+    case K::kHeading:
+      if (sys.state_index("theta") < 0) {
+        why = "needs a heading state theta, and model " + model + " has none";
+        return {};
+      }
+      return {sys.state_index("theta")};
+    case K::kGap:
+      if (sys.state_index("z") < 0) {
+        why = "needs a gap state z (acc), and model " + model + " has none";
+        return {};
+      }
+      return {sys.state_index("z")};
+  }
+  return {};
+}
+
+// sensing.measurements: [{type, every, noise_std, landmarks}].
+void read_measurements(MapReader& r, const model::System& sys,
+                       std::vector<sensing::MeasurementSpec>& out) {
+  YAML::Node n;
+  if (!r.get("measurements", n)) return;
+  const std::string path = join(r.path(), "measurements");
+  std::string kinds;
+  for (const auto& k : measurement_kinds()) kinds += (kinds.empty() ? "" : ", ") + std::string(k.name);
+  if (!n.IsSequence() || n.size() == 0) {
+    r.diag().error(path, "expected a non-empty list, found " + describe(n),
+                   "a list of {type: KIND, noise_std: ...}, KIND one of " + kinds);
+    return;
+  }
+  out.clear();
+  int total = 0;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = path + "." + std::to_string(i);
+    MapReader m(r.doc(), r.diag(), n[i], p);
+    sensing::MeasurementSpec spec;
+    bool ok = m.valid();
+    if (ok) {
+      std::vector<std::string> names;
+      for (const auto& k : measurement_kinds()) names.push_back(k.name);
+      const int t = m.choice("type", names);
+      if (t < 0) {
+        if (t == -1) r.diag().error(p + ".type", "missing", "one of " + kinds);
+        ok = false;
+        for (const char* key : {"every", "noise_std", "landmarks"}) m.allow(key);
+      } else {
+        const MeasurementKindInfo& kind = measurement_kinds()[static_cast<std::size_t>(t)];
+        spec.kind = kind.kind;
+        std::string why;
+        spec.states = measured_states(spec.kind, sys, why);
+        if (spec.states.empty()) {
+          r.diag().error(p + ".type", std::string(kind.name) + " " + why,
+                         "a kind the system supports (full_state always)");
+          ok = false;
+        }
+        m.integer("every", spec.every, rules::kMeasurementEvery);
+        const bool landmarks = spec.kind == sensing::MeasurementKind::kRangeBearing;
+        if (landmarks) {
+          YAML::Node l;
+          const std::string lp = p + ".landmarks";
+          const std::string expected =
+              "a list of 1 to " + std::to_string(sensing::kMaxLandmarks) + " [x, y] in m";
+          if (!m.get("landmarks", l)) {
+            r.diag().error(lp, "missing for range_bearing", expected);
+            ok = false;
+          } else if (!l.IsSequence() || l.size() == 0 ||
+                     l.size() > static_cast<std::size_t>(sensing::kMaxLandmarks)) {
+            r.diag().error(lp, "expected " + expected + ", found " + describe(l), expected);
+            ok = false;
+          } else {
+            for (std::size_t j = 0; j < l.size(); ++j) {
+              double xy[2] = {0.0, 0.0};
+              const std::string pj = lp + "." + std::to_string(j);
+              r.doc().record(pj, l[j]);
+              if (m.read_numbers(l[j], pj, xy, 2, "[x, y] in m")) {
+                spec.landmarks.emplace_back(xy[0], xy[1]);
+              } else {
+                ok = false;
+              }
+            }
+          }
+        } else if (m.has("landmarks")) {
+          YAML::Node l;
+          m.get("landmarks", l);
+          r.diag().error(p + ".landmarks", std::string("does not apply to type ") + kind.name,
+                         "landmarks only with type range_bearing");
+          ok = false;
+        }
+        // noise_std: one number for every component, or one per component of
+        // the block (range_bearing: [range, bearing], repeated per landmark).
+        const int per = landmarks ? 2 : static_cast<int>(spec.states.size());
+        YAML::Node noise;
+        const std::string np = p + ".noise_std";
+        const std::string expected = "a number > 0, or a list of " + std::to_string(per) +
+                                     " numbers > 0 (" + kind.noise + ")";
+        if (!m.get("noise_std", noise)) {
+          r.diag().error(np, "missing", expected);
+          ok = false;
+        } else if (noise.IsSequence()) {
+          std::vector<double> values(static_cast<std::size_t>(per), 0.0);
+          if (spec.states.empty() || noise.size() != static_cast<std::size_t>(per)) {
+            r.diag().error(np, "expected a list of " + std::to_string(per) + " numbers, found " +
+                                   describe(noise) + " of " + std::to_string(noise.size()),
+                           expected);
+            ok = false;
+          } else {
+            for (int j = 0; j < per; ++j) {
+              const std::string pj = np + "." + std::to_string(j);
+              r.doc().record(pj, noise[static_cast<std::size_t>(j)]);
+              ok = m.read_number(noise[static_cast<std::size_t>(j)], pj,
+                                 values[static_cast<std::size_t>(j)], kPositive) &&
+                   ok;
+            }
+            spec.noise_std = values;
+          }
+        } else {
+          double v = 0.0;
+          if (m.read_number(noise, np, v, kPositive)) {
+            spec.noise_std.assign(static_cast<std::size_t>(std::max(per, 1)), v);
+          } else {
+            ok = false;
+          }
+        }
+        if (ok && landmarks) {
+          // expanded to every landmark's pair
+          std::vector<double> expanded;
+          for (std::size_t j = 0; j < spec.landmarks.size(); ++j) {
+            expanded.insert(expanded.end(), spec.noise_std.begin(), spec.noise_std.end());
+          }
+          spec.noise_std = expanded;
+        }
+      }
+    }
+    m.finish();
+    if (ok) {
+      total += sensing::measurement_dim(spec);
+      out.push_back(spec);
+    }
+  }
+  if (total > sensing::kMaxMeasurementDim) {
+    r.diag().error(path,
+                   "the measurements stack to " + std::to_string(total) + " components",
+                   "at most " + std::to_string(sensing::kMaxMeasurementDim) +
+                       " components in all");
+  }
+}
+
+// sensing.attack: {measurement, direction, magnitude, false_alarm_rate, start}.
+void read_attack(MapReader& a, const std::vector<sensing::MeasurementSpec>& measurements,
+                 sensing::AttackSettings& attack) {
+  attack.enabled = true;
+  a.integer("measurement", attack.measurement, IntegerRule{0, 1000});
+  const int count = static_cast<int>(measurements.size());
+  const bool known = attack.measurement < count;
+  if (!known && count > 0) {
+    a.diag().error(join(a.path(), "measurement"),
+                   "no measurement " + std::to_string(attack.measurement),
+                   "an index into sensing.measurements, 0.." + std::to_string(count - 1));
+  }
+  const int dim =
+      known ? sensing::measurement_dim(measurements[static_cast<std::size_t>(attack.measurement)])
+            : 0;
+  YAML::Node d;
+  const std::string dp = join(a.path(), "direction");
+  const std::string expected =
+      "a non-zero list of " + std::to_string(dim) + " numbers (the attacked measurement's components)";
+  if (!a.get("direction", d)) {
+    a.diag().error(dp, "missing", expected);
+  } else if (known) {
+    std::vector<double> v(static_cast<std::size_t>(dim), 0.0);
+    if (a.read_numbers(d, dp, v.data(), v.size(), expected)) {
+      double norm_sq = 0.0;
+      for (double c : v) norm_sq += c * c;
+      if (!(norm_sq > 0.0) || !std::isfinite(norm_sq)) {
+        a.diag().error(dp, "zero (or overflowing) direction", expected);
+      } else {
+        attack.direction = v;
+      }
+    }
+  }
+  a.number("magnitude", attack.magnitude, kNonNegative);
+  if (!a.has("magnitude")) {
+    a.diag().error(join(a.path(), "magnitude"), "missing",
+                   "the largest norm of the bias, >= 0, in the measurement's units");
+  }
+  a.number("false_alarm_rate", attack.false_alarm_rate, rules::kProbability);
+  a.number("start", attack.start, kNonNegative);
+}
+
+// estimator: {type, initial_mean, initial_std, draw_initial_error,
+// process_noise_std, false_alarm_rate, ukf}.
+void read_estimator(MapReader& r, const model::System& sys, sensing::EstimatorSettings& e) {
+  const int t = r.choice("type", {"none", "ekf", "ukf"});
+  if (t >= 0) e.type = static_cast<sensing::EstimatorType>(t);
+  const int n = sys.state_dim();
+  const auto per_state = [&](const char* key, std::vector<double>& values, double fallback,
+                             const Rule& rule) {
+    sub_map(r, key, [&](MapReader& m) {
+      if (values.empty()) values.assign(static_cast<std::size_t>(n), fallback);
+      for (int i = 0; i < n; ++i) {
+        m.number(sys.states()[static_cast<std::size_t>(i)].name, values[static_cast<std::size_t>(i)],
+                 rule);
+      }
+    });
+  };
+  if (r.has("initial_mean")) {
+    // defaults: the scenario's initial_state, filled in by read_scenario
+    e.initial_mean.assign(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
+  }
+  per_state("initial_mean", e.initial_mean, 0.0, kAny);
+  per_state("initial_std", e.initial_std, 0.1, kPositive);
+  r.boolean("draw_initial_error", e.draw_initial_error);
+  per_state("process_noise_std", e.process_noise_std, 0.0, kNonNegative);
+  r.number("false_alarm_rate", e.false_alarm_rate, rules::kProbability);
+  sub_map(r, "ukf", [&](MapReader& u) {
+    u.number("alpha", e.ukf_alpha, kPositive);
+    u.number("beta", e.ukf_beta, kNonNegative);
+    u.number("kappa", e.ukf_kappa, kAny);
+    if (!(e.ukf_alpha * e.ukf_alpha * (n + e.ukf_kappa) > 0.0)) {
+      u.diag().error(join(u.path(), "kappa"),
+                     "alpha^2 (n + kappa) is not > 0 (n = " + std::to_string(n) + ")",
+                     "kappa > -" + std::to_string(n));
+    }
+  });
+}
+
 void read_sensing(MapReader& r, const model::System& sys, SensingConfig& s) {
   r.seed("seed", s.seed);
+  read_measurements(r, sys, s.measurements);
+  sub_map(r, "attack", [&](MapReader& a) { read_attack(a, s.measurements, s.attack); });
   sub_map(r, "error", [&](MapReader& e) {
     std::vector<std::string> names;
     for (const auto& m : sensing::error_models()) names.push_back(m.name);
@@ -662,7 +935,25 @@ void read_filter(MapReader& r, const model::System& sys, FilterConfig& f) {
   for (const auto& info : filter::filter_types()) types.push_back(info.name);
   const int t = r.choice("type", types);
   if (t >= 0) f.type = filter::filter_types()[static_cast<std::size_t>(t)].type;
-  r.number("epsilon", f.epsilon, kNonNegative);
+  if (r.has("epsilon")) {
+    YAML::Node eps;
+    r.get("epsilon", eps);
+    if (eps.IsMap()) {
+      // {from: covariance, sigma: S}: from the estimator's covariance each step
+      sub_map(r, "epsilon", [&](MapReader& m) {
+        const int from = m.choice("from", {"covariance"});
+        if (from == -1) {
+          m.diag().error(join(m.path(), "from"), "missing", "from: covariance");
+        }
+        m.number("sigma", f.epsilon_sigma, kPositive);
+        f.epsilon_from_covariance = from == 0;
+      });
+    } else {
+      static constexpr Rule kEpsilon{[](double v) { return v >= 0.0; },
+                                     "a finite number >= 0, or {from: covariance, sigma: S}"};
+      r.number("epsilon", f.epsilon, kEpsilon);
+    }
+  }
   r.boolean("allow_unsafe_start", f.allow_unsafe_start);
   const int solver = r.choice("solver", {"slsqp", "exact"});
   if (solver >= 0) f.solver = static_cast<filter::FilterSolver>(solver);
@@ -803,6 +1094,55 @@ void read_bound_map(MapReader& r, const model::System& sys, BoundMapConfig& b) {
   }
 }
 
+// The keys of estimation that depend on one another (docs/estimation.md).
+void check_estimation(Scenario& s, Diagnostics& d) {
+  const bool estimating = s.estimator.type != sensing::EstimatorType::kNone;
+  const int n = s.system_model().state_dim();
+  if (!estimating) {
+    if (!s.sensing.measurements.empty()) {
+      d.error("sensing.measurements", "needs an estimator (estimator.type is none)",
+              "estimator.type: ekf or ukf, or no sensing.measurements");
+    }
+    if (s.sensing.attack.enabled) {
+      d.error("sensing.attack", "needs an estimator (estimator.type is none)",
+              "estimator.type: ekf or ukf, or no sensing.attack");
+    }
+    if (s.filter.epsilon_from_covariance) {
+      d.error("filter.epsilon", "from: covariance needs an estimator (estimator.type is none)",
+              "estimator.type: ekf or ukf, or a number");
+    }
+    return;
+  }
+  if (s.sensing.measurements.empty()) {
+    d.error("estimator.type", "an estimator needs sensing.measurements",
+            "a sensing.measurements list, or estimator.type: none");
+  }
+  // The prior: the scenario's initial_state where no initial_mean is given.
+  std::vector<double>& mean = s.estimator.initial_mean;
+  if (mean.empty()) mean.assign(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
+  for (int i = 0; i < n; ++i) {
+    if (std::isnan(mean[static_cast<std::size_t>(i)])) mean[static_cast<std::size_t>(i)] = s.initial_state(i);
+  }
+  if (s.estimator.initial_std.empty()) s.estimator.initial_std.assign(static_cast<std::size_t>(n), 0.1);
+  if (s.estimator.process_noise_std.empty()) {
+    s.estimator.process_noise_std.assign(static_cast<std::size_t>(n), 0.0);
+  }
+  if (s.filter.epsilon_from_covariance) {
+    if (!filter::filter_type_info(s.filter.type).robust) {
+      d.error("filter.epsilon",
+              std::string("from: covariance applies to the robust filters, and filter.type is ") +
+                  to_string(s.filter.type),
+              "filter.type mr-cbf or ho-mr-cbf, or a number");
+    }
+    // The prior's eps: the start checks and summary.yaml's scenario.epsilon.
+    double largest = 0.0;
+    for (int c : s.filter.error_components) {
+      largest = std::max(largest, s.estimator.initial_std[static_cast<std::size_t>(c)]);
+    }
+    s.filter.epsilon = s.filter.epsilon_sigma * largest;
+  }
+}
+
 }  // namespace
 
 const char* to_string(FilterType type) { return filter::filter_type_name(type); }
@@ -822,7 +1162,7 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   if (entry == nullptr) {
     // An unknown model: nothing else can be read meaningfully.
     for (const char* key : {"initial_state", "input_bounds", "simulation", "obstacles", "barriers",
-                            "sensing", "controller", "filter", "bound_map"}) {
+                            "sensing", "estimator", "controller", "filter", "bound_map"}) {
       root.allow(key);
     }
     root.finish();
@@ -838,6 +1178,7 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   read_obstacles(root, sys, s.obstacles);
   read_barriers(root, sys, s.barriers);
   sub_map(root, "sensing", [&](MapReader& m) { read_sensing(m, sys, s.sensing); });
+  sub_map(root, "estimator", [&](MapReader& m) { read_estimator(m, sys, s.estimator); });
   sub_map(root, "controller", [&](MapReader& m) { read_controller(m, sys, s.controller); });
   sub_map(root, "filter", [&](MapReader& m) { read_filter(m, sys, s.filter); });
   if (s.model != "unicycle" && !root.has("bound_map")) s.bound_map.fixed = s.initial_state;
@@ -857,6 +1198,7 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
                       std::string(to_string(s.sensing.type)) + " needs at least one barrier",
                       "an obstacles or barriers list that is not empty, or another error type");
   }
+  check_estimation(s, diagnostics);
   if (!diagnostics.ok()) return s;  // the barriers below need every spec valid
   const auto barriers = systems::named_barriers(s);
   for (const auto& nb : barriers) {

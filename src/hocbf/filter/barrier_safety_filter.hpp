@@ -52,6 +52,10 @@ class BarrierSafetyFilterT final : public SafetyFilter {
 
   const FilterResult& filter(const StateVector& x_hat, const InputVector& u_perf) override;
   void reset() override { has_previous_ = false; }
+  /// The robust types take EPS (the others keep 0, as filter_epsilon()).
+  void set_epsilon(double eps) override {
+    if (problem_.robust()) eps_ = eps;
+  }
 
   const Problem& problem() const { return problem_; }
   double epsilon() const { return eps_; }

@@ -40,6 +40,12 @@ struct FilterSettings {
   FilterType type = FilterType::kNone;
   barrier::ClassKSettings class_k;
   double epsilon = 0.0;  ///< the error bound the filter assumes (units of the error components)
+  /// filter.epsilon: {from: covariance, sigma: S}: eps at each step is S times
+  /// the square root of the largest eigenvalue of the estimator's covariance
+  /// over error_components (set_epsilon each step; epsilon above is then the
+  /// eps of the prior's covariance, used by the start checks).
+  bool epsilon_from_covariance = false;
+  double epsilon_sigma = 3.0;
   /// State components the measurement error touches (indices into the state).
   std::vector<int> error_components{0, 1};
   bool allow_unsafe_start = false;

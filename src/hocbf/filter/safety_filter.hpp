@@ -32,6 +32,9 @@ class SafetyFilter {
   virtual const FilterResult& filter(const StateVector& x_hat, const InputVector& u_perf) = 0;
   /// Forget the warm start (a new run starts).
   virtual void reset() = 0;
+  /// The eps of the next solves (filter.epsilon from the estimator's
+  /// covariance); a filter that assumes no error bound ignores it.
+  virtual void set_epsilon(double eps) { (void)eps; }
 };
 
 /// filter.type: none. The input is only clipped to the box, which keeps the

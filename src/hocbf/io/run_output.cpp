@@ -8,13 +8,23 @@
 
 namespace hocbf::io {
 
-std::string trajectory_header(const model::System& system) {
+TrajectoryColumns trajectory_columns(const config::Scenario& scenario) {
+  TrajectoryColumns c;
+  c.estimation = scenario.estimator.type != sensing::EstimatorType::kNone;
+  c.attack = c.estimation && scenario.sensing.attack.enabled;
+  return c;
+}
+
+std::string trajectory_header(const model::System& system, TrajectoryColumns columns) {
   std::string out = "t";
   for (const auto& s : system.states()) out += "," + s.name;
   for (const auto& s : system.states()) out += "," + s.name + "_hat";
   for (const auto& u : system.inputs()) out += ",u_perf_" + u.name;
   for (const auto& u : system.inputs()) out += ",u_" + u.name;
-  return out + ",h,h_hat,feasible,mpc_fallback";
+  out += ",h,h_hat,feasible,mpc_fallback";
+  if (columns.estimation) out += ",nis,alarm,nees,cov_trace,eps";
+  if (columns.estimation && columns.attack) out += ",attack_bias";
+  return out;
 }
 
 int format_trajectory_row(char* out, const sim::StepRecord& r) {
@@ -34,12 +44,26 @@ int format_trajectory_row(char* out, const sim::StepRecord& r) {
   out[n++] = r.feasible ? '1' : '0';
   out[n++] = ',';
   out[n++] = r.mpc_fallback ? '1' : '0';
+  if (r.estimated) {
+    out[n++] = ',';
+    cell(r.nis);  // empty at a step without a measurement
+    out[n++] = r.alarm ? '1' : '0';
+    out[n++] = ',';
+    cell(r.nees);
+    cell(r.cov_trace);
+    if (std::isfinite(r.eps)) n += format_number_to(out + n, r.eps);
+    if (r.attacked) {
+      out[n++] = ',';
+      if (std::isfinite(r.attack_bias)) n += format_number_to(out + n, r.attack_bias);
+    }
+  }
   out[n++] = '\n';
   return n;
 }
 
-std::string trajectory_csv(const sim::RunResult& result, const model::System& system) {
-  std::string out = trajectory_header(system);
+std::string trajectory_csv(const sim::RunResult& result, const model::System& system,
+                           TrajectoryColumns columns) {
+  std::string out = trajectory_header(system, columns);
   out += '\n';
   out.reserve(out.size() + result.trajectory.size() * 200);
   char line[kTrajectoryRowBuffer];
@@ -88,6 +112,23 @@ std::string summary_yaml(const sim::RunSummary& s, const config::Scenario& scena
     out += (i ? ", " : "") + format_number(s.final_state(i));
   }
   out += "]\n";
+  if (s.estimation.active) {
+    const sim::EstimationSummary& e = s.estimation;
+    out += "estimation:\n";
+    out += std::string("  estimator: ") +
+           (scenario.estimator.type == sensing::EstimatorType::kUkf ? "ukf" : "ekf") + "\n";
+    out += "  alarms: " + std::to_string(e.alarms) + "\n";
+    out += "  tested_steps: " + std::to_string(e.tested_steps) + "\n";
+    number("false_alarm_rate", scenario.estimator.false_alarm_rate, "  ");
+    number("mean_nis", e.mean_nis, "  ");
+    number("mean_nees", e.mean_nees, "  ");
+    number("min_eps", e.min_eps, "  ");
+    number("max_eps", e.max_eps, "  ");
+    if (e.attacked) {
+      number("max_attack_bias", e.max_attack_bias, "  ");
+      number("final_attack_bias", e.final_attack_bias, "  ");
+    }
+  }
   out += "timing:\n";
   number("filter_us_median", s.timing.filter_us_median, "  ");
   number("filter_us_p99", s.timing.filter_us_p99, "  ");

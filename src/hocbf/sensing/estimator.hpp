@@ -1,22 +1,88 @@
 #pragma once
-// State estimator behind an interface: x_hat from the measurement. For now the
-// estimate is the measurement itself (the paper's setting); a Kalman filter
-// takes its place in the estimation issue.
+// The state estimators behind one interface (estimator.type ekf, ukf;
+// docs/estimation.md): a Gaussian belief (mean, covariance) predicted through
+// the system's dynamics with the input that was applied, and corrected by
+// the measurements due at each control step. The step is split so that the
+// detector and the stealthy attacker can read the predicted measurement and
+// the innovation covariance before the correction.
+//
+// Numerics: the covariance is kept symmetric (symmetrised after every
+// prediction and update; the EKF corrects in Joseph form, the UKF draws its
+// sigma points from a Cholesky factor). A covariance or innovation
+// covariance that is not positive definite, or a non-finite value, throws
+// RuntimeFailure naming the estimator, the stage and the time: never a
+// silent NaN.
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "hocbf/model/system.hpp"
+#include "hocbf/sensing/discrete_prediction.hpp"
+#include "hocbf/sensing/estimator_settings.hpp"
+#include "hocbf/sensing/measurement_model.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::sensing {
 
+/// K = P H^T S^-1 (state_dim x measurement dim).
+using GainMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                 kMaxStateDim, kMaxMeasurementDim>;
+
 class Estimator {
  public:
+  /// SYSTEM and MEASUREMENTS must outlive the estimator.
+  Estimator(const model::System& system, const MeasurementModel& measurements,
+            const EstimatorSettings& settings, const char* name);
   virtual ~Estimator() = default;
-  virtual StateVector estimate(double t, const StateVector& z) = 0;
-  virtual void reset() = 0;
+  Estimator(const Estimator&) = delete;
+  Estimator& operator=(const Estimator&) = delete;
+
+  const char* name() const { return name_; }
+  /// A new run starts from this prior (P must be symmetric positive definite).
+  void reset(const StateVector& mean, const StateMatrix& covariance);
+
+  /// The belief at t + dt from the belief at t, with U held over [t, t + dt).
+  virtual void predict(const InputVector& u, double dt, double t_end) = 0;
+  /// The predicted measurement and innovation covariance S = cov(z) + R of the
+  /// measurements due at STEP, at the current belief, and the factor of S.
+  virtual void predict_measurement(int step, double t) = 0;
+  /// The correction by RESIDUAL = z - predicted measurement (angles wrapped)
+  /// of the measurements predict_measurement was called for.
+  virtual void update(const MeasurementVector& residual, double t) = 0;
+
+  const StateVector& mean() const { return x_; }
+  const StateMatrix& covariance() const { return p_; }
+  const MeasurementVector& predicted_measurement() const { return z_pred_; }
+  const MeasurementMatrix& innovation_covariance() const { return s_; }
+  /// The Cholesky factor of S (valid after predict_measurement).
+  const Eigen::LLT<MeasurementMatrix>& innovation_factor() const { return s_factor_; }
+
+ protected:
+  /// Factors s_ (RuntimeFailure when it is not positive definite).
+  void factor_innovation(double t);
+  /// Symmetrises p_ and checks that it and x_ are finite (RuntimeFailure).
+  void settle(const char* stage, double t);
+  [[noreturn]] void fail(const std::string& what, double t) const;
+
+  const model::System& system_;
+  const MeasurementModel& measurements_;
+  const char* name_;
+  int n_;
+  StateVector q_diag_;  ///< process noise variances per step
+  StateVector x_;
+  StateMatrix p_;
+  MeasurementVector z_pred_;
+  MeasurementMatrix s_;
+  Eigen::LLT<MeasurementMatrix> s_factor_;
+  MeasurementVector r_diag_;  ///< measurement noise variances of the due components
+  MeasurementVector angles_;  ///< 1 where a due component is an angle
+  int step_ = -1;             ///< the step predict_measurement was called for
 };
 
-class PassThroughEstimator final : public Estimator {
- public:
-  StateVector estimate(double /*t*/, const StateVector& z) override { return z; }
-  void reset() override {}
-};
+/// The estimator of SETTINGS.type (ekf or ukf).
+std::unique_ptr<Estimator> make_estimator(const model::System& system,
+                                          const MeasurementModel& measurements,
+                                          const EstimatorSettings& settings);
 
 }  // namespace hocbf::sensing

@@ -32,4 +32,17 @@ ErrorVector uniform_unit_direction(std::mt19937_64& engine, int dim);
 Vec2 uniform_in_unit_disk(std::mt19937_64& engine);
 Vec2 uniform_unit_direction(std::mt19937_64& engine);
 
+/// The natural logarithm of X > 0 from +, -, *, / and frexp only (no libm):
+/// X = m 2^k with m in [sqrt(1/2), sqrt(2)), log m = 2 atanh((m - 1) / (m + 1))
+/// by its series to 1e-17 (|s| < 0.172). Within 2 ulp of std::log and the
+/// same bytes on every IEEE machine, which libm's log does not promise.
+double portable_log(double x);
+
+/// A standard normal draw by Marsaglia's polar method on uniform01 (two
+/// uniforms a candidate, accepted with probability pi / 4), with
+/// portable_log and sqrt: the same bytes on every machine, which
+/// std::normal_distribution does not promise. Each call consumes a whole
+/// accepted pair and returns its first value (no state between calls).
+double standard_normal(std::mt19937_64& engine);
+
 }  // namespace hocbf::sensing

@@ -1,8 +1,11 @@
 #pragma once
-// sensing.*: which error corrupts the measurement, on which state components.
+// sensing.*: which error corrupts the measurement, on which state components;
+// what the sensors measure (with an estimator) and the attacker on them.
 #include <cstdint>
 #include <utility>
 #include <vector>
+
+#include "hocbf/sensing/measurement_settings.hpp"
 
 namespace hocbf::sensing {
 
@@ -20,6 +23,11 @@ struct SensingSettings {
   /// system's default: the position of a planar system, the gap of acc).
   std::vector<int> components{0, 1};
   std::uint64_t seed = 1;
+  /// sensing.measurements (read by the estimators only; empty with
+  /// estimator.type none).
+  std::vector<MeasurementSpec> measurements;
+  /// sensing.attack.
+  AttackSettings attack;
 };
 
 }  // namespace hocbf::sensing

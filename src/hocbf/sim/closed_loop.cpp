@@ -10,8 +10,8 @@
 #include "hocbf/errors.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/interrupt.hpp"
-#include "hocbf/sensing/estimator.hpp"
-#include "hocbf/sensing/sensing_model.hpp"
+#include "hocbf/filter/filter_types.hpp"
+#include "hocbf/sensing/estimation_pipeline.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
 #include "hocbf/sim/timing_histogram.hpp"
 #include "hocbf/systems/system_registry.hpp"
@@ -53,8 +53,7 @@ int step_count(const SimulationSettings& simulation) {
 
 struct ClosedLoop::Components {
   std::vector<barrier::AnyBarrier> barriers;
-  std::unique_ptr<sensing::SensingModel> sensing;
-  std::unique_ptr<sensing::Estimator> estimator;
+  std::unique_ptr<sensing::EstimationPipeline> estimation;
   std::unique_ptr<control::PerformanceController> controller;
   std::unique_ptr<filter::SafetyFilter> safety_filter;
   std::unique_ptr<CvodeIntegrator> integrator;
@@ -71,8 +70,15 @@ ClosedLoop::ClosedLoop(const config::Scenario& scenario)
       components_(std::make_unique<Components>()),
       timers_(std::make_unique<Timers>()) {
   components_->barriers = systems::scenario_barriers(scenario_);
-  components_->sensing = sensing::make_sensing_model(scenario_.sensing, components_->barriers);
-  components_->estimator = std::make_unique<sensing::PassThroughEstimator>();
+  sensing::EstimationSetup setup;
+  setup.sensing = scenario_.sensing;
+  setup.estimator = scenario_.estimator;
+  setup.barriers = components_->barriers;
+  setup.initial_state = scenario_.initial_state;
+  setup.error_components = scenario_.filter.error_components;
+  setup.eps_sigma = scenario_.filter.epsilon_from_covariance ? scenario_.filter.epsilon_sigma : 0.0;
+  components_->estimation =
+      std::make_unique<sensing::EstimationPipeline>(scenario_.system_model(), std::move(setup));
   components_->controller = systems::make_performance_controller(scenario_);
   components_->safety_filter = systems::make_safety_filter(scenario_);
   components_->integrator = std::make_unique<CvodeIntegrator>(
@@ -92,8 +98,7 @@ RunResult ClosedLoop::run() {
 RunSummary ClosedLoop::run(StepSink& sink) {
   const auto wall_start = Clock::now();
   Components& c = *components_;
-  c.sensing->reset();
-  c.estimator->reset();
+  c.estimation->reset();
   c.controller->reset();
   c.safety_filter->reset();
 
@@ -118,7 +123,21 @@ RunSummary ClosedLoop::run(StepSink& sink) {
   const double inf = std::numeric_limits<double>::infinity();
   s.min_h = s.min_h_hat = s.min_distance = s.min_distance_hat = inf;
 
+  // The eps the filter uses: the constant one, or the covariance's each step.
+  const filter::FilterTypeInfo& filter_info = filter::filter_type_info(scenario_.filter.type);
+  const bool uses_eps = filter_info.robust || filter_info.inflates;
+  const bool eps_from_covariance = scenario_.filter.epsilon_from_covariance;
+  const double fixed_eps = uses_eps ? scenario_.filter.epsilon : 0.0;
+  sensing::EstimationPipeline& estimation = *c.estimation;
+  EstimationSummary& e = s.estimation;
+  e.active = estimation.active();
+  e.attacked = estimation.attacked();
+  e.min_eps = inf;
+  e.max_eps = -inf;
+  double nis_sum = 0.0, nees_sum = 0.0;
+
   StateVector x = scenario_.initial_state;
+  InputVector u_applied = InputVector::Zero(system.input_dim());
   for (int k = 0; k < steps; ++k) {
     if (stop_requested()) {
       throw Interrupted("run abandoned at step " + std::to_string(k) + " of " +
@@ -128,9 +147,30 @@ RunSummary ClosedLoop::run(StepSink& sink) {
     StepRecord row;
     row.t = t;
     row.x = x;
-    const StateVector z = c.sensing->measure(x);
-    row.x_hat = c.estimator->estimate(t, z);
+    const sensing::EstimationStep& estimate = estimation.step(k, t, x, u_applied, period);
+    row.x_hat = estimate.x_hat;
     require_finite(row.x_hat, "state estimate", t);
+    if (e.active) {
+      row.estimated = true;
+      row.attacked = e.attacked;
+      row.nis = estimate.nis;
+      row.alarm = estimate.alarm;
+      row.nees = estimate.nees;
+      row.cov_trace = estimate.cov_trace;
+      row.eps = eps_from_covariance ? estimate.eps : fixed_eps;
+      row.attack_bias = estimate.attack_bias;
+      if (eps_from_covariance) c.safety_filter->set_epsilon(estimate.eps);
+      if (estimate.measured) {
+        ++e.tested_steps;
+        nis_sum += estimate.nis;
+        if (estimate.alarm) ++e.alarms;
+      }
+      nees_sum += estimate.nees;
+      e.min_eps = std::min(e.min_eps, row.eps);
+      e.max_eps = std::max(e.max_eps, row.eps);
+      e.max_attack_bias = std::max(e.max_attack_bias, estimate.attack_bias);
+      e.final_attack_bias = estimate.attack_bias;
+    }
 
     const auto t0 = Clock::now();
     const control::ControllerOutput perf = c.controller->compute(t, row.x_hat);
@@ -167,12 +207,18 @@ RunSummary ClosedLoop::run(StepSink& sink) {
       s.collision_time = segment.entry_time;
     }
     x = segment.x_end;
+    u_applied = row.u;
     require_finite(x, "true state", t + period);
     sink.on_step(row);
   }
 
   s.steps = steps;
   s.final_state = x;
+  if (e.active) {
+    e.mean_nis = e.tested_steps > 0 ? nis_sum / e.tested_steps : 0.0;
+    e.mean_nees = steps > 0 ? nees_sum / steps : 0.0;
+    if (steps == 0) e.min_eps = e.max_eps = 0.0;
+  }
   if (planar) {
     s.final_goal_distance = goal_distance(x);
     s.reached_goal = s.final_goal_distance <= scenario_.controller.goal_tolerance;

@@ -25,6 +25,19 @@ struct Timing {
   double wall_s = 0.0;
 };
 
+/// The estimator's record of a run (RunSummary::estimation; summary.yaml's
+/// `estimation` block, written only when an estimator ran).
+struct EstimationSummary {
+  bool active = false;
+  bool attacked = false;
+  int alarms = 0;          ///< steps whose NIS exceeded the detector's threshold
+  int tested_steps = 0;    ///< steps with a measurement (the detector's tests)
+  double mean_nis = 0.0;   ///< over the tested steps
+  double mean_nees = 0.0;  ///< over every step
+  double min_eps = 0.0, max_eps = 0.0;  ///< the eps the filter used
+  double max_attack_bias = 0.0, final_attack_bias = 0.0;
+};
+
 struct RunSummary {
   int steps = 0;
   double min_h = 0.0;             ///< continuous time
@@ -40,6 +53,7 @@ struct RunSummary {
   double time_to_goal = -1.0;         ///< s, first step within the tolerance (-1 when never)
   double final_goal_distance = -1.0;  ///< m (-1 for a system without a planar position)
   StateVector final_state;
+  EstimationSummary estimation;
   Timing timing;
 };
 

@@ -4,6 +4,7 @@
 // command line's sink writes trajectory.csv as it goes (io::TrajectoryWriter);
 // tests and library users collect the rows in memory (CollectingSink).
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "hocbf/types.hpp"
@@ -21,6 +22,16 @@ struct StepRecord {
   double h_hat = 0.0;  ///< the same at x_hat
   bool feasible = true;
   bool mpc_fallback = false;
+  /// With an estimator (estimator.type ekf or ukf) only: trajectory.csv has
+  /// their columns when `estimated` is set (README, "Outputs").
+  bool estimated = false;
+  bool attacked = false;  ///< sensing.attack is configured (the attack_bias column)
+  double nis = std::numeric_limits<double>::quiet_NaN();  ///< NaN when nothing was measured
+  bool alarm = false;
+  double nees = 0.0;
+  double cov_trace = 0.0;  ///< of the covariance over filter.error_components
+  double eps = 0.0;        ///< the eps the filter used
+  double attack_bias = 0.0;
 };
 
 class StepSink {

@@ -1,0 +1,143 @@
+#include "hocbf/sensing/estimation_pipeline.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "hocbf/errors.hpp"
+#include "hocbf/sensing/chi_squared.hpp"
+#include "hocbf/sensing/random.hpp"
+
+namespace hocbf::sensing {
+namespace {
+
+// The noise and the initial error draw from their own streams, so that the
+// error model's sequence (seeded with sensing.seed itself) is the same with
+// or without them.
+constexpr std::uint64_t kNoiseStream = 0x6e6f697365000001ULL;
+constexpr std::uint64_t kPriorStream = 0x7072696f72000002ULL;
+
+}  // namespace
+
+EstimationPipeline::EstimationPipeline(const model::System& system, EstimationSetup setup)
+    : system_(system), setup_(std::move(setup)) {
+  error_ = make_sensing_model(setup_.sensing, setup_.barriers);
+  if (setup_.estimator.type == EstimatorType::kNone) return;
+  const int n = system_.state_dim();
+  measurements_ = std::make_unique<MeasurementModel>(setup_.sensing.measurements, n);
+  estimator_ = make_estimator(system_, *measurements_, setup_.estimator);
+  for (int m = 1; m <= kMaxMeasurementDim; ++m) {
+    thresholds_[static_cast<std::size_t>(m)] =
+        chi_squared_quantile(1.0 - setup_.estimator.false_alarm_rate, m);
+  }
+  if (setup_.sensing.attack.enabled) {
+    attack_ = std::make_unique<StealthyAttack>(setup_.sensing.attack, *measurements_,
+                                               setup_.estimator.false_alarm_rate);
+  }
+  prior_mean_ = setup_.initial_state;
+  const auto& mean = setup_.estimator.initial_mean;
+  for (int i = 0; i < n && i < static_cast<int>(mean.size()); ++i) {
+    prior_mean_(i) = mean[static_cast<std::size_t>(i)];
+  }
+  prior_covariance_ = StateMatrix::Zero(n, n);
+  const auto& sd = setup_.estimator.initial_std;
+  for (int i = 0; i < n; ++i) {
+    const double s = i < static_cast<int>(sd.size()) ? sd[static_cast<std::size_t>(i)] : 0.1;
+    prior_covariance_(i, i) = s * s;
+  }
+}
+
+EstimationPipeline::~EstimationPipeline() = default;
+
+void EstimationPipeline::reset() {
+  error_->reset();
+  if (!active()) return;
+  noise_engine_.seed(setup_.sensing.seed ^ kNoiseStream);
+  StateVector mean = prior_mean_;
+  if (setup_.estimator.draw_initial_error) {
+    std::mt19937_64 prior_engine(setup_.sensing.seed ^ kPriorStream);
+    for (int i = 0; i < mean.size(); ++i) {
+      mean(i) += std::sqrt(prior_covariance_(i, i)) * standard_normal(prior_engine);
+    }
+  }
+  estimator_->reset(mean, prior_covariance_);
+}
+
+const EstimationStep& EstimationPipeline::step(int k, double t, const StateVector& x,
+                                               const InputVector& u_prev, double dt) {
+  if (!active()) {
+    out_.x_hat = error_->measure(x);
+    return out_;
+  }
+  if (k > 0) estimator_->predict(u_prev, dt, t);
+  out_.measured = false;
+  out_.nis = std::numeric_limits<double>::quiet_NaN();
+  out_.dof = 0;
+  out_.alarm = false;
+  out_.attack_bias = 0.0;
+  const int m = measurements_->due_dim(k);
+  if (m > 0) {
+    // The sensors read the state as the error model corrupts it, plus noise.
+    const StateVector corrupted = error_->measure(x);
+    measurements_->evaluate(k, corrupted, z_);
+    measurements_->noise_std(k, sd_);
+    for (int r = 0; r < m; ++r) z_(r) += sd_(r) * standard_normal(noise_engine_);
+    estimator_->predict_measurement(k, t);
+    measurements_->angle_mask(k, angles_);
+    const MeasurementVector& z_pred = estimator_->predicted_measurement();
+    r_.resize(m);
+    for (int r = 0; r < m; ++r) {
+      const double d = z_(r) - z_pred(r);
+      r_(r) = angles_(r) != 0.0 ? wrap_angle(d) : d;
+    }
+    const auto& factor = estimator_->innovation_factor();
+    if (attack_) {
+      out_.attack_bias = attack_->bias(k, t, r_, factor, bias_);
+      r_ += bias_;
+    }
+    out_.nis = factor.matrixL().solve(r_).squaredNorm();
+    out_.dof = m;
+    out_.alarm = out_.nis > threshold(m);
+    out_.measured = true;
+    estimator_->update(r_, t);
+  }
+  finish_step(x, t);
+  return out_;
+}
+
+void EstimationPipeline::finish_step(const StateVector& x, double t) {
+  const StateVector& mean = estimator_->mean();
+  const StateMatrix& p = estimator_->covariance();
+  out_.x_hat = mean;
+  const Eigen::LLT<StateMatrix> factor(p);
+  if (factor.info() != Eigen::Success) {
+    throw RuntimeFailure(std::string("estimator ") + estimator_->name() +
+                         ": the covariance is not positive definite at t = " +
+                         std::to_string(t) + " s");
+  }
+  out_.nees = factor.matrixL().solve(StateVector(x - mean)).squaredNorm();
+  const auto& c = setup_.error_components;
+  const int dim = static_cast<int>(c.size());
+  StateMatrix block(dim, dim);
+  double trace = 0.0;
+  for (int i = 0; i < dim; ++i) {
+    for (int j = 0; j < dim; ++j) {
+      block(i, j) = p(c[static_cast<std::size_t>(i)], c[static_cast<std::size_t>(j)]);
+    }
+    trace += block(i, i);
+  }
+  out_.cov_trace = trace;
+  out_.eps = 0.0;
+  if (setup_.eps_sigma > 0.0 && dim > 0) {
+    double largest = block(0, 0);
+    if (dim > 1) {
+      const Eigen::SelfAdjointEigenSolver<StateMatrix> eig(block, Eigen::EigenvaluesOnly);
+      largest = eig.eigenvalues().maxCoeff();
+    }
+    out_.eps = setup_.eps_sigma * std::sqrt(std::max(largest, 0.0));
+  }
+}
+
+}  // namespace hocbf::sensing

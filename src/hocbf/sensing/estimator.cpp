@@ -1,0 +1,78 @@
+#include "hocbf/sensing/estimator.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "hocbf/errors.hpp"
+#include "hocbf/sensing/extended_kalman_filter.hpp"
+#include "hocbf/sensing/unscented_kalman_filter.hpp"
+
+namespace hocbf::sensing {
+
+Estimator::Estimator(const model::System& system, const MeasurementModel& measurements,
+                     const EstimatorSettings& settings, const char* name)
+    : system_(system),
+      measurements_(measurements),
+      name_(name),
+      n_(system.state_dim()),
+      q_diag_(StateVector::Zero(system.state_dim())),
+      x_(StateVector::Zero(system.state_dim())),
+      p_(StateMatrix::Identity(system.state_dim(), system.state_dim())) {
+  for (std::size_t i = 0; i < settings.process_noise_std.size() && static_cast<int>(i) < n_; ++i) {
+    const double q = settings.process_noise_std[i];
+    q_diag_(static_cast<Eigen::Index>(i)) = q * q;
+  }
+}
+
+void Estimator::reset(const StateVector& mean, const StateMatrix& covariance) {
+  x_ = mean;
+  p_ = covariance;
+  step_ = -1;
+}
+
+void Estimator::fail(const std::string& what, double t) const {
+  char when[64];
+  std::snprintf(when, sizeof when, " at t = %.6g s", t);
+  throw RuntimeFailure(std::string("estimator ") + name_ + ": " + what + when);
+}
+
+void Estimator::factor_innovation(double t) {
+  if (!s_.allFinite()) fail("non-finite innovation covariance", t);
+  s_factor_.compute(s_);
+  if (s_factor_.info() != Eigen::Success) {
+    fail("the innovation covariance is not positive definite (Cholesky failed)", t);
+  }
+}
+
+void Estimator::settle(const char* stage, double t) {
+  if (!x_.allFinite()) fail(std::string("non-finite state estimate after the ") + stage, t);
+  if (!p_.allFinite()) fail(std::string("non-finite covariance after the ") + stage, t);
+  for (int i = 0; i < n_; ++i) {
+    if (!(p_(i, i) > 0.0)) {
+      fail(std::string("covariance not positive definite after the ") + stage +
+               " (a variance <= 0)",
+           t);
+    }
+    for (int j = 0; j < i; ++j) {
+      const double m = 0.5 * (p_(i, j) + p_(j, i));
+      p_(i, j) = m;
+      p_(j, i) = m;
+    }
+  }
+}
+
+std::unique_ptr<Estimator> make_estimator(const model::System& system,
+                                          const MeasurementModel& measurements,
+                                          const EstimatorSettings& settings) {
+  switch (settings.type) {
+    case EstimatorType::kEkf:
+      return std::make_unique<ExtendedKalmanFilter>(system, measurements, settings);
+    case EstimatorType::kUkf:
+      return std::make_unique<UnscentedKalmanFilter>(system, measurements, settings);
+    case EstimatorType::kNone:
+      break;
+  }
+  throw std::invalid_argument("make_estimator: estimator.type none has no estimator");
+}
+
+}  // namespace hocbf::sensing

@@ -12,8 +12,9 @@
 namespace hocbf::sim {
 namespace {
 
-long allocations_of_run(const std::vector<std::string>& sets) {
-  const std::string file = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml";
+long allocations_of_run(const std::vector<std::string>& sets,
+                        const char* scenario = "configs/paper/fig2_homrcbf.yaml") {
+  const std::string file = std::string(HOCBF_SOURCE_DIR) + "/" + scenario;
   ClosedLoop loop(load_scenario(file, sets).scenario);
   const long before = hocbf::testing::g_allocations.load();
   const RunResult result = loop.run();
@@ -34,6 +35,23 @@ TEST(ClosedLoopAllocation, DoesNotGrowWithTheNumberOfSteps) {
       long_run.push_back("simulation.duration=20");
       EXPECT_EQ(allocations_of_run(short_run), allocations_of_run(long_run))
           << filter << ", " << sensing;
+    }
+  }
+}
+
+// The estimators (docs/estimation.md): EKF and UKF, range-bearing and
+// heading measurements on alternate steps, the attacker, eps from the covariance.
+TEST(ClosedLoopAllocation, EstimatorsDoNotAllocatePerStep) {
+  HOCBF_SKIP_IF_SANITIZED();
+  for (const char* scenario :
+       {"configs/examples/estimation_attack.yaml", "configs/examples/estimation_landmarks.yaml"}) {
+    for (const char* estimator : {"ekf", "ukf"}) {
+      const std::vector<std::string> common = {std::string("estimator.type=") + estimator};
+      auto short_run = common, long_run = common;
+      short_run.push_back("simulation.duration=2");
+      long_run.push_back("simulation.duration=12");
+      EXPECT_EQ(allocations_of_run(short_run, scenario), allocations_of_run(long_run, scenario))
+          << scenario << ", " << estimator;
     }
   }
 }

@@ -725,10 +725,9 @@ void read_measurements(MapReader& r, const model::System& sys,
       }
     }
     m.finish();
-    if (ok) {
-      total += sensing::measurement_dim(spec);
-      out.push_back(spec);
-    }
+    // kept when refused too, so that no later check reports it missing
+    if (ok) total += sensing::measurement_dim(spec);
+    out.push_back(spec);
   }
   if (total > sensing::kMaxMeasurementDim) {
     r.diag().error(path,

@@ -37,7 +37,7 @@ struct EstimationStep {
   double nees = std::numeric_limits<double>::quiet_NaN();  ///< (x - x_hat)^T P^-1 (x - x_hat)
   double cov_trace = 0.0;    ///< trace of P over the error components
   double eps = 0.0;          ///< sigma sqrt(lambda_max of that block) (0 without a sigma)
-  double attack_bias = 0.0;  ///< norm of the attacker's bias at this step
+  double attack_bias = 0.0;  ///< the attacker's bias along its direction (m, the measurement's units)
 };
 
 struct EstimationSetup {

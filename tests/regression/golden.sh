@@ -13,6 +13,8 @@
 #                              appeared or vanished
 #   golden.sh regenerate-slsqp rewrite golden/nlopt_slsqp/ (only if the NLopt path changes)
 #   golden.sh regenerate-baselines  rewrite the baseline filters' golden CSVs only
+#   golden.sh regenerate-estimation  rewrite the estimators' golden CSVs only
+#                              (estimation_ekf, estimation_ukf)
 # Cases: fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf (see run_case),
 # and the benchmark scenarios of configs/benchmarks/ (their trajectory.csv):
 # bench_acc bench_acc_gap_bias bench_double_integrator
@@ -22,6 +24,9 @@
 # (docs/baselines.md) have one `filter` case each, on the Fig. 2 scenario
 # with the type and its parameters set (baseline_sets):
 # filter_inflated filter_issf filter_tissf filter_rcbf filter_trcbf.
+# The estimators (docs/estimation.md): estimation_ekf and estimation_ukf, the
+# trajectory.csv of configs/examples/estimation_ekf.yaml with each estimator
+# (with its nis, alarm, nees, cov_trace and eps columns).
 # The filter cases run `hocbf-sim filter` on fixtures/filter_states.csv: 80
 # estimates outside the obstacle, headed roughly at it, with random u_perf in
 # the box (drawn once, committed as data). Comparison: column by
@@ -95,6 +100,10 @@ run_case() {
           read -r -a sets <<< "$(baseline_sets "${name#filter_}")"
           "$bin/hocbf-sim" filter "$cfg/fig2_homrcbf.yaml" --states "$here/fixtures/filter_states.csv" \
             -o "$dir/$name.csv" "${sets[@]}" ;;
+    estimation_ekf|estimation_ukf)
+          "$bin/hocbf-sim" run "$root/configs/examples/estimation_ekf.yaml" -o "$dir/run" -q \
+            --set "estimator.type=${name#estimation_}" "${no_clock[@]}"
+          cp "$dir/run/trajectory.csv" "$dir/$name.csv" ;;
     bench_*)
           "$bin/hocbf-sim" run "$root/configs/benchmarks/${name#bench_}.yaml" -o "$dir/run" -q \
             "${no_clock[@]}"
@@ -106,6 +115,10 @@ run_case() {
 # The benchmark cases with a golden file of their own.
 bench_cases="bench_acc bench_acc_gap_bias bench_double_integrator bench_double_integrator_bias
 bench_dubins_car bench_dubins_car_bias"
+
+# The estimators' cases (docs/estimation.md): configs/examples/estimation_ekf.yaml
+# with estimator.type ekf and ukf.
+estimation_cases="estimation_ekf estimation_ukf"
 
 # The baseline filters' cases.
 baseline_cases="filter_inflated filter_issf filter_tissf filter_rcbf filter_trcbf"
@@ -202,6 +215,15 @@ case "$mode" in
       echo "wrote $golden/$name.csv"
     done
     ;;
+  regenerate-estimation)
+    tmp="$(mktemp -d)"
+    trap 'rm -rf "$tmp"' EXIT
+    for name in $estimation_cases; do
+      run_case "$name" "$tmp"
+      cp "$tmp/$name.csv" "$golden/$name.csv"
+      echo "wrote $golden/$name.csv"
+    done
+    ;;
   regenerate-baselines)
     tmp="$(mktemp -d)"
     trap 'rm -rf "$tmp"' EXIT
@@ -212,6 +234,6 @@ case "$mode" in
     done
     ;;
   *) echo "usage: golden.sh check CASE | check-slsqp CASE | solver-change CASE | regenerate |" \
-          "regenerate-bench | regenerate-slsqp | regenerate-baselines" >&2
+          "regenerate-bench | regenerate-slsqp | regenerate-baselines | regenerate-estimation" >&2
      exit 2 ;;
 esac

@@ -20,7 +20,8 @@ hocbf_add_test(test_paper_claims regression/test_paper_claims.cpp)
 foreach(golden_case fig1 fig2 fig3 fig4a fig5 filter_hocbf filter_homrcbf
         bench_acc bench_acc_gap_bias bench_double_integrator bench_double_integrator_bias
         bench_dubins_car bench_dubins_car_bias bench_unicycle
-        filter_inflated filter_issf filter_tissf filter_rcbf filter_trcbf)
+        filter_inflated filter_issf filter_tissf filter_rcbf filter_trcbf
+        estimation_ekf estimation_ukf)
   add_test(NAME golden.${golden_case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/golden.sh check ${golden_case})
   set_tests_properties(golden.${golden_case} PROPERTIES

@@ -50,8 +50,7 @@ void estimator_step(benchmark::State& state, const char* file,
       state.ResumeTiming();
     }
     const hocbf::InputVector& u_prev = k > 0 ? rows[k - 1].u : rows[0].u;
-    const auto& out =
-        pipeline.step(static_cast<int>(k), rows[k].t, rows[k].x, u_prev, period);
+    const auto& out = pipeline.step(static_cast<int>(k), rows[k].t, rows[k].x, u_prev, period);
     benchmark::DoNotOptimize(out.x_hat.data());
     ++k;
   }
@@ -76,8 +75,7 @@ BENCHMARK_CAPTURE(estimator_step, ukf_unicycle_range_bearing,
                   std::vector<std::string>{"estimator.type=ukf"});
 // The other systems with their examples.
 BENCHMARK_CAPTURE(estimator_step, ekf_double_integrator,
-                  "configs/examples/estimation_double_integrator.yaml",
-                  std::vector<std::string>{});
+                  "configs/examples/estimation_double_integrator.yaml", std::vector<std::string>{});
 BENCHMARK_CAPTURE(estimator_step, ukf_double_integrator,
                   "configs/examples/estimation_double_integrator.yaml",
                   std::vector<std::string>{"estimator.type=ukf"});

@@ -10,6 +10,9 @@
 #   scripts/study.sh baselines -j 2     a folder of sweeps (configs/studies/baselines/):
 #                                       each sweep, then scripts/compare_filters.py's
 #                                       table and figure (docs/baselines.md)
+#   scripts/study.sh estimation -j 2    the same for configs/studies/estimation/, whose
+#                                       file `report` names its report script
+#                                       (scripts/estimation_report.py, docs/estimation.md)
 #
 # For a folder study, SEEDS=N runs every sweep with N seeds instead of the
 # file's (a trial run; the table says how many runs each point had) and
@@ -57,8 +60,14 @@ if [ -d "$studies/$name" ]; then
     "$build/bin/hocbf-sim" sweep "$sweep" -o "$out/$name/$sys_name" "$@" || status=1
     echo "$name/$sys_name: $(( $(date +%s) - start )) s"
   done
-  "$python" "$root/scripts/compare_filters.py" "$out/$name" --figure "$out/$name/compare_filters.png" \
-    | tee "$out/$name/table.txt" || status=1
+  if [ -f "$studies/$name/report" ]; then
+    # the folder names its own report script (estimation: scripts/estimation_report.py)
+    "$python" "$root/scripts/$(head -1 "$studies/$name/report")" "$out/$name" \
+      | tee "$out/$name/table.txt" || status=1
+  else
+    "$python" "$root/scripts/compare_filters.py" "$out/$name" --figure "$out/$name/compare_filters.png" \
+      | tee "$out/$name/table.txt" || status=1
+  fi
   exit $status
 fi
 

@@ -50,7 +50,7 @@ void register_run(CLI::App& app, Action& action) {
       sim::ClosedLoop loop(loaded.scenario);
       io::OutputFile trajectory = out.create("trajectory.csv");
       io::TrajectoryWriter writer(trajectory, loaded.scenario.system_model(),
-                                   io::trajectory_columns(loaded.scenario));
+                                  io::trajectory_columns(loaded.scenario));
       sim::RunSummary s;
       try {
         s = loop.run(writer);

@@ -114,7 +114,6 @@ TEST_P(BadEstimationInput, IsRejectedWithKeyAndLocation) {
   EXPECT_EQ(std::count(r.errors.begin(), r.errors.end(), '\n'), 0) << r.errors;  // one line
 }
 
-
 INSTANTIATE_TEST_SUITE_P(
     Classes, BadEstimationInput,
     ::testing::Values(
@@ -128,16 +127,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown_kind",
                 "estimator: {type: ekf}\nsensing: {measurements: [{type: gps, noise_std: 1}]}\n",
                 "test.yaml:2:33: sensing.measurements.0.type: unknown value 'gps'"},
-        BadCase{"noise_missing", "estimator: {type: ekf}\nsensing: {measurements: [{type: position}]}\n",
+        BadCase{"noise_missing",
+                "estimator: {type: ekf}\nsensing: {measurements: [{type: position}]}\n",
                 "test.yaml:2:26: sensing.measurements.0.noise_std: missing"},
-        BadCase{"noise_zero",
-                "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: 0}]}\n",
-                "test.yaml:2:54: sensing.measurements.0.noise_std: out of range"},
+        BadCase{
+            "noise_zero",
+            "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: 0}]}\n",
+            "test.yaml:2:54: sensing.measurements.0.noise_std: out of range"},
         BadCase{"noise_length",
-                "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: [1, 2, 3]}]}\n",
+                "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: [1, "
+                "2, 3]}]}\n",
                 "sensing.measurements.0.noise_std: expected a list of 2 numbers"},
         BadCase{"every_zero",
-                "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: 1, every: 0}]}\n",
+                "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: 1, "
+                "every: 0}]}\n",
                 "test.yaml:2:64: sensing.measurements.0.every: out of range"},
         BadCase{"heading_on_double_integrator",
                 "model: {type: double_integrator}\nestimator: {type: ekf}\n"
@@ -151,37 +154,44 @@ INSTANTIATE_TEST_SUITE_P(
                 "sensing: {measurements: [{type: position, noise_std: 1}]}\n",
                 "sensing.measurements.0.type: position needs a planar position"},
         BadCase{"landmarks_missing",
-                "estimator: {type: ekf}\nsensing: {measurements: [{type: range_bearing, noise_std: 1}]}\n",
+                "estimator: {type: ekf}\nsensing: {measurements: [{type: range_bearing, noise_std: "
+                "1}]}\n",
                 "sensing.measurements.0.landmarks: missing for range_bearing"},
         BadCase{"landmarks_elsewhere",
                 "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: 1, "
                 "landmarks: [[0, 0]]}]}\n",
                 "sensing.measurements.0.landmarks: does not apply to type position"},
-        BadCase{"too_many_components",
-                "estimator: {type: ekf}\nsensing: {measurements: [{type: full_state, noise_std: 1}, "
-                "{type: full_state, noise_std: 1}, {type: full_state, noise_std: 1}, "
-                "{type: full_state, noise_std: 1}, {type: full_state, noise_std: 1}]}\n",
-                "sensing.measurements: the measurements stack to 20 components"},
-        BadCase{"attack_direction_zero",
-                "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
-                "  attack: {direction: [0, 0], magnitude: 1}\n",
-                "test.yaml:4:23: sensing.attack.direction: zero (or overflowing) direction"},
-        BadCase{"attack_direction_length",
-                "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
-                "  attack: {direction: [1], magnitude: 1}\n",
-                "sensing.attack.direction: expected a list of 2 numbers"},
-        BadCase{"attack_magnitude_missing",
-                "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
-                "  attack: {direction: [1, 0]}\n",
-                "sensing.attack.magnitude: missing"},
-        BadCase{"attack_unknown_measurement",
-                "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
-                "  attack: {measurement: 3, direction: [1, 0], magnitude: 1}\n",
-                "test.yaml:4:25: sensing.attack.measurement: no measurement 3"},
-        BadCase{"attack_rate_one",
-                "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
-                "  attack: {direction: [1, 0], magnitude: 1, false_alarm_rate: 1}\n",
-                "sensing.attack.false_alarm_rate: out of range, found '1' (a number in (0, 1))"},
+        BadCase{
+            "too_many_components",
+            "estimator: {type: ekf}\nsensing: {measurements: [{type: full_state, noise_std: 1}, "
+            "{type: full_state, noise_std: 1}, {type: full_state, noise_std: 1}, "
+            "{type: full_state, noise_std: 1}, {type: full_state, noise_std: 1}]}\n",
+            "sensing.measurements: the measurements stack to 20 components"},
+        BadCase{
+            "attack_direction_zero",
+            "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
+            "  attack: {direction: [0, 0], magnitude: 1}\n",
+            "test.yaml:4:23: sensing.attack.direction: zero (or overflowing) direction"},
+        BadCase{
+            "attack_direction_length",
+            "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
+            "  attack: {direction: [1], magnitude: 1}\n",
+            "sensing.attack.direction: expected a list of 2 numbers"},
+        BadCase{
+            "attack_magnitude_missing",
+            "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
+            "  attack: {direction: [1, 0]}\n",
+            "sensing.attack.magnitude: missing"},
+        BadCase{
+            "attack_unknown_measurement",
+            "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
+            "  attack: {measurement: 3, direction: [1, 0], magnitude: 1}\n",
+            "test.yaml:4:25: sensing.attack.measurement: no measurement 3"},
+        BadCase{
+            "attack_rate_one",
+            "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
+            "  attack: {direction: [1, 0], magnitude: 1, false_alarm_rate: 1}\n",
+            "sensing.attack.false_alarm_rate: out of range, found '1' (a number in (0, 1))"},
         BadCase{"attack_without_estimator",
                 "sensing: {attack: {direction: [1, 0], magnitude: 1}}\n",
                 "test.yaml:1:19: sensing.attack: needs an estimator"},
@@ -207,17 +217,19 @@ INSTANTIATE_TEST_SUITE_P(
                 "estimator.ukf.kappa: alpha^2 (n + kappa) is not > 0"},
         BadCase{"eps_from_unknown", "filter: {type: ho-mr-cbf, epsilon: {from: truth}}\n",
                 "test.yaml:1:43: filter.epsilon.from: unknown value 'truth'"},
-        BadCase{"eps_sigma_zero",
-                "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: 1}]}\n"
-                "filter: {type: ho-mr-cbf, epsilon: {from: covariance, sigma: 0}}\n",
-                "test.yaml:3:62: filter.epsilon.sigma: out of range"},
+        BadCase{
+            "eps_sigma_zero",
+            "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: 1}]}\n"
+            "filter: {type: ho-mr-cbf, epsilon: {from: covariance, sigma: 0}}\n",
+            "test.yaml:3:62: filter.epsilon.sigma: out of range"},
         BadCase{"eps_from_without_estimator",
                 "filter: {type: ho-mr-cbf, epsilon: {from: covariance}}\n",
                 "test.yaml:1:36: filter.epsilon: from: covariance needs an estimator"},
-        BadCase{"eps_from_on_hocbf",
-                "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: 1}]}\n"
-                "filter: {type: hocbf, epsilon: {from: covariance}}\n",
-                "filter.epsilon: from: covariance applies to the robust filters"},
+        BadCase{
+            "eps_from_on_hocbf",
+            "estimator: {type: ekf}\nsensing: {measurements: [{type: position, noise_std: 1}]}\n"
+            "filter: {type: hocbf, epsilon: {from: covariance}}\n",
+            "filter.epsilon: from: covariance applies to the robust filters"},
         BadCase{"eps_string", "filter: {epsilon: wide}\n",
                 "test.yaml:1:19: filter.epsilon: expected a number, found 'wide' (a finite number "
                 ">= 0, or {from: covariance, sigma: S})"}),

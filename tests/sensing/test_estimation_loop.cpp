@@ -50,8 +50,8 @@ TEST(EstimationLoop, EkfNeesIsInsideTheChiSquaredBand) {
   double total = 0.0;
   long steps = 0;
   for (int seed = 1; seed <= runs; ++seed) {
-    const RunResult r = run("estimation_ekf.yaml", {"sensing.seed=" + std::to_string(seed),
-                                                    "simulation.duration=6"});
+    const RunResult r = run("estimation_ekf.yaml",
+                            {"sensing.seed=" + std::to_string(seed), "simulation.duration=6"});
     for (const StepRecord& row : r.trajectory) total += row.nees;
     steps += static_cast<long>(r.trajectory.size());
     EXPECT_TRUE(r.summary.estimation.active);
@@ -71,8 +71,7 @@ TEST(EstimationLoop, UkfNeesIsInsideTheChiSquaredBand) {
   long steps = 0;
   for (int seed = 1; seed <= runs; ++seed) {
     const RunResult r = run("estimation_ekf.yaml", {"sensing.seed=" + std::to_string(seed),
-                                                    "simulation.duration=6",
-                                                    "estimator.type=ukf"});
+                                                    "simulation.duration=6", "estimator.type=ukf"});
     for (const StepRecord& row : r.trajectory) total += row.nees;
     steps += static_cast<long>(r.trajectory.size());
   }
@@ -143,10 +142,10 @@ TEST(EstimationLoop, StealthyAttackerStaysUnderTheDetector) {
       largest_error = std::max(largest_error, std::abs(row.x_hat(1) - row.x(1)));
     }
     const RunResult clean = run("estimation_attack.yaml", {s, "sensing.attack.magnitude=0"});
-    std::cout << "seed " << seed << ": bias " << e.max_attack_bias << " m reached at t = "
-              << reached_at << " s, largest |y_hat - y| " << largest_error << " m, alarms "
-              << e.alarms << " (without the attack " << clean.summary.estimation.alarms << ") in "
-              << e.tested_steps << " tests\n";
+    std::cout << "seed " << seed << ": bias " << e.max_attack_bias
+              << " m reached at t = " << reached_at << " s, largest |y_hat - y| " << largest_error
+              << " m, alarms " << e.alarms << " (without the attack "
+              << clean.summary.estimation.alarms << ") in " << e.tested_steps << " tests\n";
     EXPECT_GE(e.max_attack_bias, 1.0);
     EXPECT_LT(e.max_attack_bias, 1.5);
     EXPECT_EQ(e.alarms, 0);

@@ -27,10 +27,12 @@ TEST(PortableLog, MatchesStdLogToTwoUlp) {
   std::mt19937_64 engine(5);
   for (int i = 0; i < 100000; ++i) {
     // values over many binades, and the unit interval the polar method uses
-    const double x = i % 2 == 0 ? uniform01(engine) + 1e-300
-                                : std::ldexp(1.0 + uniform01(engine), static_cast<int>(i % 600) - 300);
+    const double x = i % 2 == 0
+                         ? uniform01(engine) + 1e-300
+                         : std::ldexp(1.0 + uniform01(engine), static_cast<int>(i % 600) - 300);
     const double ref = std::log(x);
-    EXPECT_NEAR(portable_log(x), ref, 2.0 * std::abs(ref) * std::numeric_limits<double>::epsilon() + 1e-300)
+    EXPECT_NEAR(portable_log(x), ref,
+                2.0 * std::abs(ref) * std::numeric_limits<double>::epsilon() + 1e-300)
         << x;
   }
   EXPECT_EQ(portable_log(1.0), 0.0);
@@ -254,8 +256,12 @@ void expect_matches_closed_form(EstimatorType type) {
   }
 }
 
-TEST(Estimators, EkfEqualsTheLinearKalmanFilter) { expect_matches_closed_form(EstimatorType::kEkf); }
-TEST(Estimators, UkfEqualsTheLinearKalmanFilter) { expect_matches_closed_form(EstimatorType::kUkf); }
+TEST(Estimators, EkfEqualsTheLinearKalmanFilter) {
+  expect_matches_closed_form(EstimatorType::kEkf);
+}
+TEST(Estimators, UkfEqualsTheLinearKalmanFilter) {
+  expect_matches_closed_form(EstimatorType::kUkf);
+}
 
 TEST(Estimators, CovarianceNotPositiveDefiniteIsARuntimeFailure) {
   const model::SystemModel<model::Unicycle> sys(std::vector<double>{});

@@ -615,7 +615,8 @@ void read_measurements(MapReader& r, const model::System& sys,
   if (!r.get("measurements", n)) return;
   const std::string path = join(r.path(), "measurements");
   std::string kinds;
-  for (const auto& k : measurement_kinds()) kinds += (kinds.empty() ? "" : ", ") + std::string(k.name);
+  for (const auto& k : measurement_kinds())
+    kinds += (kinds.empty() ? "" : ", ") + std::string(k.name);
   if (!n.IsSequence() || n.size() == 0) {
     r.diag().error(path, "expected a non-empty list, found " + describe(n),
                    "a list of {type: KIND, noise_std: ...}, KIND one of " + kinds);
@@ -692,8 +693,9 @@ void read_measurements(MapReader& r, const model::System& sys,
         } else if (noise.IsSequence()) {
           std::vector<double> values(static_cast<std::size_t>(per), 0.0);
           if (spec.states.empty() || noise.size() != static_cast<std::size_t>(per)) {
-            r.diag().error(np, "expected a list of " + std::to_string(per) + " numbers, found " +
-                                   describe(noise) + " of " + std::to_string(noise.size()),
+            r.diag().error(np,
+                           "expected a list of " + std::to_string(per) + " numbers, found " +
+                               describe(noise) + " of " + std::to_string(noise.size()),
                            expected);
             ok = false;
           } else {
@@ -730,10 +732,8 @@ void read_measurements(MapReader& r, const model::System& sys,
     out.push_back(spec);
   }
   if (total > sensing::kMaxMeasurementDim) {
-    r.diag().error(path,
-                   "the measurements stack to " + std::to_string(total) + " components",
-                   "at most " + std::to_string(sensing::kMaxMeasurementDim) +
-                       " components in all");
+    r.diag().error(path, "the measurements stack to " + std::to_string(total) + " components",
+                   "at most " + std::to_string(sensing::kMaxMeasurementDim) + " components in all");
   }
 }
 
@@ -754,8 +754,8 @@ void read_attack(MapReader& a, const std::vector<sensing::MeasurementSpec>& meas
             : 0;
   YAML::Node d;
   const std::string dp = join(a.path(), "direction");
-  const std::string expected =
-      "a non-zero list of " + std::to_string(dim) + " numbers (the attacked measurement's components)";
+  const std::string expected = "a non-zero list of " + std::to_string(dim) +
+                               " numbers (the attacked measurement's components)";
   if (!a.get("direction", d)) {
     a.diag().error(dp, "missing", expected);
   } else if (known) {
@@ -790,8 +790,8 @@ void read_estimator(MapReader& r, const model::System& sys, sensing::EstimatorSe
     sub_map(r, key, [&](MapReader& m) {
       if (values.empty()) values.assign(static_cast<std::size_t>(n), fallback);
       for (int i = 0; i < n; ++i) {
-        m.number(sys.states()[static_cast<std::size_t>(i)].name, values[static_cast<std::size_t>(i)],
-                 rule);
+        m.number(sys.states()[static_cast<std::size_t>(i)].name,
+                 values[static_cast<std::size_t>(i)], rule);
       }
     });
   };
@@ -1118,11 +1118,14 @@ void check_estimation(Scenario& s, Diagnostics& d) {
   }
   // The prior: the scenario's initial_state where no initial_mean is given.
   std::vector<double>& mean = s.estimator.initial_mean;
-  if (mean.empty()) mean.assign(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
+  if (mean.empty())
+    mean.assign(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
   for (int i = 0; i < n; ++i) {
-    if (std::isnan(mean[static_cast<std::size_t>(i)])) mean[static_cast<std::size_t>(i)] = s.initial_state(i);
+    if (std::isnan(mean[static_cast<std::size_t>(i)]))
+      mean[static_cast<std::size_t>(i)] = s.initial_state(i);
   }
-  if (s.estimator.initial_std.empty()) s.estimator.initial_std.assign(static_cast<std::size_t>(n), 0.1);
+  if (s.estimator.initial_std.empty())
+    s.estimator.initial_std.assign(static_cast<std::size_t>(n), 0.1);
   if (s.estimator.process_noise_std.empty()) {
     s.estimator.process_noise_std.assign(static_cast<std::size_t>(n), 0.0);
   }

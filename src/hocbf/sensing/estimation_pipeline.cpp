@@ -114,8 +114,8 @@ void EstimationPipeline::finish_step(const StateVector& x, double t) {
   const Eigen::LLT<StateMatrix> factor(p);
   if (factor.info() != Eigen::Success) {
     throw RuntimeFailure(std::string("estimator ") + estimator_->name() +
-                         ": the covariance is not positive definite at t = " +
-                         std::to_string(t) + " s");
+                         ": the covariance is not positive definite at t = " + std::to_string(t) +
+                         " s");
   }
   out_.nees = factor.matrixL().solve(StateVector(x - mean)).squaredNorm();
   const auto& c = setup_.error_components;

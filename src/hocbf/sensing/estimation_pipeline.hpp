@@ -35,9 +35,10 @@ struct EstimationStep {
   int dof = 0;                                             ///< its degrees of freedom
   bool alarm = false;                                      ///< nis > the detector's threshold
   double nees = std::numeric_limits<double>::quiet_NaN();  ///< (x - x_hat)^T P^-1 (x - x_hat)
-  double cov_trace = 0.0;    ///< trace of P over the error components
-  double eps = 0.0;          ///< sigma sqrt(lambda_max of that block) (0 without a sigma)
-  double attack_bias = 0.0;  ///< the attacker's bias along its direction (m, the measurement's units)
+  double cov_trace = 0.0;                                  ///< trace of P over the error components
+  double eps = 0.0;  ///< sigma sqrt(lambda_max of that block) (0 without a sigma)
+  double attack_bias =
+      0.0;  ///< the attacker's bias along its direction (m, the measurement's units)
 };
 
 struct EstimationSetup {

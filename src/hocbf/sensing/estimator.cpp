@@ -49,9 +49,9 @@ void Estimator::settle(const char* stage, double t) {
   if (!p_.allFinite()) fail(std::string("non-finite covariance after the ") + stage, t);
   for (int i = 0; i < n_; ++i) {
     if (!(p_(i, i) > 0.0)) {
-      fail(std::string("covariance not positive definite after the ") + stage +
-               " (a variance <= 0)",
-           t);
+      fail(
+          std::string("covariance not positive definite after the ") + stage + " (a variance <= 0)",
+          t);
     }
     for (int j = 0; j < i; ++j) {
       const double m = 0.5 * (p_(i, j) + p_(j, i));

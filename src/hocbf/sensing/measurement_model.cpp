@@ -97,7 +97,8 @@ void MeasurementModel::evaluate(int step, const StateVector& x, MeasurementVecto
   std::array<D, kMaxStateDim> xd;
   std::array<D, kMaxMeasurementDim> out;
   for (int c = 0; c < state_dim_; ++c) {
-    for (int i = 0; i < state_dim_; ++i) xd[static_cast<std::size_t>(i)] = D(x(i), i == c ? 1.0 : 0.0);
+    for (int i = 0; i < state_dim_; ++i)
+      xd[static_cast<std::size_t>(i)] = D(x(i), i == c ? 1.0 : 0.0);
     int at = 0;
     for (int i = 0; i < block_count(); ++i) {
       if (!due(i, step)) continue;

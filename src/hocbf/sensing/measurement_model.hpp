@@ -43,8 +43,7 @@ class MeasurementModel {
   /// s(x) of the blocks due at STEP, stacked in block order.
   void evaluate(int step, const StateVector& x, MeasurementVector& z) const;
   /// s(x) and its Jacobian H = ds/dx (due_dim x state_dim).
-  void evaluate(int step, const StateVector& x, MeasurementVector& z,
-                MeasurementJacobian& h) const;
+  void evaluate(int step, const StateVector& x, MeasurementVector& z, MeasurementJacobian& h) const;
   /// The noise's standard deviation of each component due at STEP.
   void noise_std(int step, MeasurementVector& sd) const;
   /// 1 for the components due at STEP that are angles, else 0.

@@ -8,9 +8,9 @@
 
 #include "hocbf/control/performance_controller.hpp"
 #include "hocbf/errors.hpp"
+#include "hocbf/filter/filter_types.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/interrupt.hpp"
-#include "hocbf/filter/filter_types.hpp"
 #include "hocbf/sensing/estimation_pipeline.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
 #include "hocbf/sim/timing_histogram.hpp"

@@ -30,10 +30,10 @@ struct Timing {
 struct EstimationSummary {
   bool active = false;
   bool attacked = false;
-  int alarms = 0;          ///< steps whose NIS exceeded the detector's threshold
-  int tested_steps = 0;    ///< steps with a measurement (the detector's tests)
-  double mean_nis = 0.0;   ///< over the tested steps
-  double mean_nees = 0.0;  ///< over every step
+  int alarms = 0;                       ///< steps whose NIS exceeded the detector's threshold
+  int tested_steps = 0;                 ///< steps with a measurement (the detector's tests)
+  double mean_nis = 0.0;                ///< over the tested steps
+  double mean_nees = 0.0;               ///< over every step
   double min_eps = 0.0, max_eps = 0.0;  ///< the eps the filter used
   double max_attack_bias = 0.0, final_attack_bias = 0.0;
 };

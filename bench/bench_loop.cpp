@@ -91,6 +91,8 @@ void closed_loop_step(benchmark::State& state, const char* file,
   setup.barriers = hocbf::systems::scenario_barriers(scenario);
   setup.initial_state = scenario.initial_state;
   setup.error_components = scenario.filter.error_components;
+  const bool eps_from_covariance = scenario.filter.epsilon_from_covariance;
+  setup.eps_sigma = eps_from_covariance ? scenario.filter.epsilon_sigma : 0.0;
   hocbf::sensing::EstimationPipeline estimation(scenario.system_model(), setup);
   estimation.reset();
   auto controller = hocbf::systems::make_performance_controller(scenario);
@@ -117,7 +119,9 @@ void closed_loop_step(benchmark::State& state, const char* file,
     }
     const double t = k * period;
     const auto t0 = Clock::now();
-    const hocbf::StateVector x_hat = estimation.step(k, t, x, u_applied, period).x_hat;
+    const auto& estimate = estimation.step(k, t, x, u_applied, period);
+    if (eps_from_covariance) filter->set_epsilon(estimate.eps);
+    const hocbf::StateVector& x_hat = estimate.x_hat;
     const auto t1 = Clock::now();
     const auto perf = controller->compute(t, x_hat);
     const auto t2 = Clock::now();
@@ -164,6 +168,11 @@ BENCHMARK_CAPTURE(closed_loop_step, dubins_car, "configs/benchmarks/dubins_car.y
 BENCHMARK_CAPTURE(closed_loop_step, dubins_car_bias, "configs/benchmarks/dubins_car_bias.yaml");
 BENCHMARK_CAPTURE(closed_loop_step, acc, "configs/benchmarks/acc.yaml");
 BENCHMARK_CAPTURE(closed_loop_step, acc_gap_bias, "configs/benchmarks/acc_gap_bias.yaml");
+// Fig. 2 with the position measured and an EKF / a UKF in the loop, eps from
+// the covariance (configs/examples/estimation_ekf.yaml, docs/estimation.md).
+BENCHMARK_CAPTURE(closed_loop_step, estimation_ekf, "configs/examples/estimation_ekf.yaml");
+BENCHMARK_CAPTURE(closed_loop_step, estimation_ukf, "configs/examples/estimation_ekf.yaml",
+                  {"estimator.type=ukf"});
 
 // One safety-filter solve of the scenario FILE on the estimates and
 // performance inputs its own run produced (recorded once by a whole run

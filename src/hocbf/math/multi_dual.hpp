@@ -16,10 +16,28 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "hocbf/math/dual.hpp"
 
 namespace hocbf::math {
+
+#if defined(__GNUC__)
+#define HOCBF_DUAL_LAMBDA __attribute__((always_inline))
+#else
+#define HOCBF_DUAL_LAMBDA
+#endif
+
+namespace detail {
+// fn(0), fn(1), ..., fn(K - 1) as straight-line code: every tangent index is
+// a constant, so GCC keeps a MultiDual in registers (with a loop over the
+// std::array it built each result in memory and copied it with loads that
+// straddle the stores: a store-forwarding stall per copy).
+template <class Fn, int... k>
+HOCBF_DUAL_INLINE void each_tangent(Fn&& fn, std::integer_sequence<int, k...>) {
+  (fn(std::integral_constant<int, k>{}), ...);
+}
+}  // namespace detail
 
 // Inlined as Dual's operations are (HOCBF_DUAL_INLINE, dual.hpp).
 template <int K>
@@ -38,29 +56,35 @@ struct MultiDual {
 
   HOCBF_DUAL_INLINE friend MultiDual operator+(const MultiDual& a, const MultiDual& b) {
     MultiDual r(a.v + b.v);
-    for (int k = 0; k < K; ++k) r.d[k] = a.d[k] + b.d[k];
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = a.d[k] + b.d[k]; },
+                         std::make_integer_sequence<int, K>{});
     return r;
   }
   HOCBF_DUAL_INLINE friend MultiDual operator-(const MultiDual& a, const MultiDual& b) {
     MultiDual r(a.v - b.v);
-    for (int k = 0; k < K; ++k) r.d[k] = a.d[k] - b.d[k];
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = a.d[k] - b.d[k]; },
+                         std::make_integer_sequence<int, K>{});
     return r;
   }
   HOCBF_DUAL_INLINE friend MultiDual operator-(const MultiDual& a) {
     MultiDual r(-a.v);
-    for (int k = 0; k < K; ++k) r.d[k] = -a.d[k];
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = -a.d[k]; },
+                         std::make_integer_sequence<int, K>{});
     return r;
   }
   HOCBF_DUAL_INLINE friend MultiDual operator+(const MultiDual& a) { return a; }
   HOCBF_DUAL_INLINE friend MultiDual operator*(const MultiDual& a, const MultiDual& b) {
     MultiDual r(a.v * b.v);
-    for (int k = 0; k < K; ++k) r.d[k] = a.d[k] * b.v + a.v * b.d[k];
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = a.d[k] * b.v + a.v * b.d[k]; },
+                         std::make_integer_sequence<int, K>{});
     return r;
   }
   HOCBF_DUAL_INLINE friend MultiDual operator/(const MultiDual& a, const MultiDual& b) {
     const double inv = 1.0 / b.v;
     MultiDual r(a.v * inv);
-    for (int k = 0; k < K; ++k) r.d[k] = (a.d[k] - a.v * inv * b.d[k]) * inv;
+    detail::each_tangent([&](auto k)
+                             HOCBF_DUAL_LAMBDA { r.d[k] = (a.d[k] - a.v * inv * b.d[k]) * inv; },
+                         std::make_integer_sequence<int, K>{});
     return r;
   }
   HOCBF_DUAL_INLINE friend bool operator<(const MultiDual& a, const MultiDual& b) {
@@ -85,25 +109,29 @@ struct MultiDual {
   HOCBF_DUAL_INLINE friend MultiDual sin(const MultiDual& a) {
     const double c = std::cos(a.v);
     MultiDual r(std::sin(a.v));
-    for (int k = 0; k < K; ++k) r.d[k] = c * a.d[k];
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = c * a.d[k]; },
+                         std::make_integer_sequence<int, K>{});
     return r;
   }
   HOCBF_DUAL_INLINE friend MultiDual cos(const MultiDual& a) {
     const double ms = -std::sin(a.v);
     MultiDual r(std::cos(a.v));
-    for (int k = 0; k < K; ++k) r.d[k] = ms * a.d[k];
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = ms * a.d[k]; },
+                         std::make_integer_sequence<int, K>{});
     return r;
   }
   HOCBF_DUAL_INLINE friend MultiDual exp(const MultiDual& a) {
     const double e = std::exp(a.v);
     MultiDual r(e);
-    for (int k = 0; k < K; ++k) r.d[k] = e * a.d[k];
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = e * a.d[k]; },
+                         std::make_integer_sequence<int, K>{});
     return r;
   }
   HOCBF_DUAL_INLINE friend MultiDual sqrt(const MultiDual& a) {
     const double s = std::sqrt(a.v);
     MultiDual r(s);
-    for (int k = 0; k < K; ++k) r.d[k] = a.d[k] / (2.0 * s);
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = a.d[k] / (2.0 * s); },
+                         std::make_integer_sequence<int, K>{});
     return r;
   }
   /// |a|, with the derivatives sign(a) a' (0 at a = 0), as Dual's abs.
@@ -124,7 +152,8 @@ template <int K>
 MultiDual<K> signed_power(const MultiDual<K>& s, double k) {
   const double slope = k * abs_power(s.v, k - 1.0);
   MultiDual<K> r(signed_power(s.v, k));
-  for (int j = 0; j < K; ++j) r.d[j] = slope * s.d[j];
+  detail::each_tangent([&](auto j) HOCBF_DUAL_LAMBDA { r.d[j] = slope * s.d[j]; },
+                       std::make_integer_sequence<int, K>{});
   return r;
 }
 template <int K>
@@ -132,7 +161,8 @@ MultiDual<K> abs_power(const MultiDual<K>& s, double k) {
   if (k == 0.0) return MultiDual<K>(1.0);
   const double slope = k * signed_power(s.v, k - 1.0);
   MultiDual<K> r(abs_power(s.v, k));
-  for (int j = 0; j < K; ++j) r.d[j] = slope * s.d[j];
+  detail::each_tangent([&](auto j) HOCBF_DUAL_LAMBDA { r.d[j] = slope * s.d[j]; },
+                       std::make_integer_sequence<int, K>{});
   return r;
 }
 

@@ -118,14 +118,20 @@ bool project_onto_margin(const Vec& G, double c, double k, const Vec& p, Vec* ou
   }
   if (!(f_hi >= 0.0)) return false;
   double l = hi, f = f_hi;
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
   for (int it = 0; it < 100 && f != 0.0; ++it) {
-    double next = l - f / slope;
+    const double step = f / slope;
+    // Converged: the Newton step is within two roundings of l. (Newton
+    // approaches the root from one side, so without this stop the bracket
+    // would then be closed by bisection from its far end: 20 more steps.)
+    if (slope > 0.0 && std::abs(step) <= 2.0 * kEps * l) break;
+    double next = l - step;
     if (!(slope > 0.0) || !(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (next == l || !(hi - lo > 0.0)) break;
     l = next;
     f = phi(l, &slope);
     (f < 0.0 ? lo : hi) = l;
-    if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi) break;
+    if (hi - lo <= 4.0 * kEps * hi) break;
   }
   const Vec q = p + l * G;
   const double n = q.norm();

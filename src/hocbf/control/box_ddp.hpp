@@ -32,6 +32,7 @@
 #include "hocbf/control/box_qp.hpp"
 #include "hocbf/control/mpc_problem.hpp"
 #include "hocbf/control/rk4.hpp"
+#include "hocbf/control/unread_states.hpp"
 
 namespace hocbf::control {
 
@@ -72,6 +73,26 @@ struct BoxDdpResult {
   double cost = 0.0;            ///< of the returned plan
   double regularisation = 0.0;  ///< mu at the end
 };
+
+namespace detail {
+/// Eigen::LLT<H>(h).solve(rhs), the same doubles. For one input it is written
+/// out: Eigen's 1 x 1 factor is L = sqrt(h) (h itself when h <= 0, where the
+/// factorisation stops) and each of its two triangular solves multiplies by
+/// 1 / L, but for a matrix right-hand side they go through Eigen's general
+/// blocked solver, whose set-up is most of the time.
+/// (tests/control/test_box_ddp.cpp compares the two bit for bit.)
+template <class H, class R>
+R llt_solve(const H& h, const R& rhs) {
+  if constexpr (H::RowsAtCompileTime == 1) {
+    const double h00 = h(0, 0);
+    const double l = h00 <= 0.0 ? h00 : std::sqrt(h00);
+    const double inv = 1.0 / l;
+    return (rhs * inv) * inv;
+  } else {
+    return Eigen::LLT<H>(h).solve(rhs);
+  }
+}
+}  // namespace detail
 
 template <class Sys>
 class BoxDdpT {
@@ -114,8 +135,9 @@ class BoxDdpT {
   // The cost of the plan u along the states x_ (already rolled out).
   double cost_of(const MpcProblemT<Sys>& problem, const double* u_flat,
                  const std::vector<StateFixed>& x) const;
-  // Jacobians and cost derivatives along x_, u; false when one is not finite.
-  bool linearise(const MpcProblemT<Sys>& problem, const double* u);
+  // Jacobians (unless a_, b_ already hold them for x_, u) and cost
+  // derivatives along x_, u; false when one is not finite.
+  bool linearise(const MpcProblemT<Sys>& problem, const double* u, bool have_jacobians);
   // The backward sweep with regularisation mu; false when a Q_uu + mu I is
   // not positive definite. Sets k_, gain_ and the predicted-decrease terms.
   bool backward(const MpcProblemT<Sys>& problem, const double* u, const InputFixed& lo,
@@ -168,11 +190,12 @@ double BoxDdpT<Sys>::forward(const MpcProblemT<Sys>& problem, const double* u, d
 }
 
 template <class Sys>
-bool BoxDdpT<Sys>::linearise(const MpcProblemT<Sys>& problem, const double* u) {
+bool BoxDdpT<Sys>::linearise(const MpcProblemT<Sys>& problem, const double* u,
+                             bool have_jacobians) {
   const Sys& sys = problem.system();
   const double dt = problem.step();
   for (int k = 0; k < n_; ++k) {
-    rk4_step_jacobian(sys, x_[k], knot(u, k), dt, a_[k], b_[k]);
+    if (!have_jacobians) rk4_step_jacobian(sys, x_[k], knot(u, k), dt, a_[k], b_[k]);
     if (!a_[k].allFinite() || !b_[k].allFinite()) return false;
   }
   for (int k = 1; k <= n_; ++k) {
@@ -256,6 +279,13 @@ bool BoxDdpT<Sys>::backward(const MpcProblemT<Sys>& problem, const double* u, co
       StepStateJacobianT<Sys> a2;
       StepInputJacobianT<Sys> b2;
       for (int c = 0; c < kN + kU; ++c) {
+        if (c < kN && dynamics_ignore_state<Sys>(c)) {
+          // The step Jacobians do not depend on this component: the same
+          // doubles at xp as at x_k, so this column is exactly 0 (what the
+          // difference below gives), without the RK4 Jacobian it costs.
+          w.col(c).setZero();
+          continue;
+        }
         StateFixed xp = x_[k];
         InputFixed up = uk;
         double& wc = c < kN ? xp(c) : up(c - kN);
@@ -291,7 +321,7 @@ bool BoxDdpT<Sys>::backward(const MpcProblemT<Sys>& problem, const double* u, co
           rhs.row(j).setZero();
         }
       }
-      gain = -Eigen::LLT<UU>(hf).solve(rhs);
+      gain = -detail::llt_solve(hf, rhs);
       for (int j = 0; j < kU; ++j) {
         if (!qp.free[j]) gain.row(j).setZero();
       }
@@ -318,7 +348,14 @@ BoxDdpResult BoxDdpT<Sys>::solve(MpcProblemT<Sys>& problem, const InputFixed& lo
   const Sys& sys = problem.system();
   const double dt = problem.step();
   x_[0] = problem.initial_state();
-  for (int k = 0; k < n_; ++k) x_[k + 1] = rk4_step<double>(sys, x_[k], knot(u, k), dt);
+  // The first sweep linearises along this rollout: the AD step gives the
+  // states (the same doubles as rk4_step<double>: its value part is that
+  // arithmetic) with the Jacobians, so the heading's sin and cos and the rest
+  // of each stage are computed once, not in a rollout and again in linearise.
+  for (int k = 0; k < n_; ++k) {
+    x_[k + 1] = rk4_step_jacobian(sys, x_[k], knot(u, k), dt, a_[k], b_[k]);
+  }
+  bool have_jacobians = true;  // a_, b_ are along x_ and u
   double cost = cost_of(problem, u, x_);
   result.rollouts = 1;
   result.cost = cost;
@@ -350,7 +387,7 @@ BoxDdpResult BoxDdpT<Sys>::solve(MpcProblemT<Sys>& problem, const InputFixed& lo
       break;
     }
     if (!linearised) {
-      if (!linearise(problem, u)) {
+      if (!linearise(problem, u, have_jacobians)) {
         result.status = BoxDdpStatus::kNonFinite;
         break;
       }
@@ -392,6 +429,7 @@ BoxDdpResult BoxDdpT<Sys>::solve(MpcProblemT<Sys>& problem, const InputFixed& lo
     if (!second_order_ && (alpha < 1.0 || !accepted || ratio < 0.5)) second_order_ = true;
     if (accepted) {
       linearised = false;
+      have_jacobians = false;
       lower();
       // A full step that was predicted to gain at most 10 tolerance * |J| and
       // did so to within 10 % leaves a gap of the order of the model's error,

@@ -1,0 +1,169 @@
+// The state components that dynamics_ignore_state (control/unread_states.hpp)
+// says a system's dynamics do not read: changing one changes no bit of the
+// dynamics, of their AD derivatives, or of the RK4 step Jacobians, so the
+// curvature column box_ddp skips for it is exactly the 0 that its forward
+// difference gives. And the claim is not vacuous: changing a component that
+// is read changes the Jacobians (a wrong claim would fail here).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "hocbf/control/rk4.hpp"
+#include "hocbf/control/unread_states.hpp"
+
+namespace hocbf::control {
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+template <class M>
+bool same_bits(const M& a, const M& b) {
+  for (int i = 0; i < a.size(); ++i) {
+    if (!same_bits(a.data()[i], b.data()[i])) return false;
+  }
+  return true;
+}
+
+template <class Sys>
+struct Probe {
+  typename Sys::template StateT<double> x;
+  typename Sys::template InputT<double> u;
+};
+
+template <class Sys>
+Probe<Sys> random_probe(std::mt19937& rng, double state_scale, double input_scale) {
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  Probe<Sys> p;
+  for (int i = 0; i < Sys::kStateDim; ++i) p.x(i) = state_scale * r(rng);
+  for (int j = 0; j < Sys::kInputDim; ++j) p.u(j) = input_scale * r(rng);
+  return p;
+}
+
+// The step Jacobians at x and at x with component c moved by `delta`, and
+// the forward-difference curvature column box_ddp would compute for c.
+template <class Sys>
+struct Moved {
+  bool jacobians_equal = false;
+  bool column_zero = false;
+};
+
+template <class Sys>
+Moved<Sys> move_component(const Sys& sys, const Probe<Sys>& p, int c, double delta,
+                          const typename Sys::template StateT<double>& lambda) {
+  constexpr double dt = 0.1;
+  StepStateJacobianT<Sys> a, a2;
+  StepInputJacobianT<Sys> b, b2;
+  rk4_step_jacobian(sys, p.x, p.u, dt, a, b);
+  auto xp = p.x;
+  const double before = xp(c);
+  xp(c) += delta;
+  const double actual = xp(c) - before;
+  rk4_step_jacobian(sys, xp, p.u, dt, a2, b2);
+  Moved<Sys> out;
+  out.jacobians_equal = same_bits(a, a2) && same_bits(b, b2);
+  // box_ddp's column: (A2' lambda - A' lambda) / actual, and the same for B.
+  const auto col_x = ((a2.transpose() * lambda - a.transpose() * lambda) / actual).eval();
+  const auto col_u = ((b2.transpose() * lambda - b.transpose() * lambda) / actual).eval();
+  out.column_zero = true;
+  for (int i = 0; i < col_x.size(); ++i)
+    out.column_zero = out.column_zero && same_bits(col_x(i), 0.0);
+  for (int i = 0; i < col_u.size(); ++i)
+    out.column_zero = out.column_zero && same_bits(col_u(i), 0.0);
+  return out;
+}
+
+template <class Sys>
+void check_system(const Sys& sys, double state_scale, double input_scale) {
+  using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, Sys::kStateDim + Sys::kInputDim, 1>>;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  int ignored = 0, read_changed = 0, read = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Probe<Sys> p = random_probe<Sys>(rng, state_scale, input_scale);
+    typename Sys::template StateT<double> lambda;
+    for (int i = 0; i < Sys::kStateDim; ++i) lambda(i) = r(rng);
+    for (int c = 0; c < Sys::kStateDim; ++c) {
+      const double delta = 1e-7 * (1.0 + std::abs(p.x(c))) * (trial % 3 == 0 ? 1e6 : 1.0);
+      const Moved<Sys> m = move_component(sys, p, c, delta, lambda);
+      if (dynamics_ignore_state<Sys>(c)) {
+        ++ignored;
+        EXPECT_TRUE(m.jacobians_equal) << Sys::kType << " component " << c;
+        EXPECT_TRUE(m.column_zero) << Sys::kType << " component " << c;
+        // The dynamics themselves, in doubles and in AD.
+        auto xp = p.x;
+        xp(c) += delta;
+        EXPECT_TRUE(same_bits(sys.template dynamics<double>(p.x, p.u),
+                              sys.template dynamics<double>(xp, p.u)));
+        typename Sys::template StateT<Ad> xa, xpa;
+        typename Sys::template InputT<Ad> ua;
+        constexpr int kVars = Sys::kStateDim + Sys::kInputDim;
+        for (int i = 0; i < Sys::kStateDim; ++i) {
+          xa(i) = Ad(p.x(i), kVars, i);
+          xpa(i) = Ad(xp(i), kVars, i);
+        }
+        for (int j = 0; j < Sys::kInputDim; ++j) ua(j) = Ad(p.u(j), kVars, Sys::kStateDim + j);
+        const auto fa = sys.template dynamics<Ad>(xa, ua);
+        const auto fpa = sys.template dynamics<Ad>(xpa, ua);
+        for (int i = 0; i < Sys::kStateDim; ++i) {
+          EXPECT_TRUE(same_bits(fa(i).value(), fpa(i).value()));
+          EXPECT_TRUE(same_bits(fa(i).derivatives(), fpa(i).derivatives()));
+        }
+      } else {
+        ++read;
+        read_changed += !m.jacobians_equal;
+      }
+    }
+  }
+  EXPECT_GT(ignored, 0) << Sys::kType;
+  // Every read component moves the Jacobians somewhere (the test would see a
+  // wrong claim), except where the dynamics are linear in it.
+  EXPECT_GT(read_changed, 0) << Sys::kType;
+  EXPECT_GT(read, 0) << Sys::kType;
+}
+
+TEST(UnreadStates, UnicyclePositionChangesNoBitOfTheStepJacobians) {
+  check_system(model::Unicycle{}, 5.0, 2.0);
+}
+
+TEST(UnreadStates, DubinsCarPositionChangesNoBitOfTheStepJacobians) {
+  check_system(model::DubinsCar(std::vector<double>{1.3}), 5.0, 3.0);
+}
+
+TEST(UnreadStates, AccPositionAndGapChangeNoBitOfTheStepJacobians) {
+  // speeds of 0..40 m/s, forces of a few kN
+  check_system(model::AdaptiveCruise{}, 40.0, 4000.0);
+}
+
+TEST(UnreadStates, DoubleIntegratorPositionChangesNoBitOfTheStepJacobians) {
+  // Linear dynamics: the Jacobians do not depend on any component, so only
+  // the ignored ones are checked (read_changed would be 0).
+  const model::DoubleIntegrator sys{};
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Probe<model::DoubleIntegrator> p = random_probe<model::DoubleIntegrator>(rng, 5.0, 2.0);
+    const Eigen::Vector4d lambda = Eigen::Vector4d::Random();
+    for (int c = 0; c < 4; ++c) {
+      if (!dynamics_ignore_state<model::DoubleIntegrator>(c)) continue;
+      const Moved<model::DoubleIntegrator> m = move_component(sys, p, c, 1e-3, lambda);
+      EXPECT_TRUE(m.jacobians_equal && m.column_zero) << "component " << c;
+    }
+  }
+}
+
+TEST(UnreadStates, AClaimOnAReadComponentIsCaught) {
+  // The Dubins car's heading is read: moving it changes the Jacobians, which
+  // is what check_system would report for a wrong entry.
+  const model::DubinsCar sys(std::vector<double>{1.0});
+  std::mt19937 rng(3);
+  const Probe<model::DubinsCar> p = random_probe<model::DubinsCar>(rng, 5.0, 3.0);
+  const Moved<model::DubinsCar> m =
+      move_component(sys, p, 2, 1e-7, Eigen::Vector3d(0.3, -0.7, 0.2));
+  EXPECT_FALSE(m.jacobians_equal);
+  EXPECT_FALSE(m.column_zero);
+  EXPECT_FALSE(dynamics_ignore_state<model::DubinsCar>(2));
+}
+
+}  // namespace
+}  // namespace hocbf::control

@@ -6,6 +6,7 @@
 // is read changes the Jacobians (a wrong claim would fail here).
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cstring>
 #include <random>
 #include <unsupported/Eigen/AutoDiff>

@@ -166,5 +166,55 @@ TEST(UnreadStates, AClaimOnAReadComponentIsCaught) {
   EXPECT_FALSE(dynamics_ignore_state<model::DubinsCar>(2));
 }
 
+// RK4 with all four evaluations, as rk4_step was before it reused k2 for k3.
+template <class S, class Sys>
+typename Sys::template StateT<S> rk4_four_evaluations(const Sys& sys,
+                                                      const typename Sys::template StateT<S>& x,
+                                                      const typename Sys::template InputT<S>& u,
+                                                      double dt) {
+  using StateS = typename Sys::template StateT<S>;
+  const StateS k1 = sys.template dynamics<S>(x, u);
+  const StateS x2 = x + k1 * (0.5 * dt);
+  const StateS k2 = sys.template dynamics<S>(x2, u);
+  const StateS x3 = x + k2 * (0.5 * dt);
+  const StateS k3 = sys.template dynamics<S>(x3, u);
+  const StateS x4 = x + k3 * dt;
+  const StateS k4 = sys.template dynamics<S>(x4, u);
+  return x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+}
+
+// rk4_step (which skips k3 where it equals k2) against the four evaluations:
+// the same doubles, states and AD Jacobians, on every shipped system.
+template <class Sys>
+void check_rk4_skip(const Sys& sys, double state_scale, double input_scale) {
+  constexpr int kN = Sys::kStateDim, kU = Sys::kInputDim;
+  using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, kN + kU, 1>>;
+  std::mt19937 rng(29);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Probe<Sys> p = random_probe<Sys>(rng, state_scale, input_scale);
+    const double dt = trial % 2 == 0 ? 0.1 : 0.02;
+    EXPECT_TRUE(same_bits(rk4_step<double>(sys, p.x, p.u, dt),
+                          rk4_four_evaluations<double>(sys, p.x, p.u, dt)))
+        << Sys::kType;
+    typename Sys::template StateT<Ad> xa;
+    typename Sys::template InputT<Ad> ua;
+    for (int i = 0; i < kN; ++i) xa(i) = Ad(p.x(i), kN + kU, i);
+    for (int j = 0; j < kU; ++j) ua(j) = Ad(p.u(j), kN + kU, kN + j);
+    const auto fast = rk4_step<Ad>(sys, xa, ua, dt);
+    const auto four = rk4_four_evaluations<Ad>(sys, xa, ua, dt);
+    for (int i = 0; i < kN; ++i) {
+      EXPECT_TRUE(same_bits(fast(i).value(), four(i).value())) << Sys::kType;
+      EXPECT_TRUE(same_bits(fast(i).derivatives(), four(i).derivatives())) << Sys::kType;
+    }
+  }
+}
+
+TEST(UnreadStates, Rk4ReusingK2IsTheFourEvaluationStepBitForBit) {
+  check_rk4_skip(model::Unicycle{}, 10.0, 3.0);
+  check_rk4_skip(model::DoubleIntegrator{}, 10.0, 3.0);
+  check_rk4_skip(model::DubinsCar(std::vector<double>{1.2}), 10.0, 3.0);
+  check_rk4_skip(model::AdaptiveCruise{}, 40.0, 5000.0);
+}
+
 }  // namespace
 }  // namespace hocbf::control

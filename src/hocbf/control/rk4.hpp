@@ -5,8 +5,11 @@
 // differentiated by forward automatic differentiation with a fixed-size
 // derivative vector (no heap allocation).
 #include <Eigen/Core>
+#include <cstdint>
+#include <cstring>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "hocbf/control/unread_states.hpp"
 #include "hocbf/model/unicycle.hpp"
 #include "hocbf/types.hpp"
 
@@ -20,6 +23,31 @@ using StepInputJacobianT = Eigen::Matrix<double, Sys::kStateDim, Sys::kInputDim>
 using StepStateJacobian = StepStateJacobianT<model::Unicycle>;
 using StepInputJacobian = StepInputJacobianT<model::Unicycle>;
 
+namespace detail {
+inline bool same_bits(double a, double b) {
+  std::uint64_t ia, ib;
+  std::memcpy(&ia, &a, sizeof a);
+  std::memcpy(&ib, &b, sizeof b);
+  return ia == ib;
+}
+template <class D>
+bool same_bits(const Eigen::AutoDiffScalar<D>& a, const Eigen::AutoDiffScalar<D>& b) {
+  if (!same_bits(a.value(), b.value())) return false;
+  for (int i = 0; i < a.derivatives().size(); ++i) {
+    if (!same_bits(a.derivatives()(i), b.derivatives()(i))) return false;
+  }
+  return true;
+}
+/// k1 and k2 agree, bit for bit, on every component the dynamics read.
+template <class Sys, class StateS>
+bool same_where_read(const StateS& k1, const StateS& k2) {
+  for (int i = 0; i < Sys::kStateDim; ++i) {
+    if (!dynamics_ignore_state<Sys>(i) && !same_bits(k1(i), k2(i))) return false;
+  }
+  return true;
+}
+}  // namespace detail
+
 /// x(t + dt) from x(t) under constant u, by one RK4 step of SYS.
 template <class S, class Sys>
 typename Sys::template StateT<S> rk4_step(const Sys& sys, const typename Sys::template StateT<S>& x,
@@ -29,7 +57,14 @@ typename Sys::template StateT<S> rk4_step(const Sys& sys, const typename Sys::te
   const StateS x2 = x + k1 * (0.5 * dt);
   const StateS k2 = sys.template dynamics<S>(x2, u);
   const StateS x3 = x + k2 * (0.5 * dt);
-  const StateS k3 = sys.template dynamics<S>(x3, u);
+  // x3 = x + k2 dt/2 and x2 = x + k1 dt/2 agree wherever k1 and k2 do; where
+  // that covers every component the dynamics read, k3 = f(x3) is f(x2) = k2,
+  // the same doubles, without evaluating it. That holds for every shipped
+  // system but acc: their dynamics read only components whose rates are
+  // inputs or constants (the heading, the speed), the same at x and at x2.
+  // (It saves one of the four evaluations, and one sin/cos of the heading.)
+  const StateS k3 =
+      detail::same_where_read<Sys>(k1, k2) ? k2 : StateS(sys.template dynamics<S>(x3, u));
   const StateS x4 = x + k3 * dt;
   const StateS k4 = sys.template dynamics<S>(x4, u);
   return x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);

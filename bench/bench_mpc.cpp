@@ -167,7 +167,7 @@ void in_the_loop(benchmark::State& state, const char* file, const char* algorith
   solve_us.reserve(1 << 16);
   solve_cpu_us.reserve(1 << 16);
   std::size_t k = 0;
-  long fallbacks = 0;
+  long fallbacks = 0, evaluations = 0;
   for (auto _ : state) {
     if (k == rows.size() || k == 0) {
       mpc->reset();
@@ -184,11 +184,15 @@ void in_the_loop(benchmark::State& state, const char* file, const char* algorith
     state.SetIterationTime(seconds);
     solve_us.push_back(1e6 * seconds);
     fallbacks += out.status == hocbf::control::ControllerStatus::kFallback;
+    evaluations += out.iterations;
   }
   state.counters["median_us"] = percentile(solve_us, 0.5);
   state.counters["p99_us"] = percentile(solve_us, 0.99);
   state.counters["median_cpu_us"] = percentile(solve_cpu_us, 0.5);
   state.counters["p99_cpu_us"] = percentile(solve_cpu_us, 0.99);
+  // box_ddp: rollouts per solve; NLopt: cost and gradient evaluations
+  state.counters["evals_per_solve"] =
+      static_cast<double>(evaluations) / static_cast<double>(solve_us.size());
   state.counters["fallback_fraction"] =
       static_cast<double>(fallbacks) / static_cast<double>(solve_us.size());
 }

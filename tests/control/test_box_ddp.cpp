@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "hocbf/control/box_ddp.hpp"
-#include "hocbf/model/adaptive_cruise.hpp"
 #include "hocbf/model/double_integrator.hpp"
 #include "hocbf/model/dubins_car.hpp"
 #include "hocbf/model/unicycle.hpp"
@@ -141,36 +140,6 @@ TEST(BoxDdp, ReportsLimitsAndNonFiniteData) {
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
-
-// box_ddp rolls its guess out with the AD step (rk4_step_jacobian) to get the
-// first sweep's Jacobians with the states: its states must be the double
-// step's, bit for bit.
-template <class Sys>
-void check_jacobian_step_value(const Sys& sys, double state_scale, double input_scale) {
-  std::mt19937 rng(17);
-  std::uniform_real_distribution<double> r(-1.0, 1.0);
-  for (int trial = 0; trial < 2000; ++trial) {
-    typename Sys::template StateT<double> x;
-    typename Sys::template InputT<double> u;
-    for (int i = 0; i < Sys::kStateDim; ++i) x(i) = state_scale * r(rng);
-    for (int j = 0; j < Sys::kInputDim; ++j) u(j) = input_scale * r(rng);
-    const double dt = trial % 2 == 0 ? 0.1 : 0.037;
-    StepStateJacobianT<Sys> a;
-    StepInputJacobianT<Sys> b;
-    const auto with_jacobians = rk4_step_jacobian(sys, x, u, dt, a, b);
-    const auto plain = rk4_step<double>(sys, x, u, dt);
-    for (int i = 0; i < Sys::kStateDim; ++i) {
-      ASSERT_TRUE(same_bits(with_jacobians(i), plain(i))) << Sys::kType << " trial " << trial;
-    }
-  }
-}
-
-TEST(BoxDdp, JacobianStepStatesAreTheDoubleStepsBitForBit) {
-  check_jacobian_step_value(model::Unicycle{}, 10.0, 3.0);
-  check_jacobian_step_value(model::DoubleIntegrator{}, 10.0, 3.0);
-  check_jacobian_step_value(model::DubinsCar(std::vector<double>{1.2}), 10.0, 3.0);
-  check_jacobian_step_value(model::AdaptiveCruise{}, 40.0, 5000.0);
-}
 
 // The feedback solve of one input, written out (detail::llt_solve), against
 // Eigen's LLT, bit for bit: positive, zero and negative pivots, scaled rows.

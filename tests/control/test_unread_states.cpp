@@ -1,9 +1,13 @@
-// The state components that dynamics_ignore_state (control/unread_states.hpp)
-// says a system's dynamics do not read: changing one changes no bit of the
-// dynamics, of their AD derivatives, or of the RK4 step Jacobians, so the
-// curvature column box_ddp skips for it is exactly the 0 that its forward
-// difference gives. And the claim is not vacuous: changing a component that
-// is read changes the Jacobians (a wrong claim would fail here).
+// The bit-for-bit claims box_ddp and rk4_step rely on to skip work:
+// - the state components that dynamics_ignore_state (control/unread_states.hpp)
+//   says a system's dynamics do not read change no bit of the dynamics, of
+//   their AD derivatives, or of the RK4 step Jacobians, so the curvature
+//   column box_ddp skips for each is exactly the 0 its forward difference
+//   gives; and the claim is not vacuous (a read component changes them);
+// - rk4_step, which takes k3 = k2 where it can prove them equal, is the
+//   four-evaluation RK4 step;
+// - the AD step's states (box_ddp's first rollout) are the double step's.
+// One file, so that the AD RK4 steps of the four systems are compiled once.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -214,6 +218,36 @@ TEST(UnreadStates, Rk4ReusingK2IsTheFourEvaluationStepBitForBit) {
   check_rk4_skip(model::DoubleIntegrator{}, 10.0, 3.0);
   check_rk4_skip(model::DubinsCar(std::vector<double>{1.2}), 10.0, 3.0);
   check_rk4_skip(model::AdaptiveCruise{}, 40.0, 5000.0);
+}
+
+// box_ddp rolls its guess out with the AD step (rk4_step_jacobian) to get the
+// first sweep's Jacobians with the states: its states must be the double
+// step's, bit for bit.
+template <class Sys>
+void check_jacobian_step_value(const Sys& sys, double state_scale, double input_scale) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    typename Sys::template StateT<double> x;
+    typename Sys::template InputT<double> u;
+    for (int i = 0; i < Sys::kStateDim; ++i) x(i) = state_scale * r(rng);
+    for (int j = 0; j < Sys::kInputDim; ++j) u(j) = input_scale * r(rng);
+    const double dt = trial % 2 == 0 ? 0.1 : 0.037;
+    StepStateJacobianT<Sys> a;
+    StepInputJacobianT<Sys> b;
+    const auto with_jacobians = rk4_step_jacobian(sys, x, u, dt, a, b);
+    const auto plain = rk4_step<double>(sys, x, u, dt);
+    for (int i = 0; i < Sys::kStateDim; ++i) {
+      ASSERT_TRUE(same_bits(with_jacobians(i), plain(i))) << Sys::kType << " trial " << trial;
+    }
+  }
+}
+
+TEST(BoxDdp, JacobianStepStatesAreTheDoubleStepsBitForBit) {
+  check_jacobian_step_value(model::Unicycle{}, 10.0, 3.0);
+  check_jacobian_step_value(model::DoubleIntegrator{}, 10.0, 3.0);
+  check_jacobian_step_value(model::DubinsCar(std::vector<double>{1.2}), 10.0, 3.0);
+  check_jacobian_step_value(model::AdaptiveCruise{}, 40.0, 5000.0);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -137,6 +138,30 @@ TEST(BoxDdp, ReportsLimitsAndNonFiniteData) {
   r = ddp.solve(problem, s.lo, s.hi, u.data(), settings);
   EXPECT_EQ(r.status, BoxDdpStatus::kNonFinite);
   for (const double v : u) EXPECT_EQ(v, 0.0) << "the plan is left as it was";
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// The feedback solve of one input, written out (detail::llt_solve), against
+// Eigen's LLT, bit for bit: positive, zero and negative pivots, scaled rows.
+TEST(BoxDdp, OneInputFeedbackSolveIsEigensLltBitForBit) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> r(-3.0, 3.0);
+  using H = Eigen::Matrix<double, 1, 1>;
+  using R = Eigen::Matrix<double, 1, 4>;
+  for (int trial = 0; trial < 100000; ++trial) {
+    H h;
+    h(0, 0) = trial % 97 == 0 ? -std::abs(r(rng)) : std::exp(3.0 * r(rng));
+    if (trial % 1001 == 0) h(0, 0) = 0.0;
+    R rhs;
+    for (int j = 0; j < 4; ++j) rhs(j) = r(rng) * std::exp(5.0 * r(rng));
+    const R eigen = Eigen::LLT<H>(h).solve(rhs);
+    const R ours = detail::llt_solve(h, rhs);
+    for (int j = 0; j < 4; ++j) {
+      ASSERT_TRUE(same_bits(eigen(j), ours(j)) || (std::isnan(eigen(j)) && std::isnan(ours(j))))
+          << "h " << h(0, 0) << " rhs " << rhs(j);
+    }
+  }
 }
 
 }  // namespace

@@ -21,12 +21,12 @@
 namespace hocbf::control {
 namespace {
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+bool identical_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
 template <class M>
-bool same_bits(const M& a, const M& b) {
+bool identical_bits(const M& a, const M& b) {
   for (int i = 0; i < a.size(); ++i) {
-    if (!same_bits(a.data()[i], b.data()[i])) return false;
+    if (!identical_bits(a.data()[i], b.data()[i])) return false;
   }
   return true;
 }
@@ -67,15 +67,15 @@ Moved<Sys> move_component(const Sys& sys, const Probe<Sys>& p, int c, double del
   const double actual = xp(c) - before;
   rk4_step_jacobian(sys, xp, p.u, dt, a2, b2);
   Moved<Sys> out;
-  out.jacobians_equal = same_bits(a, a2) && same_bits(b, b2);
+  out.jacobians_equal = identical_bits(a, a2) && identical_bits(b, b2);
   // box_ddp's column: (A2' lambda - A' lambda) / actual, and the same for B.
   const auto col_x = ((a2.transpose() * lambda - a.transpose() * lambda) / actual).eval();
   const auto col_u = ((b2.transpose() * lambda - b.transpose() * lambda) / actual).eval();
   out.column_zero = true;
   for (int i = 0; i < col_x.size(); ++i)
-    out.column_zero = out.column_zero && same_bits(col_x(i), 0.0);
+    out.column_zero = out.column_zero && identical_bits(col_x(i), 0.0);
   for (int i = 0; i < col_u.size(); ++i)
-    out.column_zero = out.column_zero && same_bits(col_u(i), 0.0);
+    out.column_zero = out.column_zero && identical_bits(col_u(i), 0.0);
   return out;
 }
 
@@ -99,7 +99,7 @@ void check_system(const Sys& sys, double state_scale, double input_scale) {
         // The dynamics themselves, in doubles and in AD.
         auto xp = p.x;
         xp(c) += delta;
-        EXPECT_TRUE(same_bits(sys.template dynamics<double>(p.x, p.u),
+        EXPECT_TRUE(identical_bits(sys.template dynamics<double>(p.x, p.u),
                               sys.template dynamics<double>(xp, p.u)));
         typename Sys::template StateT<Ad> xa, xpa;
         typename Sys::template InputT<Ad> ua;
@@ -112,8 +112,8 @@ void check_system(const Sys& sys, double state_scale, double input_scale) {
         const auto fa = sys.template dynamics<Ad>(xa, ua);
         const auto fpa = sys.template dynamics<Ad>(xpa, ua);
         for (int i = 0; i < Sys::kStateDim; ++i) {
-          EXPECT_TRUE(same_bits(fa(i).value(), fpa(i).value()));
-          EXPECT_TRUE(same_bits(fa(i).derivatives(), fpa(i).derivatives()));
+          EXPECT_TRUE(identical_bits(fa(i).value(), fpa(i).value()));
+          EXPECT_TRUE(identical_bits(fa(i).derivatives(), fpa(i).derivatives()));
         }
       } else {
         ++read;
@@ -197,7 +197,7 @@ void check_rk4_skip(const Sys& sys, double state_scale, double input_scale) {
   for (int trial = 0; trial < 500; ++trial) {
     const Probe<Sys> p = random_probe<Sys>(rng, state_scale, input_scale);
     const double dt = trial % 2 == 0 ? 0.1 : 0.02;
-    EXPECT_TRUE(same_bits(rk4_step<double>(sys, p.x, p.u, dt),
+    EXPECT_TRUE(identical_bits(rk4_step<double>(sys, p.x, p.u, dt),
                           rk4_four_evaluations<double>(sys, p.x, p.u, dt)))
         << Sys::kType;
     typename Sys::template StateT<Ad> xa;
@@ -207,8 +207,8 @@ void check_rk4_skip(const Sys& sys, double state_scale, double input_scale) {
     const auto fast = rk4_step<Ad>(sys, xa, ua, dt);
     const auto four = rk4_four_evaluations<Ad>(sys, xa, ua, dt);
     for (int i = 0; i < kN; ++i) {
-      EXPECT_TRUE(same_bits(fast(i).value(), four(i).value())) << Sys::kType;
-      EXPECT_TRUE(same_bits(fast(i).derivatives(), four(i).derivatives())) << Sys::kType;
+      EXPECT_TRUE(identical_bits(fast(i).value(), four(i).value())) << Sys::kType;
+      EXPECT_TRUE(identical_bits(fast(i).derivatives(), four(i).derivatives())) << Sys::kType;
     }
   }
 }
@@ -238,7 +238,7 @@ void check_jacobian_step_value(const Sys& sys, double state_scale, double input_
     const auto with_jacobians = rk4_step_jacobian(sys, x, u, dt, a, b);
     const auto plain = rk4_step<double>(sys, x, u, dt);
     for (int i = 0; i < Sys::kStateDim; ++i) {
-      ASSERT_TRUE(same_bits(with_jacobians(i), plain(i))) << Sys::kType << " trial " << trial;
+      ASSERT_TRUE(identical_bits(with_jacobians(i), plain(i))) << Sys::kType << " trial " << trial;
     }
   }
 }

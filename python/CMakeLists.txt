@@ -4,7 +4,7 @@
 # `pip install --no-build-isolation .` builds it through setup.py.
 # One translation unit a concern, so that pybind11's templates do not all
 # land in one file: the module and errors, scenario and run, the safety
-# filter, sweep and bound map.
+# filter, sweep and bound map, the estimator and sensors.
 if(HOCBF_SANITIZE OR HOCBF_BUILD_FUZZ)
   # An extension module under ASan would need libasan preloaded into Python.
   message(STATUS "Python module hocbf: not built (sanitizer or fuzz build)")
@@ -36,7 +36,8 @@ pybind11_add_module(hocbf_python MODULE NO_EXTRAS
   hocbf_module.cpp
   scenario_run.cpp
   safety_filter.cpp
-  sweep_bound_map.cpp)
+  sweep_bound_map.cpp
+  estimator.cpp)
 set_target_properties(hocbf_python PROPERTIES
   OUTPUT_NAME hocbf
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python

@@ -26,5 +26,6 @@ void bind_errors(py::module_& m);
 void bind_scenario_and_run(py::module_& m);
 void bind_safety_filter(py::module_& m);
 void bind_sweep_and_bound_map(py::module_& m);
+void bind_estimator(py::module_& m);
 
 }  // namespace hocbf::python

@@ -1,7 +1,7 @@
 // The Python module `hocbf` (docs/python.md): its entry point, the version,
 // and how the library's errors become Python exceptions. The bindings
-// themselves are in scenario_run.cpp, safety_filter.cpp and
-// sweep_bound_map.cpp.
+// themselves are in scenario_run.cpp, safety_filter.cpp,
+// sweep_bound_map.cpp and estimator.cpp.
 #include <Python.h>
 
 #include <chrono>
@@ -162,4 +162,5 @@ PYBIND11_MODULE(hocbf, m) {
   hp::bind_scenario_and_run(m);
   hp::bind_safety_filter(m);
   hp::bind_sweep_and_bound_map(m);
+  hp::bind_estimator(m);
 }

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "array_arguments.hpp"
 #include "bindings.hpp"
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/systems/system_registry.hpp"
@@ -18,8 +19,6 @@
 
 namespace hocbf::python {
 namespace {
-
-using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 // The status codes of f.batch's info["status"], in hocbf.FILTER_STATUS order.
 int status_code(filter::FilterStatus s) {
@@ -52,41 +51,6 @@ std::string join(const std::vector<model::VariableInfo>& vars) {
   std::string out;
   for (const auto& v : vars) out += (out.empty() ? "" : ", ") + v.name;
   return out;
-}
-
-std::string shape_text(const py::array& a) {
-  std::string out = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i) {
-    out += std::to_string(a.shape(i)) + (a.ndim() == 1 || i + 1 < a.ndim() ? "," : "");
-    if (i + 1 < a.ndim()) out += " ";
-  }
-  return out + ")";
-}
-
-// VALUE as a C-contiguous float64 array of real numbers: TypeError for what
-// is not numbers (strings, objects, complex), ValueError for the wrong shape,
-// naming the shape expected (ROWS < 0: one vector of COLS; else ROWS x COLS
-// with ROWS free when ROWS == 0... given by the caller's text).
-Doubles numbers(const py::handle& value, const char* name, int ndim, py::ssize_t cols,
-                const std::string& expected, const std::string& components) {
-  py::array a = py::array::ensure(value);
-  if (!a) {
-    PyErr_Clear();
-    throw py::type_error(
-        std::string(name) + ": a " + std::string(py::str(value.get_type().attr("__name__"))) +
-        " is not an array of numbers (expected shape " + expected + ": " + components + ")");
-  }
-  const char kind = a.dtype().kind();
-  if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b') {
-    throw py::type_error(std::string(name) + ": dtype " + std::string(py::str(a.dtype())) +
-                         " is not real numbers (expected shape " + expected + ": " + components +
-                         ")");
-  }
-  if (a.ndim() != ndim || a.shape(ndim - 1) != cols) {
-    throw py::value_error(std::string(name) + ": shape " + shape_text(a) + ", expected " +
-                          expected + " (" + components + ")");
-  }
-  return Doubles::ensure(a);
 }
 
 class PySafetyFilter {

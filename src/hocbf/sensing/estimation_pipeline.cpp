@@ -8,18 +8,8 @@
 
 #include "hocbf/errors.hpp"
 #include "hocbf/sensing/chi_squared.hpp"
-#include "hocbf/sensing/random.hpp"
 
 namespace hocbf::sensing {
-namespace {
-
-// The noise and the initial error draw from their own streams, so that the
-// error model's sequence (seeded with sensing.seed itself) is the same with
-// or without them.
-constexpr std::uint64_t kNoiseStream = 0x6e6f697365000001ULL;
-constexpr std::uint64_t kPriorStream = 0x7072696f72000002ULL;
-
-}  // namespace
 
 EstimationPipeline::EstimationPipeline(const model::System& system, EstimationSetup setup)
     : system_(system), setup_(std::move(setup)) {
@@ -36,17 +26,7 @@ EstimationPipeline::EstimationPipeline(const model::System& system, EstimationSe
     attack_ = std::make_unique<StealthyAttack>(setup_.sensing.attack, *measurements_,
                                                setup_.estimator.false_alarm_rate);
   }
-  prior_mean_ = setup_.initial_state;
-  const auto& mean = setup_.estimator.initial_mean;
-  for (int i = 0; i < n && i < static_cast<int>(mean.size()); ++i) {
-    prior_mean_(i) = mean[static_cast<std::size_t>(i)];
-  }
-  prior_covariance_ = StateMatrix::Zero(n, n);
-  const auto& sd = setup_.estimator.initial_std;
-  for (int i = 0; i < n; ++i) {
-    const double s = i < static_cast<int>(sd.size()) ? sd[static_cast<std::size_t>(i)] : 0.1;
-    prior_covariance_(i, i) = s * s;
-  }
+  readings_ = std::make_unique<SensorReadings>(*error_, *measurements_, setup_.sensing.seed);
 }
 
 EstimationPipeline::~EstimationPipeline() = default;
@@ -54,15 +34,9 @@ EstimationPipeline::~EstimationPipeline() = default;
 void EstimationPipeline::reset() {
   error_->reset();
   if (!active()) return;
-  noise_engine_.seed(setup_.sensing.seed ^ kNoiseStream);
-  StateVector mean = prior_mean_;
-  if (setup_.estimator.draw_initial_error) {
-    std::mt19937_64 prior_engine(setup_.sensing.seed ^ kPriorStream);
-    for (int i = 0; i < mean.size(); ++i) {
-      mean(i) += std::sqrt(prior_covariance_(i, i)) * standard_normal(prior_engine);
-    }
-  }
-  estimator_->reset(mean, prior_covariance_);
+  readings_->reset();
+  const Prior prior = run_prior(setup_.estimator, setup_.initial_state, setup_.sensing.seed);
+  estimator_->reset(prior.mean, prior.covariance);
 }
 
 const EstimationStep& EstimationPipeline::step(int k, double t, const StateVector& x,
@@ -79,25 +53,15 @@ const EstimationStep& EstimationPipeline::step(int k, double t, const StateVecto
   out_.attack_bias = 0.0;
   const int m = measurements_->due_dim(k);
   if (m > 0) {
-    // The sensors read the state as the error model corrupts it, plus noise.
-    const StateVector corrupted = error_->measure(x);
-    measurements_->evaluate(k, corrupted, z_);
-    measurements_->noise_std(k, sd_);
-    for (int r = 0; r < m; ++r) z_(r) += sd_(r) * standard_normal(noise_engine_);
+    readings_->read(k, x, z_);
     estimator_->predict_measurement(k, t);
-    measurements_->angle_mask(k, angles_);
-    const MeasurementVector& z_pred = estimator_->predicted_measurement();
-    r_.resize(m);
-    for (int r = 0; r < m; ++r) {
-      const double d = z_(r) - z_pred(r);
-      r_(r) = angles_(r) != 0.0 ? wrap_angle(d) : d;
-    }
+    estimator_->residual(z_, r_);
     const auto& factor = estimator_->innovation_factor();
     if (attack_) {
       out_.attack_bias = attack_->bias(k, t, r_, factor, bias_);
       r_ += bias_;
     }
-    out_.nis = factor.matrixL().solve(r_).squaredNorm();
+    out_.nis = estimator_->normalised_innovation_squared(r_);
     out_.dof = m;
     out_.alarm = out_.nis > threshold(m);
     out_.measured = true;

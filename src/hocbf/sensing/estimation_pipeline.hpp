@@ -23,6 +23,7 @@
 #include "hocbf/sensing/measurement_model.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/sensing/sensing_settings.hpp"
+#include "hocbf/sensing/sensor_readings.hpp"
 #include "hocbf/sensing/stealthy_attack.hpp"
 
 namespace hocbf::sensing {
@@ -83,11 +84,9 @@ class EstimationPipeline {
   std::unique_ptr<Estimator> estimator_;
   std::unique_ptr<StealthyAttack> attack_;
   std::array<double, kMaxMeasurementDim + 1> thresholds_{};
-  std::mt19937_64 noise_engine_;
-  StateVector prior_mean_;
-  StateMatrix prior_covariance_;
+  std::unique_ptr<SensorReadings> readings_;
   EstimationStep out_;
-  MeasurementVector z_, sd_, r_, bias_, angles_;
+  MeasurementVector z_, r_, bias_;
 };
 
 }  // namespace hocbf::sensing

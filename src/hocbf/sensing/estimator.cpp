@@ -1,13 +1,24 @@
 #include "hocbf/sensing/estimator.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <random>
 #include <stdexcept>
 
 #include "hocbf/errors.hpp"
 #include "hocbf/sensing/extended_kalman_filter.hpp"
+#include "hocbf/sensing/random.hpp"
 #include "hocbf/sensing/unscented_kalman_filter.hpp"
 
 namespace hocbf::sensing {
+namespace {
+
+// The prior's error draws from a stream of its own (the seed xor a
+// constant), so that the error model's sequence, seeded with sensing.seed
+// itself, is the same with or without it.
+constexpr std::uint64_t kPriorStream = 0x7072696f72000002ULL;
+
+}  // namespace
 
 Estimator::Estimator(const model::System& system, const MeasurementModel& measurements,
                      const EstimatorSettings& settings, const char* name)
@@ -28,6 +39,19 @@ void Estimator::reset(const StateVector& mean, const StateMatrix& covariance) {
   x_ = mean;
   p_ = covariance;
   step_ = -1;
+}
+
+void Estimator::residual(const MeasurementVector& z, MeasurementVector& residual) const {
+  const Eigen::Index m = z.size();
+  residual.resize(m);
+  for (Eigen::Index r = 0; r < m; ++r) {
+    const double d = z(r) - z_pred_(r);
+    residual(r) = angles_(r) != 0.0 ? wrap_angle(d) : d;
+  }
+}
+
+double Estimator::normalised_innovation_squared(const MeasurementVector& residual) const {
+  return s_factor_.matrixL().solve(residual).squaredNorm();
 }
 
 void Estimator::fail(const std::string& what, double t) const {
@@ -73,6 +97,28 @@ std::unique_ptr<Estimator> make_estimator(const model::System& system,
       break;
   }
   throw std::invalid_argument("make_estimator: estimator.type none has no estimator");
+}
+
+Prior run_prior(const EstimatorSettings& settings, const StateVector& initial_state,
+                std::uint64_t seed) {
+  const int n = static_cast<int>(initial_state.size());
+  Prior prior{initial_state, StateMatrix::Zero(n, n)};
+  const auto& mean = settings.initial_mean;
+  for (int i = 0; i < n && i < static_cast<int>(mean.size()); ++i) {
+    prior.mean(i) = mean[static_cast<std::size_t>(i)];
+  }
+  const auto& sd = settings.initial_std;
+  for (int i = 0; i < n; ++i) {
+    const double s = i < static_cast<int>(sd.size()) ? sd[static_cast<std::size_t>(i)] : 0.1;
+    prior.covariance(i, i) = s * s;
+  }
+  if (settings.draw_initial_error) {
+    std::mt19937_64 prior_engine(seed ^ kPriorStream);
+    for (int i = 0; i < n; ++i) {
+      prior.mean(i) += std::sqrt(prior.covariance(i, i)) * standard_normal(prior_engine);
+    }
+  }
+  return prior;
 }
 
 }  // namespace hocbf::sensing

@@ -14,6 +14,7 @@
 // silent NaN.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -51,6 +52,13 @@ class Estimator {
   /// of the measurements predict_measurement was called for.
   virtual void update(const MeasurementVector& residual, double t) = 0;
 
+  /// RESIDUAL = Z - the predicted measurement, its angle components wrapped
+  /// to (-pi, pi] (after predict_measurement; Z of the due components).
+  void residual(const MeasurementVector& z, MeasurementVector& residual) const;
+  /// The normalised innovation squared RESIDUAL^T S^-1 RESIDUAL (after
+  /// predict_measurement), the detector's statistic.
+  double normalised_innovation_squared(const MeasurementVector& residual) const;
+
   const StateVector& mean() const { return x_; }
   const StateMatrix& covariance() const { return p_; }
   const MeasurementVector& predicted_measurement() const { return z_pred_; }
@@ -84,5 +92,16 @@ class Estimator {
 std::unique_ptr<Estimator> make_estimator(const model::System& system,
                                           const MeasurementModel& measurements,
                                           const EstimatorSettings& settings);
+
+/// A run's prior belief: mean estimator.initial_mean (default INITIAL_STATE),
+/// covariance diag(estimator.initial_std^2) (default 0.1 each), plus a draw of
+/// N(0, P0) from SEED (sensing.seed, on a stream of its own) with
+/// estimator.draw_initial_error.
+struct Prior {
+  StateVector mean;
+  StateMatrix covariance;
+};
+Prior run_prior(const EstimatorSettings& settings, const StateVector& initial_state,
+                std::uint64_t seed);
 
 }  // namespace hocbf::sensing

@@ -11,7 +11,7 @@ import os
 import numpy as np
 
 import hocbf
-from support import SOURCE_DIR, cli, number, read, temporary_directory
+from support import PAPER, SOURCE_DIR, cli, number, read, temporary_directory
 
 EXAMPLES = os.path.join(SOURCE_DIR, "configs", "examples")
 DOUBLE_INTEGRATOR = os.path.join(EXAMPLES, "estimation_double_integrator.yaml")
@@ -195,8 +195,9 @@ def test_wrong_shapes_and_values_raise():
            1)
     assert len(hocbf.Sensors(landmarks).read(1, np.zeros(4))) == 0
     raises(ValueError, "has estimator.type none", hocbf.Estimator,
-           hocbf.load_scenario(os.path.join(EXAMPLES, "estimation_ekf.yaml"),
-                               ["estimator.type=none"]))
+           hocbf.load_scenario(os.path.join(PAPER, "fig2_homrcbf.yaml")))
+    raises(ValueError, "has estimator.type none", hocbf.Sensors,
+           hocbf.load_scenario(os.path.join(PAPER, "fig2_homrcbf.yaml")))
 
 
 def test_numerical_failure_is_a_runtime_error_and_keeps_the_belief():

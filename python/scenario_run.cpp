@@ -106,7 +106,10 @@ py::list names(const std::vector<model::VariableInfo>& vars) {
 // begin(), with the GIL; filled without it: plain stores into their buffers).
 class ArraySink : public sim::StepSink {
  public:
-  ArraySink(int states, int inputs, int steps) : n_(states), m_(inputs) {
+  /// ESTIMATED, ATTACKED: the run has an estimator, a stealthy attacker
+  /// (trajectory.csv's nis, alarm, nees, cov_trace, eps and attack_bias).
+  ArraySink(int states, int inputs, int steps, bool estimated, bool attacked)
+      : n_(states), m_(inputs), estimated_(estimated), attacked_(attacked) {
     // One column array each, in trajectory.csv's order.
     const auto add = [&](std::vector<py::array_t<double>>& into, int count) {
       for (int i = 0; i < count; ++i) into.emplace_back(static_cast<py::ssize_t>(steps));
@@ -117,12 +120,15 @@ class ArraySink : public sim::StepSink {
     add(u_perf_, m_);
     add(u_, m_);
     add(h_, 2);
+    if (estimated_) add(estimation_, attacked_ ? 5 : 4);  // nis, nees, cov_trace, eps, attack_bias
+    alarm_ = py::array_t<bool>(static_cast<py::ssize_t>(estimated_ ? steps : 0));
     feasible_ = py::array_t<bool>(static_cast<py::ssize_t>(steps));
     mpc_fallback_ = py::array_t<bool>(static_cast<py::ssize_t>(steps));
     capacity_ = steps;
-    for (auto* group : {&t_, &x_, &x_hat_, &u_perf_, &u_, &h_}) {
+    for (auto* group : {&t_, &x_, &x_hat_, &u_perf_, &u_, &h_, &estimation_}) {
       for (auto& a : *group) pointers_.push_back(a.mutable_data());
     }
+    alarm_data_ = alarm_.mutable_data();
     feasible_data_ = feasible_.mutable_data();
     mpc_fallback_data_ = mpc_fallback_.mutable_data();
   }
@@ -138,6 +144,14 @@ class ArraySink : public sim::StepSink {
     for (int j = 0; j < m_; ++j) put(row.u(j));
     put(row.h);
     put(row.h_hat);
+    if (estimated_) {
+      put(row.nis);
+      put(row.nees);
+      put(row.cov_trace);
+      put(row.eps);
+      if (attacked_) put(row.attack_bias);
+      alarm_data_[rows_] = row.alarm;
+    }
     feasible_data_[rows_] = row.feasible;
     mpc_fallback_data_[rows_] = row.mpc_fallback;
     ++rows_;
@@ -159,15 +173,25 @@ class ArraySink : public sim::StepSink {
     }
     out["feasible"] = feasible_;
     out["mpc_fallback"] = mpc_fallback_;
+    if (estimated_) {
+      out["nis"] = estimation_[0];
+      out["alarm"] = alarm_;
+      out["nees"] = estimation_[1];
+      out["cov_trace"] = estimation_[2];
+      out["eps"] = estimation_[3];
+      if (attacked_) out["attack_bias"] = estimation_[4];
+    }
     return out;
   }
 
  private:
   int n_, m_;
+  bool estimated_, attacked_;
   int capacity_ = 0;
   int rows_ = 0;
-  std::vector<py::array_t<double>> t_, x_, x_hat_, u_perf_, u_, h_;
-  py::array_t<bool> feasible_, mpc_fallback_;
+  std::vector<py::array_t<double>> t_, x_, x_hat_, u_perf_, u_, h_, estimation_;
+  py::array_t<bool> alarm_, feasible_, mpc_fallback_;
+  bool* alarm_data_ = nullptr;
   std::vector<double*> pointers_;
   bool* feasible_data_ = nullptr;
   bool* mpc_fallback_data_ = nullptr;
@@ -190,6 +214,24 @@ py::dict summary_dict(const sim::RunSummary& s, const config::Scenario& scenario
   out["time_to_goal"] = s.time_to_goal;
   out["final_goal_distance"] = s.final_goal_distance;
   out["final_state"] = to_array(s.final_state);
+  if (s.estimation.active) {
+    const sim::EstimationSummary& e = s.estimation;
+    py::dict estimation;
+    estimation["estimator"] =
+        scenario.estimator.type == sensing::EstimatorType::kUkf ? "ukf" : "ekf";
+    estimation["alarms"] = e.alarms;
+    estimation["tested_steps"] = e.tested_steps;
+    estimation["false_alarm_rate"] = scenario.estimator.false_alarm_rate;
+    estimation["mean_nis"] = e.mean_nis;
+    estimation["mean_nees"] = e.mean_nees;
+    estimation["min_eps"] = e.min_eps;
+    estimation["max_eps"] = e.max_eps;
+    if (e.attacked) {
+      estimation["max_attack_bias"] = e.max_attack_bias;
+      estimation["final_attack_bias"] = e.final_attack_bias;
+    }
+    out["estimation"] = estimation;
+  }
   py::dict timing;
   timing["filter_us_median"] = s.timing.filter_us_median;
   timing["filter_us_p99"] = s.timing.filter_us_p99;
@@ -236,7 +278,8 @@ Scenario load(const py::object& path, const py::object& overrides) {
 py::dict run(const Scenario& scenario) {
   const config::Scenario& s = scenario->loaded.scenario;
   const model::System& system = s.system_model();
-  ArraySink sink(system.state_dim(), system.input_dim(), sim::step_count(s.simulation));
+  ArraySink sink(system.state_dim(), system.input_dim(), sim::step_count(s.simulation),
+                 s.estimator.type != sensing::EstimatorType::kNone, s.sensing.attack.enabled);
   sim::RunSummary summary;
   run_interruptible([&] {
     sim::ClosedLoop loop(s);
@@ -306,12 +349,15 @@ void bind_scenario_and_run(py::module_& m) {
         "does. overrides: a dict {'key.path': value} (a str value is YAML text, as --set reads "
         "it) or a list of 'KEY.PATH=VALUE' strings. Raises hocbf.ScenarioError with the command "
         "line's message; warnings become UserWarning.");
-  m.def("run", &run, py::arg("scenario").none(false),
-        "One closed-loop run, as `hocbf-sim run`: returns {'trajectory': {column: numpy array}, "
-        "'summary': dict}. The columns are trajectory.csv's (t, the states, <state>_hat, "
-        "u_perf_<input>, u_<input>, h, h_hat as float64; feasible, mpc_fallback as bool; h and "
-        "h_hat are inf without barriers, where the CSV cell is empty); the summary has "
-        "summary.yaml's keys. The GIL is released while it runs; Ctrl-C stops it within a step.");
+  m.def(
+      "run", &run, py::arg("scenario").none(false),
+      "One closed-loop run, as `hocbf-sim run`: returns {'trajectory': {column: numpy array}, "
+      "'summary': dict}. The columns are trajectory.csv's (t, the states, <state>_hat, "
+      "u_perf_<input>, u_<input>, h, h_hat as float64; feasible, mpc_fallback as bool; h and "
+      "h_hat are inf without barriers, where the CSV cell is empty; with an estimator also "
+      "nis (nan at a step without a measurement), alarm (bool), nees, cov_trace, eps and, with "
+      "sensing.attack, attack_bias); the summary has summary.yaml's keys (its estimation block "
+      "as a dict 'estimation'). The GIL is released while it runs; Ctrl-C stops it within a step.");
 }
 
 }  // namespace hocbf::python

@@ -27,14 +27,21 @@ def trajectory_text(trajectory):
 
 
 def summary_values(path):
-    """The top-level scalars of summary.yaml (before its timing block)."""
+    """The scalars of summary.yaml before its timing block; those of the
+    estimation block as "estimation.KEY"."""
     values = {}
+    block = ""
     with open(path) as f:
         for line in f:
             if line.startswith("timing:"):
                 break
+            if line.rstrip("\n").endswith(":"):
+                block = line.strip()[:-1] + "."
+                continue
             key, value = line.rstrip("\n").split(": ", 1)
-            values[key] = value
+            values[(block if key.startswith("  ") else "") + key.strip()] = value
+            if not key.startswith("  "):
+                block = ""
     return values
 
 
@@ -48,7 +55,11 @@ def check_run_equals_cli(scenario_file, sets):
     assert trajectory_text(result["trajectory"]) == expected
     s = result["summary"]
     for key, text in summary.items():
-        if key == "final_state":
+        if key.startswith("estimation."):
+            value = s["estimation"][key.split(".", 1)[1]]
+            assert (value if isinstance(value, str) else
+                    str(value) if isinstance(value, int) else number(value)) == text, key
+        elif key == "final_state":
             assert "[" + ", ".join(number(v) for v in s[key]) + "]" == text
         elif isinstance(s[key], bool):
             assert ("true" if s[key] else "false") == text, key
@@ -79,6 +90,21 @@ def test_another_system_with_overrides_equals_the_cli():
     same = hocbf.run(hocbf.load_scenario(scenario, {"simulation.duration": 5}))
     for name, column in result["trajectory"].items():
         assert np.array_equal(column, same["trajectory"][name]), name
+
+
+def test_estimation_runs_equal_the_cli():
+    # The estimator's columns (nis empty at a step without a measurement) and
+    # summary block; the stealthy attacker's attack_bias column.
+    examples = os.path.join(SOURCE_DIR, "configs", "examples")
+    result = check_run_equals_cli(os.path.join(examples, "estimation_landmarks.yaml"),
+                                  ["simulation.duration=3"])
+    t = result["trajectory"]
+    assert list(t)[-5:] == ["nis", "alarm", "nees", "cov_trace", "eps"]
+    assert t["alarm"].dtype == bool and result["summary"]["estimation"]["estimator"] == "ekf"
+    result = check_run_equals_cli(os.path.join(examples, "estimation_attack.yaml"),
+                                  ["simulation.duration=3", "estimator.type=ukf"])
+    assert "attack_bias" in result["trajectory"]
+    assert "max_attack_bias" in result["summary"]["estimation"]
 
 
 def test_scenario_object_describes_the_scenario():

@@ -100,7 +100,7 @@ void check_system(const Sys& sys, double state_scale, double input_scale) {
         auto xp = p.x;
         xp(c) += delta;
         EXPECT_TRUE(identical_bits(sys.template dynamics<double>(p.x, p.u),
-                              sys.template dynamics<double>(xp, p.u)));
+                                   sys.template dynamics<double>(xp, p.u)));
         typename Sys::template StateT<Ad> xa, xpa;
         typename Sys::template InputT<Ad> ua;
         constexpr int kVars = Sys::kStateDim + Sys::kInputDim;
@@ -198,7 +198,7 @@ void check_rk4_skip(const Sys& sys, double state_scale, double input_scale) {
     const Probe<Sys> p = random_probe<Sys>(rng, state_scale, input_scale);
     const double dt = trial % 2 == 0 ? 0.1 : 0.02;
     EXPECT_TRUE(identical_bits(rk4_step<double>(sys, p.x, p.u, dt),
-                          rk4_four_evaluations<double>(sys, p.x, p.u, dt)))
+                               rk4_four_evaluations<double>(sys, p.x, p.u, dt)))
         << Sys::kType;
     typename Sys::template StateT<Ad> xa;
     typename Sys::template InputT<Ad> ua;

@@ -7,6 +7,9 @@
 // - rk4_step, which takes k3 = k2 where it can prove them equal, is the
 //   four-evaluation RK4 step;
 // - the AD step's states (box_ddp's first rollout) are the double step's.
+// - rk4_step_jacobian, whose AD carries only the read components, and the
+//   MPC cost's Hessians, taken over the components the cost reads
+//   (mpc_cost_ignore_state), are the all-components AD's.
 // One file, so that the AD RK4 steps of the four systems are compiled once.
 #include <gtest/gtest.h>
 
@@ -15,6 +18,7 @@
 #include <random>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "hocbf/control/mpc_problem.hpp"
 #include "hocbf/control/rk4.hpp"
 #include "hocbf/control/unread_states.hpp"
 
@@ -60,12 +64,13 @@ Moved<Sys> move_component(const Sys& sys, const Probe<Sys>& p, int c, double del
   constexpr double dt = 0.1;
   StepStateJacobianT<Sys> a, a2;
   StepInputJacobianT<Sys> b, b2;
-  rk4_step_jacobian(sys, p.x, p.u, dt, a, b);
+  // The all-components AD: rk4_step_jacobian itself sets unread columns.
+  rk4_step_jacobian_all_components(sys, p.x, p.u, dt, a, b);
   auto xp = p.x;
   const double before = xp(c);
   xp(c) += delta;
   const double actual = xp(c) - before;
-  rk4_step_jacobian(sys, xp, p.u, dt, a2, b2);
+  rk4_step_jacobian_all_components(sys, xp, p.u, dt, a2, b2);
   Moved<Sys> out;
   out.jacobians_equal = identical_bits(a, a2) && identical_bits(b, b2);
   // box_ddp's column: (A2' lambda - A' lambda) / actual, and the same for B.
@@ -248,6 +253,142 @@ TEST(BoxDdp, JacobianStepStatesAreTheDoubleStepsBitForBit) {
   check_jacobian_step_value(model::DoubleIntegrator{}, 10.0, 3.0);
   check_jacobian_step_value(model::DubinsCar(std::vector<double>{1.2}), 10.0, 3.0);
   check_jacobian_step_value(model::AdaptiveCruise{}, 40.0, 5000.0);
+}
+
+// rk4_step_jacobian (AD over the read components, unit columns for the
+// others) against the AD over every component: the same bits of x+, A and B.
+template <class Sys>
+void check_read_component_jacobian(const Sys& sys, double state_scale, double input_scale) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Probe<Sys> p = random_probe<Sys>(rng, state_scale, input_scale);
+    const double dt = trial % 3 == 0 ? 0.1 : 0.02 * (1.0 + r(rng));
+    StepStateJacobianT<Sys> a, a_all;
+    StepInputJacobianT<Sys> b, b_all;
+    a.setConstant(7.0);  // every entry must be written
+    b.setConstant(7.0);
+    const auto next = rk4_step_jacobian(sys, p.x, p.u, dt, a, b);
+    const auto next_all = rk4_step_jacobian_all_components(sys, p.x, p.u, dt, a_all, b_all);
+    ASSERT_TRUE(identical_bits(next, next_all)) << Sys::kType << " trial " << trial;
+    ASSERT_TRUE(identical_bits(a, a_all)) << Sys::kType << " trial " << trial << "\n"
+                                          << a << "\n\n"
+                                          << a_all;
+    ASSERT_TRUE(identical_bits(b, b_all)) << Sys::kType << " trial " << trial;
+  }
+}
+
+TEST(UnreadStates, StepJacobianOnReadComponentsIsTheFullAdBitForBit) {
+  check_read_component_jacobian(model::Unicycle{}, 10.0, 3.0);
+  check_read_component_jacobian(model::DoubleIntegrator{}, 10.0, 3.0);
+  check_read_component_jacobian(model::DubinsCar(std::vector<double>{1.2}), 10.0, 3.0);
+  check_read_component_jacobian(model::AdaptiveCruise{}, 40.0, 5000.0);
+}
+
+template <class Sys>
+MpcProblemT<Sys> cost_problem(const Sys& sys) {
+  MpcCostParameters parameters;
+  parameters.goal = Vec2(3.0, -2.0);
+  parameters.speed_ref = 1.5;
+  parameters.weights.effort.assign(Sys::kInputDim, 0.1);
+  parameters.weights.rate.assign(Sys::kInputDim, 0.2);
+  parameters.weights.terminal = 2.0;
+  return MpcProblemT<Sys>(sys, 10, 0.1, parameters);
+}
+
+// The cost's gradient and Hessian over the read components against the AD
+// over every component: the same bits where a component is read, and 0 (the
+// full AD's +-0) where it is not.
+template <class Sys>
+void check_cost_hessian(const Sys& sys, double state_scale) {
+  constexpr int kN = Sys::kStateDim;
+  const MpcProblemT<Sys> problem = cost_problem(sys);
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  int unread = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    typename Sys::template StateT<double> x;
+    for (int i = 0; i < kN; ++i) x(i) = state_scale * r(rng);
+    if (trial == 0) x.setZero();
+    for (const bool terminal : {false, true}) {
+      typename Sys::template StateT<double> g, g_all;
+      Eigen::Matrix<double, kN, kN> h, h_all;
+      g.setConstant(7.0);
+      h.setConstant(7.0);
+      const double l = terminal ? problem.terminal_cost_hessian(x, g, h)
+                                : problem.state_cost_rate_hessian(x, g, h);
+      const double l_all = terminal
+                               ? problem.terminal_cost_hessian_all_components(x, g_all, h_all)
+                               : problem.state_cost_rate_hessian_all_components(x, g_all, h_all);
+      ASSERT_TRUE(identical_bits(l, l_all)) << Sys::kType;
+      for (int i = 0; i < kN; ++i) {
+        const bool read_i = !mpc_cost_ignore_state<Sys>(i);
+        if (read_i) {
+          ASSERT_TRUE(identical_bits(g(i), g_all(i))) << Sys::kType << " g " << i;
+        } else {
+          ASSERT_TRUE(identical_bits(g(i), 0.0)) << Sys::kType;
+          ASSERT_EQ(g_all(i), 0.0) << Sys::kType << " the claim: component " << i;
+          ++unread;
+        }
+        for (int j = 0; j < kN; ++j) {
+          if (read_i && !mpc_cost_ignore_state<Sys>(j)) {
+            ASSERT_TRUE(identical_bits(h(i, j), h_all(i, j))) << Sys::kType << " h " << i << j;
+          } else {
+            ASSERT_TRUE(identical_bits(h(i, j), 0.0)) << Sys::kType;
+            ASSERT_EQ(h_all(i, j), 0.0) << Sys::kType << " the claim: entry " << i << j;
+          }
+        }
+      }
+    }
+  }
+  if (read_count<Sys, mpc_cost_ignore_state<Sys>>() < kN) {
+    EXPECT_GT(unread, 0) << Sys::kType;
+  }
+}
+
+TEST(UnreadStates, CostHessianOnReadComponentsIsTheFullAd) {
+  check_cost_hessian(model::Unicycle{}, 10.0);
+  check_cost_hessian(model::DoubleIntegrator{}, 10.0);
+  check_cost_hessian(model::DubinsCar(std::vector<double>{1.2}), 10.0);
+  check_cost_hessian(model::AdaptiveCruise{}, 40.0);
+}
+
+// The claims of mpc_cost_ignore_state, directly: moving an ignored component
+// changes no bit of the stage or terminal cost, and moving a read one does.
+template <class Sys>
+void check_cost_claim(const Sys& sys, double state_scale) {
+  const MpcProblemT<Sys> problem = cost_problem(sys);
+  std::mt19937 rng(47);
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  int read_changed = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    typename Sys::template StateT<double> x;
+    for (int i = 0; i < Sys::kStateDim; ++i) x(i) = state_scale * r(rng);
+    for (int c = 0; c < Sys::kStateDim; ++c) {
+      auto xp = x;
+      xp(c) += 0.1 * (1.0 + std::abs(x(c)));
+      const bool same = identical_bits(problem.template state_cost_rate<double>(x),
+                                       problem.template state_cost_rate<double>(xp)) &&
+                        identical_bits(problem.template terminal_cost<double>(x),
+                                       problem.template terminal_cost<double>(xp));
+      if (mpc_cost_ignore_state<Sys>(c)) {
+        ASSERT_TRUE(same) << Sys::kType << " component " << c;
+      } else {
+        read_changed += !same;
+      }
+    }
+  }
+  EXPECT_GT(read_changed, 0) << Sys::kType;
+}
+
+TEST(UnreadStates, MpcCostReadsNoIgnoredComponent) {
+  check_cost_claim(model::Unicycle{}, 10.0);
+  check_cost_claim(model::DoubleIntegrator{}, 10.0);
+  check_cost_claim(model::DubinsCar(std::vector<double>{1.2}), 10.0);
+  check_cost_claim(model::AdaptiveCruise{}, 40.0);
+  // A read component is not claimed: the unicycle's speed and position.
+  EXPECT_FALSE(mpc_cost_ignore_state<model::Unicycle>(2));
+  EXPECT_FALSE(mpc_cost_ignore_state<model::Unicycle>(0));
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "hocbf/control/controller_settings.hpp"
 #include "hocbf/control/goal_approach.hpp"
 #include "hocbf/control/rk4.hpp"
+#include "hocbf/control/unread_states.hpp"
 #include "hocbf/model/system_traits.hpp"
 #include "hocbf/model/unicycle.hpp"
 #include "hocbf/types.hpp"
@@ -93,15 +94,31 @@ class MpcProblemT {
   /// Weights of the input terms: dt * effort_j * u_j^2 and rate_j * dt * (du_j / dt)^2.
   const std::array<double, kU>& effort_weights() const { return effort_; }
   const std::array<double, kU>& rate_weights() const { return rate_weight_; }
-  /// l(x) with its gradient and Hessian, by nested forward AD.
+  /// l(x) with its gradient and Hessian, by nested forward AD with respect to
+  /// the components the cost reads (mpc_cost_ignore_state); the entries of
+  /// the others are 0. Every other entry is the all-components AD's (AD
+  /// derivatives are computed componentwise), bit for bit; that AD gives the
+  /// unread entries as +-0 (products of +0 seeds), this gives +0
+  /// (UnreadStates.CostHessianOnReadComponentsIsTheFullAd).
   double state_cost_rate_hessian(const StateFixed& x, StateFixed& gradient,
                                  StateMatrix& hessian) const {
+    const ReadAd2 l = state_cost_rate<ReadAd2>(seeded_read2(x));
+    return unpack_read(l, gradient, hessian);
+  }
+  /// The terminal cost with its gradient and Hessian (as above).
+  double terminal_cost_hessian(const StateFixed& x, StateFixed& gradient,
+                               StateMatrix& hessian) const {
+    const ReadAd2 l = terminal_cost<ReadAd2>(seeded_read2(x));
+    return unpack_read(l, gradient, hessian);
+  }
+  /// The same by AD with respect to every component: the reference of the tests.
+  double state_cost_rate_hessian_all_components(const StateFixed& x, StateFixed& gradient,
+                                                StateMatrix& hessian) const {
     const StateAd2 l = state_cost_rate<StateAd2>(seeded2(x));
     return unpack(l, gradient, hessian);
   }
-  /// The terminal cost with its gradient and Hessian.
-  double terminal_cost_hessian(const StateFixed& x, StateFixed& gradient,
-                               StateMatrix& hessian) const {
+  double terminal_cost_hessian_all_components(const StateFixed& x, StateFixed& gradient,
+                                              StateMatrix& hessian) const {
     const StateAd2 l = terminal_cost<StateAd2>(seeded2(x));
     return unpack(l, gradient, hessian);
   }
@@ -128,6 +145,38 @@ class MpcProblemT {
   static double unpack(const StateAd2& l, StateFixed& gradient, StateMatrix& hessian) {
     gradient = l.value().derivatives();
     for (int i = 0; i < kN; ++i) hessian.row(i) = l.derivatives()(i).derivatives().transpose();
+    hessian = 0.5 * (hessian + hessian.transpose()).eval();
+    return l.value().value();
+  }
+  // The same over the components the cost reads (at least one: a system
+  // whose cost reads nothing has no planar position and no speed).
+  static constexpr int kCostRead = read_count<Sys, mpc_cost_ignore_state<Sys>>();
+  static_assert(kCostRead >= 1, "the MPC cost reads no state component");
+  static constexpr std::array<int, kN> kCostSlot = read_slots<Sys, mpc_cost_ignore_state<Sys>>();
+  using ReadDerivatives = Eigen::Matrix<double, kCostRead, 1>;
+  using ReadAd = Eigen::AutoDiffScalar<ReadDerivatives>;
+  using ReadAd2 = Eigen::AutoDiffScalar<Eigen::Matrix<ReadAd, kCostRead, 1>>;
+  static typename Sys::template StateT<ReadAd2> seeded_read2(const StateFixed& x) {
+    typename Sys::template StateT<ReadAd2> xa;
+    for (int i = 0; i < kN; ++i) {
+      const int s = kCostSlot[i];
+      xa(i).value() = s >= 0 ? ReadAd(x(i), kCostRead, s) : ReadAd(x(i), ReadDerivatives::Zero());
+      xa(i).derivatives().setConstant(ReadAd(0.0, ReadDerivatives::Zero()));
+      if (s >= 0) xa(i).derivatives()(s) = ReadAd(1.0, ReadDerivatives::Zero());
+    }
+    return xa;
+  }
+  static double unpack_read(const ReadAd2& l, StateFixed& gradient, StateMatrix& hessian) {
+    gradient.setZero();
+    hessian.setZero();
+    for (int i = 0; i < kN; ++i) {
+      if (kCostSlot[i] < 0) continue;
+      gradient(i) = l.value().derivatives()(kCostSlot[i]);
+      for (int j = 0; j < kN; ++j) {
+        if (kCostSlot[j] >= 0)
+          hessian(i, j) = l.derivatives()(kCostSlot[i]).derivatives()(kCostSlot[j]);
+      }
+    }
     hessian = 0.5 * (hessian + hessian.transpose()).eval();
     return l.value().value();
   }

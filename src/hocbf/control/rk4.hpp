@@ -5,6 +5,7 @@
 // differentiated by forward automatic differentiation with a fixed-size
 // derivative vector (no heap allocation).
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <unsupported/Eigen/AutoDiff>
@@ -77,9 +78,11 @@ model::Unicycle::StateT<S> rk4_step(const model::Unicycle::StateT<S>& x,
   return rk4_step<S>(model::Unicycle{}, x, u, dt);
 }
 
-/// One RK4 step and its Jacobians A = d x+/d x, B = d x+/d u.
+/// One RK4 step and its Jacobians A = d x+/d x, B = d x+/d u, by forward AD
+/// with respect to every state and input component: the reference that
+/// rk4_step_jacobian is tested against (tests/control/test_unread_states.cpp).
 template <class Sys>
-typename Sys::template StateT<double> rk4_step_jacobian(
+typename Sys::template StateT<double> rk4_step_jacobian_all_components(
     const Sys& sys, const typename Sys::template StateT<double>& x,
     const typename Sys::template InputT<double>& u, double dt, StepStateJacobianT<Sys>& a,
     StepInputJacobianT<Sys>& b) {
@@ -100,6 +103,54 @@ typename Sys::template StateT<double> rk4_step_jacobian(
     b.row(i) = next(i).derivatives().template tail<kU>().transpose();
   }
   return out;
+}
+
+/// One RK4 step and its Jacobians A = d x+/d x, B = d x+/d u. The AD carries
+/// derivatives only with respect to the inputs and the state components the
+/// dynamics read (dynamics_ignore_state): the Dubins car's 2 of 4, the
+/// unicycle's and the double integrator's 4 of 6, acc's 2 of 4. The column
+/// of A for an unread component c is the unit vector e_c exactly: in the
+/// all-components AD its entries are x(i)'s seed ([i == c], with +0) plus
+/// (dt / 6) times a sum of derivatives built only from +0 seeds, which are
+/// +-0, and 1 + -0 = 1, +0 + -0 = +0. Every other entry is computed by the
+/// same operations on the same doubles (AD derivatives are componentwise).
+/// So A, B and x+ are the bits of rk4_step_jacobian_all_components, which
+/// UnreadStates.StepJacobianOnReadComponentsIsTheFullAdBitForBit checks;
+/// for a state whose read components are finite (a non-finite one makes the
+/// full AD's unread columns NaN, which the caller's finiteness checks meet
+/// in x+ or in the read columns anyway).
+template <class Sys>
+typename Sys::template StateT<double> rk4_step_jacobian(
+    const Sys& sys, const typename Sys::template StateT<double>& x,
+    const typename Sys::template InputT<double>& u, double dt, StepStateJacobianT<Sys>& a,
+    StepInputJacobianT<Sys>& b) {
+  constexpr int kN = Sys::kStateDim;
+  constexpr int kU = Sys::kInputDim;
+  constexpr int kRead = read_count<Sys, dynamics_ignore_state<Sys>>();
+  if constexpr (kRead == kN) {
+    return rk4_step_jacobian_all_components(sys, x, u, dt, a, b);
+  } else {
+    constexpr int kVars = kRead + kU;
+    constexpr std::array<int, kN> slot = read_slots<Sys, dynamics_ignore_state<Sys>>();
+    using Derivatives = Eigen::Matrix<double, kVars, 1>;
+    using Ad = Eigen::AutoDiffScalar<Derivatives>;
+    typename Sys::template StateT<Ad> xa;
+    typename Sys::template InputT<Ad> ua;
+    for (int i = 0; i < kN; ++i) {
+      xa(i) = slot[i] >= 0 ? Ad(x(i), kVars, slot[i]) : Ad(x(i), Derivatives::Zero());
+    }
+    for (int j = 0; j < kU; ++j) ua(j) = Ad(u(j), kVars, kRead + j);
+    const typename Sys::template StateT<Ad> next = rk4_step<Ad>(sys, xa, ua, dt);
+    typename Sys::template StateT<double> out;
+    for (int i = 0; i < kN; ++i) {
+      out(i) = next(i).value();
+      for (int c = 0; c < kN; ++c) {
+        a(i, c) = slot[c] >= 0 ? next(i).derivatives()(slot[c]) : (i == c ? 1.0 : 0.0);
+      }
+      b.row(i) = next(i).derivatives().template tail<kU>().transpose();
+    }
+    return out;
+  }
 }
 
 inline State rk4_step_jacobian(const State& x, const Input& u, double dt, StepStateJacobian& a,

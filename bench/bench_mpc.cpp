@@ -4,7 +4,10 @@
 // flow of the held input) and the solve warm-started from the previous one.
 // The run restarts (reset, untimed cold solve) when it has been through
 // kRunSteps periods. Per-solve wall and thread-CPU times give median and p99
-// as counters (median_us, p99_us, median_cpu_us, p99_cpu_us).
+// as counters (median_us, p99_us, median_cpu_us, p99_cpu_us). The CPU times
+// are net of cpu_clock_overhead_us, the thread-CPU time of an empty timed
+// interval (reading CLOCK_THREAD_CPUTIME_ID is a system call: 1.3 us on the
+// project's VM, a fifth of a 5 us solve; the wall clock reads in 30 ns).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -44,6 +47,25 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// The median thread-CPU time (us) of an empty interval timed as a solve is:
+// the two CPU-clock reads and the two wall-clock reads between them.
+// Measured once per process, before the first benchmark.
+double cpu_clock_overhead_us() {
+  static const double overhead = [] {
+    std::vector<double> empty(2001);
+    for (double& e : empty) {
+      const double cpu_start = thread_cpu_seconds();
+      const auto start = std::chrono::steady_clock::now();
+      const auto stop = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(stop - start);
+      e = 1e6 * (thread_cpu_seconds() - cpu_start);
+    }
+    std::nth_element(empty.begin(), empty.begin() + 1000, empty.end());
+    return empty[1000];
+  }();
+  return overhead;
+}
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
@@ -79,6 +101,7 @@ void BM_MpcWarmSolve(benchmark::State& state, const char* algorithm) {
   std::vector<double> solve_us, solve_cpu_us;
   solve_us.reserve(1 << 16);
   solve_cpu_us.reserve(1 << 16);
+  const double cpu_overhead = cpu_clock_overhead_us();
   long evaluations = 0, fallbacks = 0, iterations = 0;
   int max_evaluations = 0;
   for (auto _ : state) {
@@ -88,7 +111,7 @@ void BM_MpcWarmSolve(benchmark::State& state, const char* algorithm) {
     const auto start = std::chrono::steady_clock::now();
     const hocbf::control::ControllerOutput out = mpc.compute(step * period, x);
     const auto stop = std::chrono::steady_clock::now();
-    solve_cpu_us.push_back(1e6 * (thread_cpu_seconds() - cpu_start));
+    solve_cpu_us.push_back(1e6 * (thread_cpu_seconds() - cpu_start) - cpu_overhead);
     const double seconds = std::chrono::duration<double>(stop - start).count();
     state.SetIterationTime(seconds);
     solve_us.push_back(1e6 * seconds);
@@ -108,6 +131,7 @@ void BM_MpcWarmSolve(benchmark::State& state, const char* algorithm) {
   state.counters["p99_us"] = percentile(solve_us, 0.99);
   state.counters["median_cpu_us"] = percentile(solve_cpu_us, 0.5);
   state.counters["p99_cpu_us"] = percentile(solve_cpu_us, 0.99);
+  state.counters["cpu_clock_overhead_us"] = cpu_overhead;
   state.counters["max_us"] = *std::max_element(solve_us.begin(), solve_us.end());
   state.counters["evals_per_solve"] =
       static_cast<double>(evaluations) / static_cast<double>(solve_us.size());
@@ -166,6 +190,7 @@ void in_the_loop(benchmark::State& state, const char* file, const char* algorith
   std::vector<double> solve_us, solve_cpu_us;
   solve_us.reserve(1 << 16);
   solve_cpu_us.reserve(1 << 16);
+  const double cpu_overhead = cpu_clock_overhead_us();
   std::size_t k = 0;
   long fallbacks = 0, evaluations = 0;
   for (auto _ : state) {
@@ -179,7 +204,7 @@ void in_the_loop(benchmark::State& state, const char* file, const char* algorith
     const auto start = std::chrono::steady_clock::now();
     const hocbf::control::ControllerOutput out = mpc->compute(row.t, row.x_hat);
     const auto stop = std::chrono::steady_clock::now();
-    solve_cpu_us.push_back(1e6 * (thread_cpu_seconds() - cpu_start));
+    solve_cpu_us.push_back(1e6 * (thread_cpu_seconds() - cpu_start) - cpu_overhead);
     const double seconds = std::chrono::duration<double>(stop - start).count();
     state.SetIterationTime(seconds);
     solve_us.push_back(1e6 * seconds);
@@ -190,6 +215,7 @@ void in_the_loop(benchmark::State& state, const char* file, const char* algorith
   state.counters["p99_us"] = percentile(solve_us, 0.99);
   state.counters["median_cpu_us"] = percentile(solve_cpu_us, 0.5);
   state.counters["p99_cpu_us"] = percentile(solve_cpu_us, 0.99);
+  state.counters["cpu_clock_overhead_us"] = cpu_overhead;
   // box_ddp: rollouts per solve; NLopt: cost and gradient evaluations
   state.counters["evals_per_solve"] =
       static_cast<double>(evaluations) / static_cast<double>(solve_us.size());

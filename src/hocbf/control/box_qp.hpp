@@ -10,24 +10,28 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace hocbf::control {
 
 template <int M>
 struct BoxQpSolution {
-  Eigen::Matrix<double, M, 1> d;  ///< the minimiser
-  std::array<bool, M> free{};     ///< coordinate strictly inside its bounds' face
-  bool ok = false;                ///< H was positive definite
+  /// The minimiser (NaN when no face gave a finite value: a non-finite g).
+  Eigen::Matrix<double, M, 1> d =
+      Eigen::Matrix<double, M, 1>::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::array<bool, M> free{};  ///< coordinate strictly inside its bounds' face
+  bool ok = false;             ///< H was positive definite
 };
 
-/// Solves the stage QP. `free` marks the coordinates of the chosen face that
-/// are not held at a bound (box DDP's feedback acts on those only).
+/// Solves the stage QP by enumerating the faces. `free` marks the coordinates
+/// of the chosen face that are not held at a bound (box DDP's feedback acts on
+/// those only).
 template <int M>
-BoxQpSolution<M> solve_box_qp(const Eigen::Matrix<double, M, M>& h,
-                              const Eigen::Matrix<double, M, 1>& g,
-                              const Eigen::Matrix<double, M, 1>& lower,
-                              const Eigen::Matrix<double, M, 1>& upper) {
+BoxQpSolution<M> solve_box_qp_by_faces(const Eigen::Matrix<double, M, M>& h,
+                                       const Eigen::Matrix<double, M, 1>& g,
+                                       const Eigen::Matrix<double, M, 1>& lower,
+                                       const Eigen::Matrix<double, M, 1>& upper) {
   static_assert(M >= 1 && M <= 3, "box QP by face enumeration: 1 to 3 inputs");
   using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, M, M>;
   using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, M, 1>;
@@ -92,6 +96,47 @@ BoxQpSolution<M> solve_box_qp(const Eigen::Matrix<double, M, M>& h,
     }
   }
   return best;
+}
+
+/// The one-input QP min 1/2 h d^2 + g d on [lower, upper] in closed form,
+/// with the arithmetic of solve_box_qp_by_faces<1> (so the same bits, which
+/// BoxQp.OneInputClosedFormIsTheFaceEnumerationBitForBit checks): Eigen's
+/// 1 x 1 LLT fails for h <= 0 (a NaN pivot passes), its solve divides by
+/// l = sqrt(h) twice; then the lower face, then the upper one, the first of
+/// equal values kept.
+inline BoxQpSolution<1> solve_box_qp_one_input(double h, double g, double lower, double upper) {
+  BoxQpSolution<1> best;
+  if (h <= 0.0) return best;
+  best.ok = true;
+  const double l = std::sqrt(h);
+  const double unconstrained = -((g / l) / l);
+  if (unconstrained >= lower && unconstrained <= upper) {
+    best.d(0) = unconstrained;
+    best.free[0] = true;
+    return best;
+  }
+  double best_value = std::numeric_limits<double>::infinity();
+  for (const double d : {lower, upper}) {
+    const double value = 0.5 * (d * (h * d)) + g * d;
+    if (value < best_value) {
+      best_value = value;
+      best.d(0) = d;
+    }
+  }
+  return best;
+}
+
+/// Solves the stage QP (the closed form for one input, else the faces).
+template <int M>
+BoxQpSolution<M> solve_box_qp(const Eigen::Matrix<double, M, M>& h,
+                              const Eigen::Matrix<double, M, 1>& g,
+                              const Eigen::Matrix<double, M, 1>& lower,
+                              const Eigen::Matrix<double, M, 1>& upper) {
+  if constexpr (M == 1) {
+    return solve_box_qp_one_input(h(0, 0), g(0), lower(0), upper(0));
+  } else {
+    return solve_box_qp_by_faces<M>(h, g, lower, upper);
+  }
 }
 
 }  // namespace hocbf::control

@@ -115,6 +115,8 @@ class BoxDdpT {
         u_trial_(static_cast<std::size_t>(kU * horizon)),
         a_(static_cast<std::size_t>(horizon)),
         b_(static_cast<std::size_t>(horizon)),
+        a_trial_(a_.size()),
+        b_trial_(b_.size()),
         lx_(x_.size()),
         lxx_(x_.size()),
         k_(static_cast<std::size_t>(horizon)),
@@ -129,9 +131,11 @@ class BoxDdpT {
  private:
   InputFixed knot(const double* u, int k) const { return Eigen::Map<const InputFixed>(u + kU * k); }
   // Rolls out u_trial_ = clamp(u + alpha k + K (z - z_bar)) into x_trial_ and
-  // returns its cost (the same sums, in the same order, as evaluate()).
+  // returns its cost (the same sums, in the same order, as evaluate()). With
+  // with_jacobians, by the AD step (the same states), its Jacobians in
+  // a_trial_, b_trial_.
   double forward(const MpcProblemT<Sys>& problem, const double* u, double alpha,
-                 const InputFixed& lo, const InputFixed& hi);
+                 const InputFixed& lo, const InputFixed& hi, bool with_jacobians);
   // The cost of the plan u along the states x_ (already rolled out).
   double cost_of(const MpcProblemT<Sys>& problem, const double* u_flat,
                  const std::vector<StateFixed>& x) const;
@@ -148,6 +152,8 @@ class BoxDdpT {
   std::vector<double> u_trial_;  // the trial plan, flat like u
   std::vector<StepStateJacobianT<Sys>> a_;
   std::vector<StepInputJacobianT<Sys>> b_;
+  std::vector<StepStateJacobianT<Sys>> a_trial_;  // along x_trial_, u_trial_ (see forward)
+  std::vector<StepInputJacobianT<Sys>> b_trial_;
   std::vector<StateFixed> lx_;    // gradient of the state cost on x_k (k = 1..N; N: with Phi)
   std::vector<StateMatrix> lxx_;  // its Hessian
   std::vector<InputFixed> k_;     // feedforward steps
@@ -167,9 +173,15 @@ double BoxDdpT<Sys>::cost_of(const MpcProblemT<Sys>& problem, const double* u_fl
   return cost + problem.template terminal_cost<double>(x[n_]);
 }
 
+// forward, linearise and backward are [[gnu::flatten]]: GCC left the small
+// fixed-size Eigen kernels and AutoDiff operators they call out of line (the
+// functions are large), and each call copied its operands. Inlining changes
+// no floating-point operation, so no result moves by a bit; on the Dubins
+// car a solve took 35 % less time (docs/performance.md).
 template <class Sys>
-double BoxDdpT<Sys>::forward(const MpcProblemT<Sys>& problem, const double* u, double alpha,
-                             const InputFixed& lo, const InputFixed& hi) {
+[[gnu::flatten]] double BoxDdpT<Sys>::forward(const MpcProblemT<Sys>& problem, const double* u,
+                                              double alpha, const InputFixed& lo,
+                                              const InputFixed& hi, bool with_jacobians) {
   const Sys& sys = problem.system();
   const double dt = problem.step();
   x_trial_[0] = x_[0];
@@ -182,7 +194,9 @@ double BoxDdpT<Sys>::forward(const MpcProblemT<Sys>& problem, const double* u, d
     InputFixed uk = u_bar + alpha * k_[k] + gain_[k] * dz;
     uk = uk.cwiseMax(lo).cwiseMin(hi);
     for (int j = 0; j < kU; ++j) u_trial_[kU * k + j] = uk(j);
-    x_trial_[k + 1] = rk4_step<double>(sys, x_trial_[k], uk, dt);
+    x_trial_[k + 1] = with_jacobians
+                          ? rk4_step_jacobian(sys, x_trial_[k], uk, dt, a_trial_[k], b_trial_[k])
+                          : rk4_step<double>(sys, x_trial_[k], uk, dt);
     p_bar = u_bar;
     p_new = uk;
   }
@@ -190,8 +204,8 @@ double BoxDdpT<Sys>::forward(const MpcProblemT<Sys>& problem, const double* u, d
 }
 
 template <class Sys>
-bool BoxDdpT<Sys>::linearise(const MpcProblemT<Sys>& problem, const double* u,
-                             bool have_jacobians) {
+[[gnu::flatten]] bool BoxDdpT<Sys>::linearise(const MpcProblemT<Sys>& problem, const double* u,
+                                              bool have_jacobians) {
   const Sys& sys = problem.system();
   const double dt = problem.step();
   for (int k = 0; k < n_; ++k) {
@@ -215,8 +229,9 @@ bool BoxDdpT<Sys>::linearise(const MpcProblemT<Sys>& problem, const double* u,
 }
 
 template <class Sys>
-bool BoxDdpT<Sys>::backward(const MpcProblemT<Sys>& problem, const double* u, const InputFixed& lo,
-                            const InputFixed& hi, double mu) {
+[[gnu::flatten]] bool BoxDdpT<Sys>::backward(const MpcProblemT<Sys>& problem, const double* u,
+                                             const InputFixed& lo, const InputFixed& hi,
+                                             double mu) {
   const double dt = problem.step();
   const auto& effort = problem.effort_weights();
   const auto& rate_weight = problem.rate_weights();
@@ -408,16 +423,28 @@ BoxDdpResult BoxDdpT<Sys>::solve(MpcProblemT<Sys>& problem, const InputFixed& lo
       break;
     }
     bool accepted = false;
+    bool accepted_with_jacobians = false;
     double alpha = 1.0;
     double ratio = 0.0;
     for (int i = 0; i < kLineSearchSteps; ++i, alpha *= 0.5) {
-      const double trial = forward(problem, u, alpha, lo, hi);
+      // In the full-DDP regime a solve takes further sweeps, each of which
+      // would compute the Jacobians along the accepted plan: the full step
+      // (the one usually accepted) is rolled out with them. The AD step's
+      // states are the double step's, and its Jacobians those linearise
+      // would compute at the same (x_k, u_k), so nothing moves by a bit.
+      const bool with_jacobians = second_order_ && i == 0;
+      const double trial = forward(problem, u, alpha, lo, hi, with_jacobians);
       ++result.rollouts;
       const double expected = -(alpha * dv1_ + alpha * alpha * dv2_);
       ratio = (cost - trial) / expected;
       if (std::isfinite(trial) && trial < cost && ratio >= kAcceptRatio) {
         std::copy(u_trial_.begin(), u_trial_.end(), u);
         std::swap(x_, x_trial_);
+        if (with_jacobians) {
+          std::swap(a_, a_trial_);
+          std::swap(b_, b_trial_);
+        }
+        accepted_with_jacobians = with_jacobians;
         cost = trial;
         accepted = true;
         break;
@@ -429,7 +456,7 @@ BoxDdpResult BoxDdpT<Sys>::solve(MpcProblemT<Sys>& problem, const InputFixed& lo
     if (!second_order_ && (alpha < 1.0 || !accepted || ratio < 0.5)) second_order_ = true;
     if (accepted) {
       linearised = false;
-      have_jacobians = false;
+      have_jacobians = accepted_with_jacobians;
       lower();
       // A full step that was predicted to gain at most 10 tolerance * |J| and
       // did so to within 10 % leaves a gap of the order of the model's error,

@@ -266,8 +266,10 @@ double MpcProblemT<Sys>::input_cost(const double* u) const noexcept {
   return cost;
 }
 
+// Flattened like box_ddp's sweeps (box_ddp.hpp): the NLopt algorithms'
+// cost and gradient, inlined, with the same doubles.
 template <class Sys>
-double MpcProblemT<Sys>::evaluate(const double* u, double* gradient) noexcept {
+[[gnu::flatten]] double MpcProblemT<Sys>::evaluate(const double* u, double* gradient) noexcept {
   const double dt = step_;
   // Input rate as a time derivative: dt * w_rate * ((u_k - u_{k-1}) / dt)^2.
   std::array<double, kU> rate{};

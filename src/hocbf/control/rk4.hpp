@@ -118,9 +118,10 @@ typename Sys::template StateT<double> rk4_step_jacobian_all_components(
 /// UnreadStates.StepJacobianOnReadComponentsIsTheFullAdBitForBit checks;
 /// for a state whose read components are finite (a non-finite one makes the
 /// full AD's unread columns NaN, which the caller's finiteness checks meet
-/// in x+ or in the read columns anyway).
+/// in x+ or in the read columns anyway). Flattened (every call inlined, the
+/// same operations): GCC left Eigen's AutoDiff operators out of line here.
 template <class Sys>
-typename Sys::template StateT<double> rk4_step_jacobian(
+[[gnu::flatten]] typename Sys::template StateT<double> rk4_step_jacobian(
     const Sys& sys, const typename Sys::template StateT<double>& x,
     const typename Sys::template InputT<double>& u, double dt, StepStateJacobianT<Sys>& a,
     StepInputJacobianT<Sys>& b) {

@@ -7,7 +7,7 @@
 // as counters (median_us, p99_us, median_cpu_us, p99_cpu_us). The CPU times
 // are net of cpu_clock_overhead_us, the thread-CPU time of an empty timed
 // interval (reading CLOCK_THREAD_CPUTIME_ID is a system call: 1.3 us on the
-// project's VM, a fifth of a 5 us solve; the wall clock reads in 30 ns).
+// project's VM, a quarter of a 5 us solve; the wall clock reads in 30 ns).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

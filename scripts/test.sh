@@ -14,11 +14,14 @@ if [ "${1:-}" = "--sanitize" ]; then
   # it with a report (UB cannot be recovered from: -fno-sanitize-recover).
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:check_initialization_order=1}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-  # -O1 -g1 (line tables only): the sanitizers' reports keep file and line,
-  # and each file compiles in half the CPU time of -O2 -g (25.8 s against
-  # 12.5 s for filter/condition_solver.cpp).
-  BUILD_DIR="$build" "$root/scripts/build.sh" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DHOCBF_SANITIZE=ON -DHOCBF_BUILD_BENCH=OFF
+  # clang (Debian's clang-14, which scripts/setup.sh installs for the fuzz
+  # targets too): with the sanitizers it compiles this code base in less than
+  # half of GCC's CPU time (systems/system_registry.cpp: 129 s against 652 s
+  # at -O1 -g1; docs/testing.md). -O1 -g1 (line tables only): the reports keep
+  # file and line, and each file compiles in half the CPU time of -O2 -g.
+  BUILD_DIR="$build" "$root/scripts/build.sh" -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+    -DHOCBF_SANITIZE=ON -DHOCBF_BUILD_BENCH=OFF
   cd "$build"
   # The label `study` (StudyRandomBias, 40 closed-loop runs) takes a third of
   # the sanitized suite's time; the normal suite runs it.

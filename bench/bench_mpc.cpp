@@ -49,7 +49,7 @@ double thread_cpu_seconds() {
 
 // The median thread-CPU time (us) of an empty interval timed as a solve is:
 // the two CPU-clock reads and the two wall-clock reads between them.
-// Measured once per process, before the first benchmark.
+// Measured once per process, in the first benchmark's set-up.
 double cpu_clock_overhead_us() {
   static const double overhead = [] {
     std::vector<double> empty(2001);

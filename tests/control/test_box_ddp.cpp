@@ -53,6 +53,8 @@ DdpCase<model::DubinsCar> dubins_car() {
   return s;
 }
 
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
 // Projected gradient: zero on free variables, pointing into the box at a bound.
 template <class Sys>
 double kkt_violation(MpcProblemT<Sys>& problem, const std::vector<double>& u,
@@ -119,6 +121,59 @@ TEST(BoxDdp, DoubleIntegratorSolutionsMeetTheKktConditions) {
 }
 TEST(BoxDdp, DubinsCarSolutionsMeetTheKktConditions) { check_optimality(dubins_car(), 3); }
 
+// The full step of a full-DDP sweep rolled out with its Jacobians (the
+// default) against computing them again in the next sweep: the same plan,
+// cost, sweeps and rollouts, bit for bit, from cold starts that need the
+// full-DDP regime (the counter shows the reuse happened).
+template <class Sys>
+void check_full_step_jacobians(const DdpCase<Sys>& s, unsigned seed) {
+  using State = typename DdpCase<Sys>::State;
+  constexpr int kN = Sys::kStateDim;
+  constexpr int kU = Sys::kInputDim;
+  const int horizon = 20;
+  MpcProblemT<Sys> problem(s.sys, horizon, 0.1, s.cost);
+  BoxDdpT<Sys> ddp(horizon);
+  BoxDdpSettings with, without;
+  with.max_time = without.max_time = 60.0;
+  without.full_step_jacobians = false;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(-5.0, 25.0), other(-2.0, 2.0), unit(0.0, 1.0);
+  int reused = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    State x;
+    for (int i = 0; i < kN; ++i) x(i) = other(rng);
+    x(Sys::kPositionX) = pos(rng);
+    x(Sys::kPositionY) = pos(rng);
+    std::vector<double> u(static_cast<std::size_t>(kU * horizon));
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      const int j = static_cast<int>(i % kU);
+      u[i] = s.lo(j) + unit(rng) * (s.hi(j) - s.lo(j));
+    }
+    std::vector<double> u2 = u;
+    problem.set_initial_state(x);
+    problem.set_previous_input(DdpCase<Sys>::Input::Zero());
+    const BoxDdpResult a = ddp.solve(problem, s.lo, s.hi, u.data(), with);
+    const BoxDdpResult b = ddp.solve(problem, s.lo, s.hi, u2.data(), without);
+    EXPECT_EQ(b.full_steps_with_jacobians, 0);
+    reused += a.full_steps_with_jacobians;
+    ASSERT_EQ(a.status, b.status) << "trial " << trial;
+    ASSERT_EQ(a.iterations, b.iterations) << "trial " << trial;
+    ASSERT_EQ(a.rollouts, b.rollouts) << "trial " << trial;
+    ASSERT_TRUE(same_bits(a.cost, b.cost)) << "trial " << trial;
+    ASSERT_TRUE(same_bits(a.regularisation, b.regularisation)) << "trial " << trial;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      ASSERT_TRUE(same_bits(u[i], u2[i])) << "trial " << trial << " variable " << i;
+    }
+  }
+  EXPECT_GT(reused, 0) << "no solve reached the full-DDP regime";
+}
+
+TEST(BoxDdp, FullStepJacobiansChangeNoBit) {
+  check_full_step_jacobians(unicycle(), 7);
+  check_full_step_jacobians(double_integrator(), 8);
+  check_full_step_jacobians(dubins_car(), 9);
+}
+
 TEST(BoxDdp, ReportsLimitsAndNonFiniteData) {
   const DdpCase<model::Unicycle> s = unicycle();
   MpcProblemT<model::Unicycle> problem(s.sys, 20, 0.1, s.cost);
@@ -139,8 +194,6 @@ TEST(BoxDdp, ReportsLimitsAndNonFiniteData) {
   EXPECT_EQ(r.status, BoxDdpStatus::kNonFinite);
   for (const double v : u) EXPECT_EQ(v, 0.0) << "the plan is left as it was";
 }
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
 // The feedback solve of one input, written out (detail::llt_solve), against
 // Eigen's LLT, bit for bit: positive, zero and negative pivots, scaled rows.

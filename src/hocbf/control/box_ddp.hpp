@@ -64,14 +64,20 @@ struct BoxDdpSettings {
   int max_iterations = 200;  ///< backward passes
   double max_time = 1.0;     ///< s, wall clock, checked once an iteration
   double tolerance = 1e-6;   ///< relative, on the predicted decrease
+  /// In the full-DDP regime, roll the line search's full step out with the
+  /// AD step, so that once accepted the next sweep has its Jacobians. The
+  /// iterates are the same either way (BoxDdp.FullStepJacobiansChangeNoBit
+  /// solves with both); false is for that test.
+  bool full_step_jacobians = true;
 };
 
 struct BoxDdpResult {
   BoxDdpStatus status = BoxDdpStatus::kNonFinite;
-  int iterations = 0;           ///< backward passes (the failed ones included)
-  int rollouts = 0;             ///< forward sweeps (cost evaluations)
-  double cost = 0.0;            ///< of the returned plan
-  double regularisation = 0.0;  ///< mu at the end
+  int iterations = 0;                 ///< backward passes (the failed ones included)
+  int rollouts = 0;                   ///< forward sweeps (cost evaluations)
+  double cost = 0.0;                  ///< of the returned plan
+  double regularisation = 0.0;        ///< mu at the end
+  int full_steps_with_jacobians = 0;  ///< accepted steps rolled out with their Jacobians
 };
 
 namespace detail {
@@ -432,7 +438,7 @@ BoxDdpResult BoxDdpT<Sys>::solve(MpcProblemT<Sys>& problem, const InputFixed& lo
       // (the one usually accepted) is rolled out with them. The AD step's
       // states are the double step's, and its Jacobians those linearise
       // would compute at the same (x_k, u_k), so nothing moves by a bit.
-      const bool with_jacobians = second_order_ && i == 0;
+      const bool with_jacobians = settings.full_step_jacobians && second_order_ && i == 0;
       const double trial = forward(problem, u, alpha, lo, hi, with_jacobians);
       ++result.rollouts;
       const double expected = -(alpha * dv1_ + alpha * alpha * dv2_);
@@ -445,6 +451,7 @@ BoxDdpResult BoxDdpT<Sys>::solve(MpcProblemT<Sys>& problem, const InputFixed& lo
           std::swap(b_, b_trial_);
         }
         accepted_with_jacobians = with_jacobians;
+        result.full_steps_with_jacobians += with_jacobians ? 1 : 0;
         cost = trial;
         accepted = true;
         break;

@@ -115,11 +115,14 @@ typename Sys::template StateT<double> rk4_step_jacobian_all_components(
 /// +-0, and 1 + -0 = 1, +0 + -0 = +0. Every other entry is computed by the
 /// same operations on the same doubles (AD derivatives are componentwise).
 /// So A, B and x+ are the bits of rk4_step_jacobian_all_components, which
-/// UnreadStates.StepJacobianOnReadComponentsIsTheFullAdBitForBit checks;
-/// for a state whose read components are finite (a non-finite one makes the
-/// full AD's unread columns NaN, which the caller's finiteness checks meet
-/// in x+ or in the read columns anyway). Flattened (every call inlined, the
-/// same operations): GCC left Eigen's AutoDiff operators out of line here.
+/// UnreadStates.StepJacobianOnReadComponentsIsTheFullAdBitForBit checks,
+/// whenever every intermediate value of the step is finite. Where one is not
+/// (a non-finite input or read component, an overflow), the full AD's unread
+/// columns can hold 0 * inf = NaN where these hold 0; the step is then
+/// non-finite in x+, B or a read column too, which box_ddp's finiteness
+/// checks (of the cost, of A and B, of the stage QP's step and gain) reject
+/// either way. Flattened (every call inlined, the same operations): GCC left
+/// Eigen's AutoDiff operators out of line here.
 template <class Sys>
 [[gnu::flatten]] typename Sys::template StateT<double> rk4_step_jacobian(
     const Sys& sys, const typename Sys::template StateT<double>& x,

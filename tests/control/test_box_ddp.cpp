@@ -73,10 +73,34 @@ double kkt_violation(MpcProblemT<Sys>& problem, const std::vector<double>& u,
   return worst;
 }
 
+// A random start in the plane (-5..25 m) with the other components in
+// -2..2 and a random plan inside the box: far from the optimum, so that the
+// solves take several sweeps.
+template <class Sys>
+struct ColdStart {
+  typename DdpCase<Sys>::State x;
+  std::vector<double> u;
+};
+
+template <class Sys>
+ColdStart<Sys> random_cold_start(const DdpCase<Sys>& s, int horizon, std::mt19937& rng) {
+  constexpr int kN = Sys::kStateDim;
+  constexpr int kU = Sys::kInputDim;
+  std::uniform_real_distribution<double> pos(-5.0, 25.0), other(-2.0, 2.0), unit(0.0, 1.0);
+  ColdStart<Sys> start;
+  for (int i = 0; i < kN; ++i) start.x(i) = other(rng);
+  start.x(Sys::kPositionX) = pos(rng);
+  start.x(Sys::kPositionY) = pos(rng);
+  start.u.resize(static_cast<std::size_t>(kU * horizon));
+  for (std::size_t i = 0; i < start.u.size(); ++i) {
+    const int j = static_cast<int>(i % kU);
+    start.u[i] = s.lo(j) + unit(rng) * (s.hi(j) - s.lo(j));
+  }
+  return start;
+}
+
 template <class Sys>
 void check_optimality(const DdpCase<Sys>& s, unsigned seed) {
-  using State = typename DdpCase<Sys>::State;
-  constexpr int kN = Sys::kStateDim;
   constexpr int kU = Sys::kInputDim;
   const int horizon = 20;
   MpcProblemT<Sys> problem(s.sys, horizon, 0.1, s.cost);
@@ -86,19 +110,11 @@ void check_optimality(const DdpCase<Sys>& s, unsigned seed) {
   settings.max_iterations = 500;
   settings.max_time = 60.0;
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> pos(-5.0, 25.0), other(-2.0, 2.0), unit(0.0, 1.0);
   int at_bound = 0;
   for (int trial = 0; trial < 20; ++trial) {
-    State x;
-    for (int i = 0; i < kN; ++i) x(i) = other(rng);
-    x(Sys::kPositionX) = pos(rng);
-    x(Sys::kPositionY) = pos(rng);
-    std::vector<double> u(static_cast<std::size_t>(kU * horizon));
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      const int j = static_cast<int>(i % kU);
-      u[i] = s.lo(j) + unit(rng) * (s.hi(j) - s.lo(j));
-    }
-    problem.set_initial_state(x);
+    const ColdStart<Sys> start = random_cold_start(s, horizon, rng);
+    std::vector<double> u = start.u;
+    problem.set_initial_state(start.x);
     problem.set_previous_input(DdpCase<Sys>::Input::Zero());
     const BoxDdpResult r = ddp.solve(problem, s.lo, s.hi, u.data(), settings);
     ASSERT_EQ(r.status, BoxDdpStatus::kConverged)
@@ -127,9 +143,6 @@ TEST(BoxDdp, DubinsCarSolutionsMeetTheKktConditions) { check_optimality(dubins_c
 // full-DDP regime (the counter shows the reuse happened).
 template <class Sys>
 void check_full_step_jacobians(const DdpCase<Sys>& s, unsigned seed) {
-  using State = typename DdpCase<Sys>::State;
-  constexpr int kN = Sys::kStateDim;
-  constexpr int kU = Sys::kInputDim;
   const int horizon = 20;
   MpcProblemT<Sys> problem(s.sys, horizon, 0.1, s.cost);
   BoxDdpT<Sys> ddp(horizon);
@@ -137,20 +150,12 @@ void check_full_step_jacobians(const DdpCase<Sys>& s, unsigned seed) {
   with.max_time = without.max_time = 60.0;
   without.full_step_jacobians = false;
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> pos(-5.0, 25.0), other(-2.0, 2.0), unit(0.0, 1.0);
   int reused = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    State x;
-    for (int i = 0; i < kN; ++i) x(i) = other(rng);
-    x(Sys::kPositionX) = pos(rng);
-    x(Sys::kPositionY) = pos(rng);
-    std::vector<double> u(static_cast<std::size_t>(kU * horizon));
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      const int j = static_cast<int>(i % kU);
-      u[i] = s.lo(j) + unit(rng) * (s.hi(j) - s.lo(j));
-    }
+    const ColdStart<Sys> start = random_cold_start(s, horizon, rng);
+    std::vector<double> u = start.u;
     std::vector<double> u2 = u;
-    problem.set_initial_state(x);
+    problem.set_initial_state(start.x);
     problem.set_previous_input(DdpCase<Sys>::Input::Zero());
     const BoxDdpResult a = ddp.solve(problem, s.lo, s.hi, u.data(), with);
     const BoxDdpResult b = ddp.solve(problem, s.lo, s.hi, u2.data(), without);

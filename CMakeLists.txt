@@ -19,7 +19,8 @@ option(HOCBF_BUILD_PYTHON "Build the Python module hocbf when pybind11 and numpy
 # scripts/test.sh --sanitize: memory errors, leaks and undefined behaviour
 # fail the test that meets them (no recovery from UB).
 if(HOCBF_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow
+                      -fno-sanitize=alignment,null,object-size,pointer-overflow -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()

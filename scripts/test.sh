@@ -16,22 +16,20 @@ if [ "${1:-}" = "--sanitize" ]; then
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   # clang (Debian's clang-14, which scripts/setup.sh installs for the fuzz
   # targets too): with the sanitizers it compiles this code base in less than
-  # half of GCC's CPU time (systems/system_registry.cpp: 129 s against 652 s
-  # at -O1 -g1; docs/testing.md). -O1 -g1 (line tables only): the reports keep
-  # file and line, and each file compiles in half the CPU time of -O2 -g.
+  # half of GCC's CPU time (docs/testing.md, "Why clang"). -O1 with line tables
+  # only: the reports keep file and line. No NDEBUG: every assert runs, Eigen's
+  # index and alignment checks among them (docs/testing.md, "What is checked").
   BUILD_DIR="$build" "$root/scripts/build.sh" -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
     -DHOCBF_SANITIZE=ON -DHOCBF_BUILD_BENCH=OFF
   cd "$build"
-  # The label `study` (StudyRandomBias, 40 closed-loop runs) takes a third of
-  # the sanitized suite's time; the normal suite runs it.
-  ctest --output-on-failure -j "$(nproc)" -LE study "$@"
-  echo "sanitize: not run here: label study (StudyRandomBias.*, in the normal suite);" \
-    "skipped by design, since they replace operator new or malloc, which ASan owns:" \
+  status=0
+  ctest --output-on-failure -j "$(nproc)" "$@" || status=$?
+  echo "sanitize: skipped by design, since they replace operator new or malloc, which ASan owns:" \
     "test_control_alloc, test_closed_loop_alloc, test_sim_no_allocation," \
     "SafetyFilter.NoHeapAllocationInOurSolvePath, StreamingAllocation.*;" \
     "since ASan's shadow memory is the resident memory they measure: CliMemory.*"
-  exit 0
+  exit "$status"
 fi
 build_log="$(mktemp)"
 trap 'rm -f "$build_log"' EXIT

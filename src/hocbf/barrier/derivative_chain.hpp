@@ -10,7 +10,10 @@
 // templated model and barrier: a Lie derivative along f (or a column of g) is
 // the directional derivative seeded with that vector, so psi_i costs one more
 // nesting level than psi_{i-1}. The relative degree m is a runtime value
-// (found from the model and barrier) dispatched to compile-time depths 1..4.
+// (found from the model and barrier) dispatched to compile-time depths 1..M,
+// M = MaxRelativeDegreeOf<Model> (at most 4): the cost of compiling depth k
+// grows steeply with k, and a model that declares a smaller bound is compiled
+// for the depths it can have only.
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -33,6 +36,20 @@ struct RelativeDegree {
   /// The chain overflowed (inf or NaN) at a probe state before a degree was
   /// found: the numbers are too large for doubles, and nothing was judged.
   bool not_finite = false;
+};
+
+/// The largest relative degree any barrier can have along Model: the model's
+/// own `static constexpr int kMaxRelativeDegree` where it declares one (a
+/// property of f and g alone, argued in the model's header and checked by
+/// RelativeDegreeCap.* in tests/barrier), else kMaxRelativeDegree. The search
+/// stops there, and the chain is compiled for depths 1..that.
+template <class Model, class = void>
+struct MaxRelativeDegreeOf : std::integral_constant<int, kMaxRelativeDegree> {};
+template <class Model>
+struct MaxRelativeDegreeOf<Model, std::void_t<decltype(Model::kMaxRelativeDegree)>>
+    : std::integral_constant<int, Model::kMaxRelativeDegree> {
+  static_assert(Model::kMaxRelativeDegree >= 1 && Model::kMaxRelativeDegree <= kMaxRelativeDegree,
+                "a model's kMaxRelativeDegree is in 1..barrier::kMaxRelativeDegree");
 };
 
 namespace detail {
@@ -108,6 +125,8 @@ class DerivativeChain {
  public:
   static constexpr int kN = Model::kStateDim;
   static constexpr int kU = Model::kInputDim;
+  /// The depths this chain is compiled for: 1..kMaxDegree.
+  static constexpr int kMaxDegree = MaxRelativeDegreeOf<Model>::value;
   template <class S>
   using StateT = Eigen::Matrix<S, kN, 1>;
   template <class S>
@@ -151,7 +170,7 @@ class DerivativeChain {
   DerivativeChain(const Model& model, const Barrier& barrier, const ClassK& class_k,
                   int relative_degree)
       : model_(model), barrier_(barrier), class_k_(class_k), m_(relative_degree) {
-    if (m_ < 1 || m_ > kMaxRelativeDegree) {
+    if (m_ < 1 || m_ > kMaxDegree) {
       throw std::logic_error("DerivativeChain: relative degree out of range");
     }
   }
@@ -172,7 +191,7 @@ class DerivativeChain {
   /// that make up Lg psi_i (a penalty of 1e12 does not hide it), while a
   /// cancellation to round-off level still counts as 0, and a structural 0
   /// is exactly 0 with bound 0. degree 0 when Lg psi_i vanishes at every probe
-  /// for every i < kMaxRelativeDegree; not_finite when a probe overflowed first.
+  /// for every i < kMaxDegree; not_finite when a probe overflowed first.
   static RelativeDegree relative_degree(const Model& model, const Barrier& barrier,
                                         const ClassK& class_k,
                                         const std::vector<StateVec>& probes) {
@@ -225,18 +244,20 @@ class DerivativeChain {
   }
 
  private:
+  // m_ is in 1..kMaxDegree (the constructor checks it); depths above
+  // kMaxDegree are not compiled.
   template <class Fn>
   auto dispatch(Fn&& fn) const {
-    switch (m_) {
-      case 1:
-        return fn(std::integral_constant<int, 1>{});
-      case 2:
-        return fn(std::integral_constant<int, 2>{});
-      case 3:
-        return fn(std::integral_constant<int, 3>{});
-      default:
-        return fn(std::integral_constant<int, 4>{});
+    if constexpr (kMaxDegree >= 4) {
+      if (m_ == 4) return fn(std::integral_constant<int, 4>{});
     }
+    if constexpr (kMaxDegree >= 3) {
+      if (m_ == 3) return fn(std::integral_constant<int, 3>{});
+    }
+    if constexpr (kMaxDegree >= 2) {
+      if (m_ == 2) return fn(std::integral_constant<int, 2>{});
+    }
+    return fn(std::integral_constant<int, 1>{});
   }
 
   static double halton(int index, int base) {
@@ -251,7 +272,7 @@ class DerivativeChain {
   template <int I>
   static RelativeDegree find_from(const Model& model, const Barrier& barrier, const ClassK& class_k,
                                   const std::vector<StateVec>& probes) {
-    if constexpr (I >= kMaxRelativeDegree) {
+    if constexpr (I >= kMaxDegree) {
       return {};
     } else {
       const detail::Psi<Model, Barrier, I> psi{&model, &barrier, &class_k};

@@ -36,7 +36,7 @@ class SystemFilterProblem final : public FilterProblem {
   using Solver = ConditionSolverT<kU>;
 
   /// The relative degree of BARRIER along SYS with CLASS_K, judged at probes
-  /// around x0 (degree 0 when not found up to kMaxRelativeDegree, or when the
+  /// around x0 (degree 0 when not found up to Chain::kMaxDegree, or when the
   /// chain overflowed there: not_finite).
   static barrier::RelativeDegree relative_degree_of(const Sys& sys,
                                                     const barrier::AnyBarrier& barrier,

@@ -83,8 +83,8 @@ void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
     if (m == 0) {
       d.error(nb.path,
               "the input never reaches this barrier (Lg Lf^k h = 0 for every k < " +
-                  std::to_string(barrier::kMaxRelativeDegree) + ")",
-              "a barrier of relative degree 1 to " + std::to_string(barrier::kMaxRelativeDegree));
+                  std::to_string(Problem::Chain::kMaxDegree) + ")",
+              "a barrier of relative degree 1 to " + std::to_string(Problem::Chain::kMaxDegree));
       return;
     }
     if (first_order && m != 1) {

@@ -19,6 +19,11 @@ struct AdaptiveCruise {
   static constexpr int kInputDim = 1;
   static constexpr int kPositionX = -1;  // not a planar system
   static constexpr int kPositionY = -1;
+  /// No barrier has relative degree above 2: Lg h = h_v / m = 0 leaves
+  /// h = h(p, z), and Lg Lf h = (h_p - h_z) / m; where that vanishes too,
+  /// h = phi(p + z), and d/dt (p + z) = lead_speed, which no input changes:
+  /// then no Lg Lf^k h is nonzero (derivative_chain.hpp: MaxRelativeDegreeOf).
+  static constexpr int kMaxRelativeDegree = 2;
   template <class S>
   using StateT = Eigen::Matrix<S, kStateDim, 1>;
   template <class S>

@@ -17,6 +17,10 @@ struct DoubleIntegrator {
   static constexpr int kInputDim = 2;
   static constexpr int kPositionX = 0;
   static constexpr int kPositionY = 1;
+  /// No barrier has relative degree above 2: Lg h = [h_vx, h_vy] = 0 leaves
+  /// h = h(x, y), and then Lg Lf h = [h_x, h_y] (derivative_chain.hpp:
+  /// MaxRelativeDegreeOf).
+  static constexpr int kMaxRelativeDegree = 2;
   template <class S>
   using StateT = Eigen::Matrix<S, kStateDim, 1>;
   template <class S>

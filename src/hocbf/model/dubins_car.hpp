@@ -17,6 +17,12 @@ struct DubinsCar {
   static constexpr int kInputDim = 1;
   static constexpr int kPositionX = 0;
   static constexpr int kPositionY = 1;
+  /// No barrier has relative degree above 2: Lg h = h_theta = 0 leaves
+  /// h = h(x, y), and then Lg Lf h = v (cos(theta) h_y - sin(theta) h_x)
+  /// vanishes for every theta only where h_x = h_y = 0 (or v = 0, where no
+  /// barrier on the position has a degree) (derivative_chain.hpp:
+  /// MaxRelativeDegreeOf).
+  static constexpr int kMaxRelativeDegree = 2;
   template <class S>
   using StateT = Eigen::Matrix<S, kStateDim, 1>;
   template <class S>

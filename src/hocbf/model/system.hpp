@@ -26,6 +26,8 @@
 //   std::vector<double> default_effort_weights() const;    // the MPC's, one per input
 //   std::vector<double> default_rate_weights() const;      //   (default 0.05 and 0.1)
 //   double default_clf_input_weight() const;               // clf_qp's w (default 1)
+//   static constexpr int kMaxRelativeDegree;  // no barrier has a higher degree along f, g
+//                                             // (default 4; the chain compiles 1..it only)
 //
 // Everything else in the simulator reaches a system through the runtime
 // interface below, which SystemModel<Sys> implements once for every

@@ -20,6 +20,11 @@ struct Unicycle {
   static constexpr int kInputDim = 2;
   static constexpr int kPositionX = 0;
   static constexpr int kPositionY = 1;
+  /// No barrier has relative degree above 2 along the unicycle: Lg h = 0
+  /// leaves h = h(x, y), and then Lg Lf h = [cos(theta) h_x + sin(theta) h_y,
+  /// v (cos(theta) h_y - sin(theta) h_x)] vanishes for every theta only where
+  /// h_x = h_y = 0 (derivative_chain.hpp: MaxRelativeDegreeOf).
+  static constexpr int kMaxRelativeDegree = 2;
   template <class S>
   using StateT = Eigen::Matrix<S, kStateDim, 1>;
   template <class S>

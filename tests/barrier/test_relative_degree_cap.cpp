@@ -130,3 +130,39 @@ TEST(RelativeDegreeCap, ACappedChainRefusesADegreeAboveItsBound) {
   EXPECT_NO_THROW(
       (hb::DerivativeChain<Uncapped<cap_models::Unicycle>, hb::CircleBarrier>(circle, k, 3)));
 }
+
+namespace {
+/// p''' = u with a wrong bound of 2: the check above would catch it.
+struct WronglyBoundedTripleIntegrator {
+  static constexpr int kStateDim = 3;
+  static constexpr int kInputDim = 1;
+  static constexpr int kMaxRelativeDegree = 2;
+  template <class S>
+  using StateT = Eigen::Matrix<S, 3, 1>;
+  template <class S>
+  static StateT<S> drift(const StateT<S>& x) {
+    return StateT<S>(x(1), x(2), S(0));
+  }
+  template <class S>
+  static Eigen::Matrix<S, 3, 1> input_matrix(const StateT<S>& /*x*/) {
+    return Eigen::Matrix<S, 3, 1>(S(0), S(0), S(1));
+  }
+};
+}  // namespace
+
+TEST(RelativeDegreeCap, AWrongBoundIsSeenAgainstTheFullChainAndRefusedNotMisread) {
+  using Wrong = WronglyBoundedTripleIntegrator;
+  GenericBarrier h;  // a generic function of the position p alone: degree 3
+  h.mask = 1u;
+  h.a[0] = 1.0;
+  h.b[0] = 0.7;
+  h.c[0] = 0.3;
+  h.d[0] = 1.2;
+  const hb::ClassK k = hb::ClassK::linear({1.5, 1.5, 1.5, 1.5});
+  using Capped = hb::DerivativeChain<Wrong, GenericBarrier>;
+  using Full = hb::DerivativeChain<Uncapped<Wrong>, GenericBarrier>;
+  const auto probes = Capped::default_probes(Capped::StateVec(0.5, -1.0, 2.0));
+  EXPECT_EQ(Full::relative_degree(Uncapped<Wrong>{}, h, k, probes).degree, 3);
+  // the bounded search does not find it: no degree, which validation refuses
+  EXPECT_EQ(Capped::relative_degree(Wrong{}, h, k, probes).degree, 0);
+}

@@ -18,6 +18,7 @@
 #include "hocbf/model/double_integrator.hpp"
 #include "hocbf/model/dubins_car.hpp"
 #include "hocbf/model/unicycle.hpp"
+#include "test_models.hpp"
 
 namespace hb = hocbf::barrier;
 namespace cap_models = hocbf::model;
@@ -132,21 +133,9 @@ TEST(RelativeDegreeCap, ACappedChainRefusesADegreeAboveItsBound) {
 }
 
 namespace {
-/// p''' = u with a wrong bound of 2: the check above would catch it.
-struct WronglyBoundedTripleIntegrator {
-  static constexpr int kStateDim = 3;
-  static constexpr int kInputDim = 1;
+/// p''' = u (test_models.hpp) with a wrong bound of 2: the check above would catch it.
+struct WronglyBoundedTripleIntegrator : hocbf::testing::TripleIntegrator {
   static constexpr int kMaxRelativeDegree = 2;
-  template <class S>
-  using StateT = Eigen::Matrix<S, 3, 1>;
-  template <class S>
-  static StateT<S> drift(const StateT<S>& x) {
-    return StateT<S>(x(1), x(2), S(0));
-  }
-  template <class S>
-  static Eigen::Matrix<S, 3, 1> input_matrix(const StateT<S>& /*x*/) {
-    return Eigen::Matrix<S, 3, 1>(S(0), S(0), S(1));
-  }
 };
 }  // namespace
 

@@ -18,10 +18,13 @@ option(HOCBF_BUILD_PYTHON "Build the Python module hocbf when pybind11 and numpy
 
 # scripts/test.sh --sanitize: memory errors, leaks and undefined behaviour
 # fail the test that meets them (no recovery from UB).
+# HOCBF_SANITIZER_FLAGS: the same flags for programs built outside this
+# project against its archives (the installed-package consumer's test).
 if(HOCBF_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined,float-cast-overflow
-                      -fno-sanitize=alignment,null,object-size,pointer-overflow -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+  set(HOCBF_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow
+                            -fno-sanitize=alignment,null,object-size,pointer-overflow
+                            -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${HOCBF_SANITIZER_FLAGS})
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 # scripts/fuzz.sh: every target gets libFuzzer's coverage instrumentation and

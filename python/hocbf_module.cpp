@@ -10,6 +10,7 @@
 #include <exception>
 #include <mutex>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "bindings.hpp"
@@ -92,16 +93,23 @@ void run_interruptible(const std::function<void()>& work) {
   bool interrupted = false;
   {
     py::gil_scoped_release release;
-    std::thread worker([&] {
-      try {
-        work();
-      } catch (...) {
-        failure = std::current_exception();
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      done = true;
-      done_changed.notify_all();
-    });
+    std::thread worker;
+    try {
+      worker = std::thread([&] {
+        try {
+          work();
+        } catch (...) {
+          failure = std::current_exception();
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        done = true;
+        done_changed.notify_all();
+      });
+    } catch (const std::system_error& e) {
+      // The work runs on a thread of its own so that this one can poll the
+      // Python signal handlers; without it, it cannot run at all.
+      throw RuntimeFailure(std::string("cannot start thread 1 of 1: ") + e.what());
+    }
     std::unique_lock<std::mutex> lock(mutex);
     while (!done) {
       if (done_changed.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) break;

@@ -9,12 +9,12 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
-#include <thread>
 
 #include "array_arguments.hpp"
 #include "bindings.hpp"
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/systems/system_registry.hpp"
+#include "hocbf/worker_threads.hpp"
 #include "scenario_handle.hpp"
 
 namespace hocbf::python {
@@ -101,8 +101,10 @@ class PySafetyFilter {
                             std::to_string(rows) + ", " + std::to_string(m_) +
                             ") (one row per row of x_hat)");
     }
-    if (threads < 1)
-      throw py::value_error("threads: " + std::to_string(threads) + ", expected >= 1");
+    if (threads < 1 || threads > kMaxWorkerThreads) {
+      throw py::value_error("threads: " + std::to_string(threads) + ", expected 1.." +
+                            std::to_string(kMaxWorkerThreads));
+    }
     if (warm_start && threads > 1) {
       throw py::value_error(
           "threads > 1 needs warm_start=False (a warm-started row depends on the row before it)");
@@ -129,21 +131,10 @@ class PySafetyFilter {
         while (static_cast<int>(pool_.size()) < workers) {
           pool_.push_back(systems::make_safety_filter(scenario_->loaded.scenario));
         }
-        std::vector<std::thread> threads_running;
-        std::vector<std::exception_ptr> failures(static_cast<std::size_t>(workers));
-        const auto slice = [&](int w) {
+        run_on_threads(workers, [&](int w) {
           const py::ssize_t begin = rows * w / workers, end = rows * (w + 1) / workers;
-          try {
-            solve_rows(*pool_[static_cast<std::size_t>(w)], xs, us, begin, end, false, out);
-          } catch (...) {
-            failures[static_cast<std::size_t>(w)] = std::current_exception();
-          }
-        };
-        for (int w = 1; w < workers; ++w) threads_running.emplace_back(slice, w);
-        slice(0);
-        for (auto& t : threads_running) t.join();
-        for (auto& f : failures)
-          if (f) std::rethrow_exception(f);
+          solve_rows(*pool_[static_cast<std::size_t>(w)], xs, us, begin, end, false, out);
+        });
       }
     }
     py::dict info;

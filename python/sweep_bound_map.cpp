@@ -14,16 +14,18 @@
 #include "hocbf/sweep/sweep_plan.hpp"
 #include "hocbf/sweep/sweep_runner.hpp"
 #include "hocbf/sweep/sweep_table.hpp"
+#include "hocbf/worker_threads.hpp"
 #include "scenario_handle.hpp"
 
 namespace hocbf::python {
 namespace {
 
 int default_jobs(const py::object& jobs) {
-  if (jobs.is_none()) return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  if (jobs.is_none()) return default_worker_threads();
   const int j = jobs.cast<int>();
-  if (j < 1 || j > 4096) {
-    throw py::value_error("jobs: " + std::to_string(j) + ", expected 1..4096 (threads)");
+  if (j < 1 || j > kMaxWorkerThreads) {
+    throw py::value_error("jobs: " + std::to_string(j) + ", expected 1.." +
+                          std::to_string(kMaxWorkerThreads) + " (threads)");
   }
   return j;
 }

@@ -4,7 +4,8 @@
 # folder's sources.cmake, which appends to HOCBF_CORE_SOURCES; every source
 # goes to the target of its layer.
 set(HOCBF_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hocbf/version.cpp
-                       ${CMAKE_CURRENT_SOURCE_DIR}/hocbf/interrupt.cpp)
+                       ${CMAKE_CURRENT_SOURCE_DIR}/hocbf/interrupt.cpp
+                       ${CMAKE_CURRENT_SOURCE_DIR}/hocbf/worker_threads.cpp)
 set(HOCBF_SRC ${CMAKE_CURRENT_SOURCE_DIR}/hocbf)
 foreach(concern model barrier robust sensing control filter systems sim config io analysis sweep)
   include(${HOCBF_SRC}/${concern}/sources.cmake)
@@ -66,6 +67,16 @@ endif()
 
 # What each layer needs from outside (headers that include a package's are PUBLIC).
 target_compile_definitions(hocbf_base PUBLIC HOCBF_VERSION="${PROJECT_VERSION}")
+# The layout of a fixed-size Eigen member (its alignment, and so the offsets
+# and size of every struct that holds one) and Eigen's heap alignment depend
+# on the instruction set a file is compiled for: 16 bytes for SSE2, 32 with
+# AVX, 64 with AVX-512. Every file of the library and of a program built
+# against it must agree, or a struct made on one side is freed or read on the
+# other with the wrong layout (a consumer built with -march=native crashed).
+# These definitions fix both at 16 here and, through the installed targets,
+# in every consumer (docs/cpp-api.md, "Compiler flags"); they are Eigen's
+# SSE2 defaults, so the library's own code is the same as without them.
+target_compile_definitions(hocbf_base PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 target_link_libraries(hocbf_base PUBLIC Eigen3::Eigen NLopt::nlopt)  # types.hpp, nlopt_handle.hpp
 target_link_libraries(hocbf_integrator
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared

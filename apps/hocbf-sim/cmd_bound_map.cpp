@@ -2,13 +2,13 @@
 // map over the scenario's bound_map grid (Figs. 4 and 5 of the paper).
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "commands.hpp"
 #include "hocbf/analysis/bound_map.hpp"
 #include "hocbf/interrupt.hpp"
 #include "hocbf/io/output_folder.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
+#include "hocbf/worker_threads.hpp"
 #include "stop_on_signals.hpp"
 
 namespace hocbf::app {
@@ -39,7 +39,7 @@ void register_bound_map(CLI::App& app, Action& action) {
       ->allow_extra_args(false)
       ->take_all();
   cmd->add_option("-j,--jobs", args->threads, "Threads (default: the number of cores)")
-      ->check(CLI::Range(1, 4096));
+      ->check(CLI::Range(1, kMaxWorkerThreads));
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   cmd->callback([args, &action] {
     action = [args] {
@@ -52,7 +52,7 @@ void register_bound_map(CLI::App& app, Action& action) {
                          "others held at a number)");
       }
       int threads =
-          args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
+          args->threads > 0 ? args->threads : default_worker_threads();
       const std::string dir =
           args->output.empty() ? default_output_dir(args->scenario) : args->output;
       io::OutputFolder out(dir, {"bound_map.csv", "bound_map.yaml"});

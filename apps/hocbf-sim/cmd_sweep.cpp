@@ -8,7 +8,6 @@
 #include <mutex>
 #include <optional>
 #include <system_error>
-#include <thread>
 
 #include "commands.hpp"
 #include "hocbf/errors.hpp"
@@ -20,6 +19,7 @@
 #include "hocbf/sweep/sweep_plan.hpp"
 #include "hocbf/sweep/sweep_runner.hpp"
 #include "hocbf/sweep/sweep_table.hpp"
+#include "hocbf/worker_threads.hpp"
 #include "progress.hpp"
 #include "stop_on_signals.hpp"
 
@@ -150,7 +150,7 @@ void register_sweep(CLI::App& app, Action& action) {
                   "Output directory (default out/<sweep name>); another hocbf-sim writing it at "
                   "the same time is refused");
   cmd->add_option("-j,--jobs", args->threads, "Threads (default: the number of cores)")
-      ->check(CLI::Range(1, 4096));
+      ->check(CLI::Range(1, kMaxWorkerThreads));
   cmd->add_option("--shard", args->shard,
                   "Run only slice I of N (0 <= I < N, contiguous slices), for job arrays; "
                   "combine the shard directories with `hocbf-sim merge`");
@@ -166,7 +166,7 @@ void register_sweep(CLI::App& app, Action& action) {
       if (!args->shard.empty()) parse_shard(args->shard, shard, shards);
       const sweep::SweepFile file = sweep::read_sweep_file(args->sweep);
       int threads =
-          args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
+          args->threads > 0 ? args->threads : default_worker_threads();
       if (threads < 1) threads = 1;
       const std::string dir = args->output.empty() ? default_output_dir(args->sweep) : args->output;
       io::OutputFolder out(dir, kSweepOutputs);

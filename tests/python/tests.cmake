@@ -7,7 +7,7 @@ if(NOT HOCBF_PYTHON_FOUND)
 endif()
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest"
                 RESULT_VARIABLE hocbf_no_pytest OUTPUT_QUIET ERROR_QUIET)
-foreach(python_test filter run sweep errors inputs example estimator)
+foreach(python_test filter run sweep errors inputs example estimator threads)
   set(file ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${python_test}.py)
   if(hocbf_no_pytest)
     set(command ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_plain.py ${file})
@@ -16,6 +16,6 @@ foreach(python_test filter run sweep errors inputs example estimator)
   endif()
   add_test(NAME python.${python_test} COMMAND ${command})
   set_tests_properties(python.${python_test} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${HOCBF_PYTHON_MODULE_DIR};HOCBF_SOURCE_DIR=${PROJECT_SOURCE_DIR};HOCBF_BIN=$<TARGET_FILE_DIR:hocbf-sim>;PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "PYTHONPATH=${HOCBF_PYTHON_MODULE_DIR};HOCBF_SOURCE_DIR=${PROJECT_SOURCE_DIR};HOCBF_BIN=$<TARGET_FILE_DIR:hocbf-sim>;HOCBF_FAIL_THREAD_START=$<TARGET_FILE:hocbf_fail_thread_start>;PYTHONDONTWRITEBYTECODE=1"
     LABELS python TIMEOUT 300)
 endforeach()

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <thread>
 
 #include "hocbf/analysis/error_bounds.hpp"
 #include "hocbf/filter/filter_problem.hpp"
 #include "hocbf/filter/filter_settings_check.hpp"
 #include "hocbf/interrupt.hpp"
+#include "hocbf/worker_threads.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/io/yaml_format.hpp"
 #include "hocbf/systems/system_registry.hpp"
@@ -74,10 +74,7 @@ BoundMap compute_bound_map(const config::Scenario& scenario, int threads) {
     }
   };
   const int n = std::max(1, std::min(threads, gy.count));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  run_on_threads(n, [&](int) { worker(); });
   if (stop_requested()) {
     throw Interrupted("bound-map abandoned after " + std::to_string(rows_done.load()) + " of " +
                       std::to_string(gy.count) + " rows of cells");

@@ -11,11 +11,11 @@
 #include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "hocbf/config/yaml_document.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/interrupt.hpp"
+#include "hocbf/worker_threads.hpp"
 #include "hocbf/io/fnv1a.hpp"
 #include "hocbf/printable_text.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
@@ -325,10 +325,7 @@ void check_points(const RunList::Expansion& expansion, std::size_t points, int s
   };
   const int n = static_cast<int>(
       std::max<std::size_t>(1, std::min<std::size_t>(points, std::max(1, options.threads))));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < n; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  run_on_threads(n, [&](int) { worker(); });
   if (unexpected) std::rethrow_exception(unexpected);
   if (first_bad.load() != kNone) throw InputError(first_bad_message);
   if (stop_requested()) {

@@ -3,10 +3,10 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 #include "hocbf/interrupt.hpp"
+#include "hocbf/worker_threads.hpp"
 #include "hocbf/io/output_file.hpp"
 
 namespace hocbf::sweep {
@@ -76,11 +76,7 @@ int run_sweep(const SweepPlan& plan, int begin, int end, int threads, RunObserve
   };
 
   const int n = std::max(1, std::min(threads, pending));
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(n - 1));
-  for (int i = 1; i < n; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  run_on_threads(n, [&](int) { worker(); });
   if (failure) std::rethrow_exception(failure);
   if (stop_requested()) {
     throw Interrupted("sweep abandoned after " + std::to_string(done.load()) + " of " +

@@ -3,7 +3,8 @@
 // std::terminate (exit 134, the lock file left). Now the command stops the
 // threads it started, writes nothing, leaves nothing, and exits 1 with one
 // line. The refusal is made deterministic by an LD_PRELOAD shim whose
-// pthread_create fails from its N-th call on (tests/support/fail_thread_start.cpp).
+// pthread_create fails from its N-th call on (tests/support/fail_thread_start.cpp;
+// under ASan too: its interceptor calls the next pthread_create, the shim's).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,10 +21,6 @@ using namespace hocbf::testing;
 class CliThreads : public ::testing::Test {
  protected:
   void SetUp() override {
-#ifdef HOCBF_UNDER_SANITIZER
-    GTEST_SKIP() << "ASan's own pthread_create interceptor is resolved before an LD_PRELOAD "
-                    "shim, so the shim cannot refuse a thread there";
-#endif
     dir_ = fresh_dir("cli-threads");
     write_text(dir_ / "sweep.yaml", "base: " + kFig2 +
                                         "\nset: {simulation.duration: 0.5}\n"

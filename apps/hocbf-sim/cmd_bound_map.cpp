@@ -34,7 +34,8 @@ void register_bound_map(CLI::App& app, Action& action) {
       "statistics), replaced as a unit when the map is done. SIGINT / SIGTERM abandon the map "
       "(exit 130 / 143), writing nothing.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
-  cmd->add_option("-o,--output", args->output, "Output directory (default out/<scenario name>)");
+  cmd->add_option("-o,--output", args->output, "Output directory (default out/<scenario name>)")
+      ->check(non_empty_output());
   cmd->add_option("--set", args->sets, "Override a scenario key, KEY.PATH=VALUE (repeatable)")
       ->allow_extra_args(false)
       ->take_all();

@@ -32,7 +32,8 @@ void register_run(CLI::App& app, Action& action) {
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("-o,--output", args->output,
                   "Output directory (created if missing; default out/<scenario name>); another "
-                  "hocbf-sim writing it at the same time is refused");
+                  "hocbf-sim writing it at the same time is refused")
+      ->check(non_empty_output());
   cmd->add_option("--set", args->sets,
                   "Override a scenario key, KEY.PATH=VALUE (VALUE read as YAML); repeatable, "
                   "e.g. --set filter.epsilon=1 --set obstacles.0.center=[5,6]")

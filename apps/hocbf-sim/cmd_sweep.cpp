@@ -148,7 +148,8 @@ void register_sweep(CLI::App& app, Action& action) {
       ->required();
   cmd->add_option("-o,--output", args->output,
                   "Output directory (default out/<sweep name>); another hocbf-sim writing it at "
-                  "the same time is refused");
+                  "the same time is refused")
+      ->check(non_empty_output());
   cmd->add_option("-j,--jobs", args->threads, "Threads (default: the number of cores)")
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--shard", args->shard,
@@ -268,9 +269,11 @@ void register_merge(CLI::App& app, Action& action) {
       "records.");
   cmd->add_option("dirs", args->dirs, "Shard output directories (each with sweep.csv, shard.yaml)")
       ->required();
-  cmd->add_option("-o,--output", args->output, "Output directory")->required();
+  cmd->add_option("-o,--output", args->output, "Output directory")
+      ->check(non_empty_output())->required();
   cmd->callback([args, &action] {
     action = [args] {
+      sweep::check_merge_output(args->dirs, args->output);
       const std::string merged = sweep::merge_shards(args->dirs);
       io::OutputFolder out(args->output, kSweepOutputs);
       out.write("sweep.csv", merged);

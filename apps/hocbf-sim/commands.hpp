@@ -17,6 +17,9 @@ void register_bound_map(CLI::App& app, Action& action);
 void register_sweep(CLI::App& app, Action& action);
 void register_merge(CLI::App& app, Action& action);
 
+/// The check of every -o: an empty path is refused (exit 2) rather than read
+/// as "not given", which would write the default folder instead.
+CLI::Validator non_empty_output();
 /// "out/<stem of SCENARIO>": where a command writes when -o is not given.
 std::string default_output_dir(const std::string& scenario);
 /// Prints the loader's warnings to stderr, one a line.

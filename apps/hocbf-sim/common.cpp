@@ -5,6 +5,16 @@
 
 namespace hocbf::app {
 
+CLI::Validator non_empty_output() {
+  return CLI::Validator(
+      [](const std::string& path) {
+        return path.empty() ? std::string("an empty path (a folder or file name; leave -o out "
+                                          "for the default)")
+                            : std::string();
+      },
+      "PATH", "non-empty");
+}
+
 std::string default_output_dir(const std::string& scenario) {
   return (std::filesystem::path("out") / std::filesystem::path(scenario).stem()).string();
 }

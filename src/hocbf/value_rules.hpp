@@ -57,9 +57,15 @@ inline constexpr IntegerRule kGridCount{1, 100000};
 /// clf_qp rate and weights.
 inline constexpr NumberRule kClfRate{[](double v) { return v > 0.0; }, "a finite number > 0 (1/s)"};
 
-/// estimator.false_alarm_rate and sensing.attack.false_alarm_rate.
-inline constexpr NumberRule kProbability{[](double v) { return v > 0.0 && v < 1.0; },
-                                         "a number in (0, 1)"};
+/// estimator.false_alarm_rate and sensing.attack.false_alarm_rate. The
+/// detector's (and the attacker's) threshold is chi_squared_quantile(1 - rate),
+/// defined for 0 < 1 - rate < 1 as computed in doubles: that is this domain
+/// exactly. 1 - rate rounds to 1 for every rate <= 2^-54 (5.55e-17), so the
+/// smallest rate accepted is the double just above 2^-54; the largest is the
+/// double just below 1.
+inline constexpr NumberRule kProbability{
+    [](double v) { return v < 1.0 && 1.0 - v < 1.0; },
+    "a number in (0, 1) above 2^-54 = 5.55e-17, so that 1 - rate < 1 in doubles"};
 /// sensing.measurements[i].every (control steps between measurements).
 inline constexpr IntegerRule kMeasurementEvery{1, 1000000};
 

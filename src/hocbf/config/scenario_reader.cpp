@@ -11,6 +11,7 @@
 #include "hocbf/control/controller_types.hpp"
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/io/number_format.hpp"
+#include "hocbf/printable_text.hpp"
 #include "hocbf/sensing/measurement_model.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 #include "hocbf/systems/system_registry.hpp"
@@ -27,13 +28,16 @@ std::string join(const std::string& path, const std::string& key) {
 // or block one "!"; `'1'` is a string, whatever its characters.)
 bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
 
+// What NODE is, for "found ..." (a long scalar or tag cut to its first
+// kMaxEchoedChars characters, printable_text.hpp).
 std::string describe(const YAML::Node& node) {
   if (node.IsScalar()) {
-    if (node.Tag() == "!") return "the quoted string '" + node.Scalar() + "'";
-    if (node.Tag() != "?") return "'" + node.Scalar() + "' tagged " + node.Tag();
-    return "'" + node.Scalar() + "'";
+    const std::string value = shortened(node.Scalar());
+    if (node.Tag() == "!") return "the quoted string '" + value + "'";
+    if (node.Tag() != "?") return "'" + value + "' tagged " + shortened(node.Tag());
+    return "'" + value + "'";
   }
-  if (node.IsSequence()) return "a list";
+  if (node.IsSequence()) return node.size() == 0 ? "an empty list" : "a list";
   if (node.IsMap()) return "a map";
   return "nothing (null)";
 }
@@ -197,6 +201,8 @@ class MapReader {
   void finish() {
     if (!valid_) return;
     std::set<std::string> seen;
+    std::string all;  // the known keys, built once (a map may hold 10^6 unknown ones)
+    for (const auto& k : known_) all += (all.empty() ? "" : ", ") + k;
     for (const auto& kv : node_) {
       const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
       if (!seen.insert(key).second) {
@@ -209,8 +215,6 @@ class MapReader {
         continue;
       }
       if (known_.count(key)) continue;
-      std::string all;
-      for (const auto& k : known_) all += (all.empty() ? "" : ", ") + k;
       doc_.record(join(path_, key), kv.first);
       diag_.error(join(path_, key), "unknown key", "one of: " + all);
     }
@@ -934,6 +938,7 @@ void read_filter(MapReader& r, const model::System& sys, FilterConfig& f) {
   for (const auto& info : filter::filter_types()) types.push_back(info.name);
   const int t = r.choice("type", types);
   if (t >= 0) f.type = filter::filter_types()[static_cast<std::size_t>(t)].type;
+  r.allow("epsilon");  // known whether or not this file sets it
   if (r.has("epsilon")) {
     YAML::Node eps;
     r.get("epsilon", eps);

@@ -176,7 +176,7 @@ void YamlDocument::apply_override(const std::string& assignment, Diagnostics& di
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     overridden_.push_back({"--set", location.empty() ? "--set:1:1" : location});
-    diagnostics.error("--set", "'" + assignment + "' is not an override",
+    diagnostics.error("--set", "'" + shortened(assignment) + "' is not an override",
                       "KEY.PATH=VALUE, e.g. filter.epsilon=1");
     return;
   }
@@ -202,7 +202,7 @@ void YamlDocument::apply_override(const std::string& assignment, Diagnostics& di
     // become an empty map, which would silently reset a block to its defaults.
     value = load_yaml_value(text, "--set");
   } catch (const InputError& e) {
-    diagnostics.error(path, "the value '" + text + "' is not valid YAML: " + e.what(),
+    diagnostics.error(path, "the value '" + shortened(text) + "' is not valid YAML: " + e.what(),
                       "a YAML scalar, list or map");
     return;
   }
@@ -271,6 +271,15 @@ std::string YamlDocument::locate(const std::string& path) const {
   for (auto o = overridden_.rbegin(); o != overridden_.rend(); ++o) {
     if (is_prefix_path(o->path, path)) return o->location;
   }
+  // A key the file does not have, on the way to an override's key
+  // (--set filter.class_k.x.y=1 makes filter.class_k.x): the override made
+  // it, so its problems are the override's, not those of the nearest
+  // ancestor the file has.
+  if (locations_.count(path) == 0) {
+    for (auto o = overridden_.rbegin(); o != overridden_.rend(); ++o) {
+      if (is_prefix_path(path, o->path)) return o->location;
+    }
+  }
   std::string p = path;
   while (true) {
     const auto it = locations_.find(p);
@@ -286,7 +295,8 @@ std::string YamlDocument::locate(const std::string& path) const {
 }
 
 std::string YamlDocument::format(const Diagnostic& d) const {
-  std::string line = locate(d.path) + ": " + d.path + ": " + d.what;
+  // A key path holds keys of the user's: a long one is cut like a value.
+  std::string line = locate(d.path) + ": " + shortened(d.path) + ": " + d.what;
   if (!d.expected.empty()) line += " (" + d.expected + ")";
   // Keys, values and file names in it came from the user.
   return printable(line);

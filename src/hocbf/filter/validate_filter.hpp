@@ -72,6 +72,28 @@ void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
   const typename Problem::StateFixed x0 = x0_in;
   std::vector<barrier::AnyBarrier> plain;
   for (const NamedBarrier& nb : barriers) {
+    // inflated runs its chain on h - c (SystemFilterProblem), so that chain
+    // is the one checked here: a shift c that overflows (eps (2 D + eps) for
+    // a circle of radius D is inf from eps ~ 1.3e154) or a chain of h - c
+    // that does is refused at filter.epsilon, and every eps accepted builds.
+    if (info.inflates) {
+      const Inflation inflation = barrier_inflation(nb.barrier, f.epsilon, f.error_components);
+      if (inflation.unavailable.empty()) {
+        const bool finite_shift = std::isfinite(inflation.shift);
+        if (!finite_shift ||
+            Problem::relative_degree_of(sys, nb.barrier.shifted(inflation.shift), k, x0)
+                .not_finite) {
+          d.error("filter.epsilon",
+                  "eps = " + detail::num(f.epsilon) + " inflates " + detail::kind_words(nb.barrier) +
+                      " of " + nb.path + " by c = " + detail::num(inflation.shift) +
+                      (finite_shift ? ", and the chain of h - c overflows near the initial state"
+                                    : ", not a finite double"),
+                  "with `inflated`, an eps whose shift c (docs/baselines.md) and the chain of h - "
+                  "c are finite doubles");
+          return;
+        }
+      }
+    }
     const barrier::RelativeDegree found = Problem::relative_degree_of(sys, nb.barrier, k, x0);
     const int m = found.degree;
     if (found.not_finite) {

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "hocbf/config/yaml_document.hpp"
+#include "hocbf/diagnostics.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/interrupt.hpp"
 #include "hocbf/io/fnv1a.hpp"
@@ -85,9 +86,14 @@ SweepFile parse_sweep_file(const std::string& text, const std::string& file) {
   sweep.file = file;
   const YAML::Node root = config::load_yaml(text, file);
   std::vector<std::string> errors;
+  std::size_t more_errors = 0;  // past kMaxReportedProblems, only counted
   const auto error = [&](const YAML::Node& at, const std::string& path, const std::string& what) {
+    if (errors.size() == kMaxReportedProblems) {
+      ++more_errors;
+      return;
+    }
     // Keys and the file name come from the user: one line whatever they hold.
-    errors.push_back(printable(location_of(file, at) + ": " + path + ": " + what));
+    errors.push_back(printable(location_of(file, at) + ": " + shortened(path) + ": " + what));
   };
   if (!root.IsMap()) {
     throw InputError(printable(file) +
@@ -156,13 +162,25 @@ SweepFile parse_sweep_file(const std::string& text, const std::string& file) {
   sweep.seeds_location = file + ":1:1";
   if (const YAML::Node s = root["seeds"]) {
     sweep.seeds_location = location_of(file, s);
+    // An integer too large for a long long is still an integer: all digits.
+    const std::string seeds_text = s.IsScalar() ? s.Scalar() : std::string();
+    const bool digits = !seeds_text.empty() && seeds_text.find_first_not_of("0123456789") == std::string::npos;
+    long long seeds = 0;
     try {
       if (!is_plain_scalar(s)) throw YAML::Exception({}, "");
-      sweep.seeds = s.as<int>();
+      seeds = s.as<long long>();
     } catch (const YAML::Exception&) {
-      sweep.seeds = 0;
+      seeds = digits ? std::numeric_limits<long long>::max() : 0;
     }
-    if (sweep.seeds < 1 || sweep.seeds > 10000000) error(s, "seeds", "expected an integer >= 1");
+    if (is_plain_scalar(s) && seeds > static_cast<long long>(kMaxSweepRuns)) {
+      error(s, "seeds",
+            shortened(seeds_text) + " exceeds the 10^7-run limit (an integer in [1, 10^7]: a sweep " +
+                "has at most 10^7 runs, grid points x seeds)");
+    } else if (seeds < 1) {
+      error(s, "seeds", "expected an integer >= 1");
+    } else {
+      sweep.seeds = static_cast<int>(seeds);
+    }
   }
   if (const YAML::Node s = root["seed"]) {
     try {
@@ -184,6 +202,11 @@ SweepFile parse_sweep_file(const std::string& text, const std::string& file) {
   if (!errors.empty()) {
     std::string all;
     for (const auto& e : errors) all += (all.empty() ? "" : "\n") + e;
+    if (more_errors > 0) {
+      all += "\n" + printable(file) + ":1:1: (document): ... " + std::to_string(more_errors) +
+             " more problem" + (more_errors == 1 ? "" : "s") + " not shown (at most " +
+             std::to_string(kMaxReportedProblems) + " are reported)";
+    }
     throw InputError(all);
   }
   return sweep;

@@ -10,6 +10,7 @@
 #include "hocbf/io/fnv1a.hpp"
 #include "hocbf/io/input_file.hpp"
 #include "hocbf/io/number_format.hpp"
+#include "hocbf/printable_text.hpp"
 
 namespace hocbf::sweep {
 namespace {
@@ -81,6 +82,19 @@ std::string shard_manifest(const SweepPlan& plan, int shard, int shards, int beg
     << "end: " << end << "\n"
     << "sweep_csv_fnv1a: \"" << csv_hash << "\"\n";
   return m.str();
+}
+
+void check_merge_output(const std::vector<std::string>& dirs, const std::string& output) {
+  for (const auto& dir : dirs) {
+    std::error_code ec;  // a folder that does not exist is no input's folder
+    if (std::filesystem::equivalent(dir, output, ec) && !ec) {
+      throw InputError(printable("-o: '" + shortened(output) + "' is the shard folder '" +
+                                 shortened(dir) +
+                                 "' given as input (a merge replaces the output folder's "
+                                 "sweep.csv, shard.yaml and runs/: write it to a folder that is "
+                                 "none of the inputs)"));
+    }
+  }
 }
 
 std::string merge_shards(const std::vector<std::string>& dirs) {

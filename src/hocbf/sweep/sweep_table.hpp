@@ -27,4 +27,10 @@ std::string shard_manifest(const SweepPlan& plan, int shard, int shards, int beg
 /// column is checked row by row) and the content hash it records.
 std::string merge_shards(const std::vector<std::string>& dirs);
 
+/// InputError unless OUTPUT is none of the shard folders DIRS. Folders are
+/// compared by identity (device and inode, as std::filesystem::equivalent
+/// does), so `./s0`, `s0/` and a symbolic link to s0 are s0: writing the
+/// merge there would replace that shard's sweep.csv and delete its runs/.
+void check_merge_output(const std::vector<std::string>& dirs, const std::string& output);
+
 }  // namespace hocbf::sweep

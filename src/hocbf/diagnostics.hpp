@@ -34,6 +34,9 @@ class Diagnostics {
   /// last entry (path "(document)") that counts the others: one entry a line.
   const std::vector<Diagnostic>& errors() const { return errors_; }
   const std::vector<Diagnostic>& warnings() const { return warnings_; }
+  /// True when a further error would only be counted (not kept, not
+  /// printed): a caller may then skip the work of locating it.
+  bool errors_capped() const { return errors_.size() >= kMaxReportedProblems; }
 
  private:
   static void add(std::vector<Diagnostic>& list, std::size_t& more, std::string path,

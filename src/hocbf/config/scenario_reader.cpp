@@ -215,7 +215,8 @@ class MapReader {
         continue;
       }
       if (known_.count(key)) continue;
-      doc_.record(join(path_, key), kv.first);
+      // Past the reported problems a key is only counted: no location kept.
+      if (!diag_.errors_capped()) doc_.record(join(path_, key), kv.first);
       diag_.error(join(path_, key), "unknown key", "one of: " + all);
     }
   }

@@ -34,7 +34,8 @@ void register_filter(CLI::App& app, Action& action) {
   cmd->add_option("--states", args->states, "Input CSV of estimates and performance inputs")
       ->required();
   cmd->add_option("-o,--output", args->output, "Output CSV file")
-      ->check(non_empty_output())->required();
+      ->check(non_empty_output())
+      ->required();
   cmd->add_option("--set", args->sets, "Override a scenario key, KEY.PATH=VALUE (repeatable)")
       ->allow_extra_args(false)
       ->take_all();

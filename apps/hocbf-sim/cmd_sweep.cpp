@@ -270,7 +270,8 @@ void register_merge(CLI::App& app, Action& action) {
   cmd->add_option("dirs", args->dirs, "Shard output directories (each with sweep.csv, shard.yaml)")
       ->required();
   cmd->add_option("-o,--output", args->output, "Output directory")
-      ->check(non_empty_output())->required();
+      ->check(non_empty_output())
+      ->required();
   cmd->callback([args, &action] {
     action = [args] {
       sweep::check_merge_output(args->dirs, args->output);

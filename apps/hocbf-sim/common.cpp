@@ -8,9 +8,7 @@ namespace hocbf::app {
 CLI::Validator non_empty_output() {
   return CLI::Validator(
       [](const std::string& path) {
-        return path.empty() ? std::string("an empty path (a folder or file name; leave -o out "
-                                          "for the default)")
-                            : std::string();
+        return path.empty() ? std::string("an empty path (a folder or file name)") : std::string();
       },
       "PATH", "non-empty");
 }

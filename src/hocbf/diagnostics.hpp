@@ -46,10 +46,10 @@ class Diagnostics {
       return;
     }
     ++more;
-    Diagnostic summary{"(document)",
-                       "... " + std::to_string(more) + " more problem" + (more == 1 ? "" : "s") +
-                           " not shown",
-                       "at most " + std::to_string(kMaxReportedProblems) + " are reported"};
+    Diagnostic summary{
+        "(document)",
+        "... " + std::to_string(more) + " more problem" + (more == 1 ? "" : "s") + " not shown",
+        "at most " + std::to_string(kMaxReportedProblems) + " are reported"};
     if (more == 1) {
       list.push_back(std::move(summary));
     } else {

@@ -1,7 +1,7 @@
 # Tests of the command line (they run the built hocbf-sim binary).
 hocbf_add_test(test_cli cli/test_cli_errors.cpp cli/test_cli_run.cpp cli/test_cli_sweep.cpp
   cli/test_cli_inputs.cpp cli/test_cli_memory.cpp cli/test_cli_signals.cpp
-  cli/test_cli_outputs.cpp cli/test_cli_hostile_input.cpp)
+  cli/test_cli_outputs.cpp cli/test_cli_hostile_input.cpp cli/test_cli_limits.cpp)
 add_dependencies(test_cli hocbf-sim)
 
 # LD_PRELOAD shim that kills a command at its N-th rename (the commit tests).

@@ -84,8 +84,9 @@ void validate_filter(const Sys& sys, const std::vector<NamedBarrier>& barriers,
             Problem::relative_degree_of(sys, nb.barrier.shifted(inflation.shift), k, x0)
                 .not_finite) {
           d.error("filter.epsilon",
-                  "eps = " + detail::num(f.epsilon) + " inflates " + detail::kind_words(nb.barrier) +
-                      " of " + nb.path + " by c = " + detail::num(inflation.shift) +
+                  "eps = " + detail::num(f.epsilon) + " inflates " +
+                      detail::kind_words(nb.barrier) + " of " + nb.path +
+                      " by c = " + detail::num(inflation.shift) +
                       (finite_shift ? ", and the chain of h - c overflows near the initial state"
                                     : ", not a finite double"),
                   "with `inflated`, an eps whose shift c (docs/baselines.md) and the chain of h - "

@@ -164,7 +164,8 @@ SweepFile parse_sweep_file(const std::string& text, const std::string& file) {
     sweep.seeds_location = location_of(file, s);
     // An integer too large for a long long is still an integer: all digits.
     const std::string seeds_text = s.IsScalar() ? s.Scalar() : std::string();
-    const bool digits = !seeds_text.empty() && seeds_text.find_first_not_of("0123456789") == std::string::npos;
+    const bool digits =
+        !seeds_text.empty() && seeds_text.find_first_not_of("0123456789") == std::string::npos;
     long long seeds = 0;
     try {
       if (!is_plain_scalar(s)) throw YAML::Exception({}, "");
@@ -174,7 +175,8 @@ SweepFile parse_sweep_file(const std::string& text, const std::string& file) {
     }
     if (is_plain_scalar(s) && seeds > static_cast<long long>(kMaxSweepRuns)) {
       error(s, "seeds",
-            shortened(seeds_text) + " exceeds the 10^7-run limit (an integer in [1, 10^7]: a sweep " +
+            shortened(seeds_text) +
+                " exceeds the 10^7-run limit (an integer in [1, 10^7]: a sweep " +
                 "has at most 10^7 runs, grid points x seeds)");
     } else if (seeds < 1) {
       error(s, "seeds", "expected an integer >= 1");

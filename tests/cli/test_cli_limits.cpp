@@ -133,6 +133,10 @@ TEST_F(CliLimits, SeedsPastTheRunLimitSayTheLimit) {
                   " exceeds the 10^7-run limit (an integer in [1, 10^7]: a sweep has at most 10^7 "
                   "runs, grid points x seeds)\n");
   }
+  // A quoted number is a string, however large.
+  write_text(dir_ / "sweep.yaml", "base: base.yaml\nseeds: '10000001'\n");
+  EXPECT_EQ(refused("sweep sweep.yaml -o out -q"),
+            "sweep.yaml:2:8: seeds: expected an integer >= 1\n");
   write_text(dir_ / "sweep.yaml", "base: base.yaml\nseeds: 0\n");
   EXPECT_EQ(refused("sweep sweep.yaml -o out -q"),
             "sweep.yaml:2:8: seeds: expected an integer >= 1\n");

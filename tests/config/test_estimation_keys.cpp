@@ -201,7 +201,9 @@ INSTANTIATE_TEST_SUITE_P(
             "attack_rate_one",
             "estimator: {type: ekf}\nsensing:\n  measurements: [{type: position, noise_std: 1}]\n"
             "  attack: {direction: [1, 0], magnitude: 1, false_alarm_rate: 1}\n",
-            "sensing.attack.false_alarm_rate: out of range, found '1' (a number in (0, 1))"},
+            "sensing.attack.false_alarm_rate: out of range, found '1' (a number in (0, 1) above "
+            "2^-54 = 5.55e-17, so that 1 - rate < 1 "
+            "in doubles)"},
         BadEstimationCase{"attack_without_estimator",
                           "sensing: {attack: {direction: [1, 0], magnitude: 1}}\n",
                           "test.yaml:1:19: sensing.attack: needs an estimator"},

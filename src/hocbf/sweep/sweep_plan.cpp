@@ -162,18 +162,21 @@ SweepFile parse_sweep_file(const std::string& text, const std::string& file) {
   sweep.seeds_location = file + ":1:1";
   if (const YAML::Node s = root["seeds"]) {
     sweep.seeds_location = location_of(file, s);
-    // An integer too large for a long long is still an integer: all digits.
-    const std::string seeds_text = s.IsScalar() ? s.Scalar() : std::string();
+    // A plain integer, however large (all digits: too large for a long long
+    // too), is one; a quoted number is a string.
+    const bool plain = is_plain_scalar(s);
+    const std::string seeds_text = plain ? s.Scalar() : std::string();
     const bool digits =
         !seeds_text.empty() && seeds_text.find_first_not_of("0123456789") == std::string::npos;
     long long seeds = 0;
-    try {
-      if (!is_plain_scalar(s)) throw YAML::Exception({}, "");
-      seeds = s.as<long long>();
-    } catch (const YAML::Exception&) {
-      seeds = digits ? std::numeric_limits<long long>::max() : 0;
+    if (plain) {
+      try {
+        seeds = s.as<long long>();
+      } catch (const YAML::Exception&) {
+        seeds = digits ? std::numeric_limits<long long>::max() : 0;
+      }
     }
-    if (is_plain_scalar(s) && seeds > static_cast<long long>(kMaxSweepRuns)) {
+    if (seeds > static_cast<long long>(kMaxSweepRuns)) {
       error(s, "seeds",
             shortened(seeds_text) +
                 " exceeds the 10^7-run limit (an integer in [1, 10^7]: a sweep " +

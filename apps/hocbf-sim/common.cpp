@@ -10,7 +10,7 @@ CLI::Validator non_empty_output() {
       [](const std::string& path) {
         return path.empty() ? std::string("an empty path (a folder or file name)") : std::string();
       },
-      "PATH", "non-empty");
+      "", "non-empty");
 }
 
 std::string default_output_dir(const std::string& scenario) {

@@ -223,7 +223,7 @@ TEST_F(CliLimits, OutputWithAnEmptyValueAfterTheEqualsSignIsRefusedToo) {
   write_text(dir_ / "plain.yaml", kNoFilter);
   // CLI11 reads `--output=` as the option without its value.
   EXPECT_EQ(refused("run plain.yaml --output="),
-            "hocbf-sim: --output: 1 required TEXT:PATH missing (see hocbf-sim --help)\n");
+            "hocbf-sim: --output: 1 required TEXT missing (see hocbf-sim --help)\n");
 }
 
 TEST_F(CliLimits, MergeRefusesAnOutputThatIsOneOfItsInputs) {

@@ -53,11 +53,12 @@ void parse_shard(const std::string& text, int& shard, int& shards) {
     shards = std::stoi(text.substr(slash + 1), &used);
     if (used != text.size() - slash - 1) throw std::invalid_argument("");
   } catch (const std::exception&) {
-    throw InputError("--shard: '" + printable(text) +
+    throw InputError("--shard: '" + printable(shortened(text)) +
                      "' is not I/N (e.g. 0/4: the first of 4 slices)");
   }
   if (shards < 1 || shard < 0 || shard >= shards) {
-    throw InputError("--shard: '" + printable(text) + "' out of range (I/N with 0 <= I < N)");
+    throw InputError("--shard: '" + printable(shortened(text)) +
+                     "' out of range (I/N with 0 <= I < N)");
   }
 }
 

@@ -198,6 +198,18 @@ TEST_F(CliLimits, LongValuesAndKeysAreEchoedShortened) {
   EXPECT_LT(key_err.size(), 1000u);
 }
 
+TEST_F(CliLimits, LongCommandLineValuesAreEchoedShortened) {
+  const std::string shard(1000, '7');
+  EXPECT_EQ(refused("sweep sweep.yaml -o out --shard " + shard),
+            "--shard: '" + shard.substr(0, 100) +
+                "...' is not I/N (e.g. 0/4: the first of 4 "
+                "slices)\n");
+  const std::string value(1000, 'v');
+  EXPECT_EQ(refused("validate '" + kFig2 + "' --set " + value),
+            "--set:1:1: --set: '" + value.substr(0, 100) +
+                "...' is not an override (KEY.PATH=VALUE, e.g. filter.epsilon=1)\n");
+}
+
 // A15: `-o ''` wrote the default folder out/<name>.
 TEST_F(CliLimits, EmptyOutputIsRefusedByEveryCommandWithOutput) {
   write_text(dir_ / "plain.yaml", kNoFilter);

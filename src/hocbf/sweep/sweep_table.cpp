@@ -159,10 +159,11 @@ std::string merge_shards(const std::vector<std::string>& dirs) {
       const std::string cell = s.body.substr(at, std::min(next, comma) - at);
       const std::string expected = std::to_string(s.begin + i);
       if (cell != expected) {
-        throw InputError(csv_path + ":" + std::to_string(i + 2) + ":1: run: found '" + cell +
-                         "', expected " + expected + " (" + manifest_path.string() +
-                         " says this shard holds runs " + std::to_string(s.begin) + ".." +
-                         std::to_string(s.end - 1) + "; is this another shard's sweep.csv?)");
+        throw InputError(csv_path + ":" + std::to_string(i + 2) + ":1: run: found '" +
+                         shortened(cell) + "', expected " + expected + " (" +
+                         manifest_path.string() + " says this shard holds runs " +
+                         std::to_string(s.begin) + ".." + std::to_string(s.end - 1) +
+                         "; is this another shard's sweep.csv?)");
       }
       at = next + 1;
     }

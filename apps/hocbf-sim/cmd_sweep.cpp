@@ -53,11 +53,12 @@ void parse_shard(const std::string& text, int& shard, int& shards) {
     shards = std::stoi(text.substr(slash + 1), &used);
     if (used != text.size() - slash - 1) throw std::invalid_argument("");
   } catch (const std::exception&) {
-    throw InputError("--shard: '" + printable(text) +
+    throw InputError("--shard: '" + printable(shortened(text)) +
                      "' is not I/N (e.g. 0/4: the first of 4 slices)");
   }
   if (shards < 1 || shard < 0 || shard >= shards) {
-    throw InputError("--shard: '" + printable(text) + "' out of range (I/N with 0 <= I < N)");
+    throw InputError("--shard: '" + printable(shortened(text)) +
+                     "' out of range (I/N with 0 <= I < N)");
   }
 }
 
@@ -148,7 +149,8 @@ void register_sweep(CLI::App& app, Action& action) {
       ->required();
   cmd->add_option("-o,--output", args->output,
                   "Output directory (default out/<sweep name>); another hocbf-sim writing it at "
-                  "the same time is refused");
+                  "the same time is refused")
+      ->check(non_empty_output());
   cmd->add_option("-j,--jobs", args->threads, "Threads (default: the number of cores)")
       ->check(CLI::Range(1, kMaxWorkerThreads));
   cmd->add_option("--shard", args->shard,
@@ -268,9 +270,12 @@ void register_merge(CLI::App& app, Action& action) {
       "records.");
   cmd->add_option("dirs", args->dirs, "Shard output directories (each with sweep.csv, shard.yaml)")
       ->required();
-  cmd->add_option("-o,--output", args->output, "Output directory")->required();
+  cmd->add_option("-o,--output", args->output, "Output directory")
+      ->check(non_empty_output())
+      ->required();
   cmd->callback([args, &action] {
     action = [args] {
+      sweep::check_merge_output(args->dirs, args->output);
       const std::string merged = sweep::merge_shards(args->dirs);
       io::OutputFolder out(args->output, kSweepOutputs);
       out.write("sweep.csv", merged);

@@ -10,6 +10,7 @@
 #include "hocbf/io/fnv1a.hpp"
 #include "hocbf/io/input_file.hpp"
 #include "hocbf/io/number_format.hpp"
+#include "hocbf/printable_text.hpp"
 
 namespace hocbf::sweep {
 namespace {
@@ -83,6 +84,19 @@ std::string shard_manifest(const SweepPlan& plan, int shard, int shards, int beg
   return m.str();
 }
 
+void check_merge_output(const std::vector<std::string>& dirs, const std::string& output) {
+  for (const auto& dir : dirs) {
+    std::error_code ec;  // a folder that does not exist is no input's folder
+    if (std::filesystem::equivalent(dir, output, ec) && !ec) {
+      throw InputError(printable("-o: '" + shortened(output) + "' is the shard folder '" +
+                                 shortened(dir) +
+                                 "' given as input (a merge replaces the output folder's "
+                                 "sweep.csv, shard.yaml and runs/: write it to a folder that is "
+                                 "none of the inputs)"));
+    }
+  }
+}
+
 std::string merge_shards(const std::vector<std::string>& dirs) {
   struct Shard {
     std::string dir;
@@ -145,10 +159,11 @@ std::string merge_shards(const std::vector<std::string>& dirs) {
       const std::string cell = s.body.substr(at, std::min(next, comma) - at);
       const std::string expected = std::to_string(s.begin + i);
       if (cell != expected) {
-        throw InputError(csv_path + ":" + std::to_string(i + 2) + ":1: run: found '" + cell +
-                         "', expected " + expected + " (" + manifest_path.string() +
-                         " says this shard holds runs " + std::to_string(s.begin) + ".." +
-                         std::to_string(s.end - 1) + "; is this another shard's sweep.csv?)");
+        throw InputError(csv_path + ":" + std::to_string(i + 2) + ":1: run: found '" +
+                         shortened(cell) + "', expected " + expected + " (" +
+                         manifest_path.string() + " says this shard holds runs " +
+                         std::to_string(s.begin) + ".." + std::to_string(s.end - 1) +
+                         "; is this another shard's sweep.csv?)");
       }
       at = next + 1;
     }

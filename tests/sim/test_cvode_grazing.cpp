@@ -12,7 +12,9 @@
 
 #include "../support/unicycle_fixtures.hpp"
 #include "hocbf/barrier/circle_barrier.hpp"
+#include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/cvode_integrator.hpp"
+#include "hocbf/sim/scenario_loading.hpp"
 
 namespace hocbf::sim {
 namespace {
@@ -245,6 +247,76 @@ TEST(CvodeGrazing, CurvedPathTouchingACircle) {
   ASSERT_NO_THROW(r = integ.advance(0.0, 9.0, State(0.0, 0.0, 1.0, 0.0), Input(0.0, 0.5)));
   EXPECT_LT(std::abs(r.min_distance), 1e-8);
   expect_consistent(r);
+}
+
+// A start on the boundary with a heading tangent to it to round-off (issue
+// 22, A8): theta = pi/2 rounded has cos(theta) = 6e-17, so dh/dt is -5e-16 at
+// the start and changes sign 6e-17 s later, a time the state's doubles do
+// not resolve. CVODE stopped at that root with the state unchanged, then
+// refused to go on ("root found at and very near t"), and every restart
+// found the same root 6e-17 s further on, until the restarts ran out. The
+// segment now finishes; whether it is an entry follows the sign of cos.
+TEST(CvodeGrazing, StartOnTheBoundaryWithATangentHeading) {
+  const double up = kPiGrazing / 2;  // the double below pi/2: cos(up) > 0
+  const double up_next = std::nextafter(up, 4.0);
+  ASSERT_GT(std::cos(up), 0.0);
+  ASSERT_LT(std::cos(up_next), 0.0);
+  struct Case {
+    double x, y, theta;
+    bool enters;  // the computed field points inside at the start
+  };
+  // (8, 12) and (12, 12): the circle's leftmost and rightmost points;
+  // (10, 14): the top, heading -x (sin(pi) = 1.2e-16 > 0: outwards).
+  const std::vector<Case> cases = {
+      {8.0, 12.0, up, true},    {8.0, 12.0, up_next, false}, {12.0, 12.0, up, false},
+      {12.0, 12.0, -up, false}, {8.0, 12.0, -up, true},      {10.0, 14.0, kPiGrazing, false},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE("start (" + std::to_string(c.x) + ", " + std::to_string(c.y) + "), theta " +
+                 std::to_string(c.theta));
+    for (double omega : {0.0, 0.3, -0.3}) {
+      SCOPED_TRACE("omega " + std::to_string(omega));
+      CvodeIntegrator integ(config::SimulationConfig{}, hocbf::testing::unicycle(),
+                            hocbf::testing::circles({Obstacle{{10.0, 12.0}, 2.0}}));
+      SegmentResult r;
+      ASSERT_NO_THROW(
+          r = integ.advance(0.0, 0.05, State(c.x, c.y, 2.0, c.theta), Input(0.0, omega)));
+      EXPECT_EQ(r.min_distance, 0.0);
+      if (c.enters) {
+        EXPECT_TRUE(r.entered);
+        EXPECT_EQ(r.entry_time, 0.0);
+      } else if (omega == 0.0) {
+        EXPECT_FALSE(r.entered);
+      }
+      expect_consistent(r);
+      // Then on, period after period.
+      State x = r.x_end;
+      for (int k = 1; k < 40; ++k) {
+        ASSERT_NO_THROW(r = integ.advance(k * 0.05, (k + 1) * 0.05, x, Input(0.0, omega))) << k;
+        x = r.x_end;
+      }
+    }
+  }
+}
+
+// The issue's run: Fig. 2's obstacle, the start (8, 12) heading pi/2,
+// go_to_goal to (8, 30), no filter (the start is outside S_1 by 5e-16, which
+// the HOCBF filters refuse without filter.allow_unsafe_start).
+TEST(CvodeGrazing, TheIssueRunFromATangentStartFinishes) {
+  for (const char* filter : {"filter.type=none", "filter.allow_unsafe_start=true"}) {
+    SCOPED_TRACE(filter);
+    const LoadedScenario loaded = load_scenario(
+        std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml",
+        {"initial_state={x: 8, y: 12, v: 2, theta: 1.5707963267948966}",
+         "controller={type: go_to_goal, goal: [8, 30]}", "sensing.error={type: none}", filter});
+    ClosedLoop loop(loaded.scenario);
+    RunSummary s;
+    ASSERT_NO_THROW(s = loop.run().summary);
+    EXPECT_EQ(s.steps, 240);
+    EXPECT_EQ(s.min_distance, 0.0);
+    EXPECT_TRUE(s.collided);  // cos of the rounded pi/2 > 0: in by 1e-32 m at the start
+    EXPECT_EQ(s.collision_time, 0.0);
+  }
 }
 
 // The metric functions themselves: exact where the naive formula cancels.

@@ -1,6 +1,6 @@
 # Tests of the sim concern.
 hocbf_add_test(test_sim sim/test_cvode_integrator.cpp sim/test_cvode_roots.cpp
-  sim/test_cvode_grazing.cpp sim/test_timing_histogram.cpp)
+  sim/test_cvode_grazing.cpp sim/test_cvode_barrier_kinds.cpp sim/test_timing_histogram.cpp)
 # Own executable: it interposes malloc to count heap allocations.
 hocbf_add_test(test_sim_no_allocation sim/test_no_allocation.cpp)
 # Its own program: it replaces the global operator new.

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "hocbf/barrier/accurate_value.hpp"
 #include "hocbf/barrier/barrier_fields.hpp"
 #include "hocbf/model/system.hpp"
 
@@ -29,11 +30,9 @@ struct AccHeadwayBarrier {
     return x(iz) - S(time_headway) * x(iv) - dv * dv / S(2.0 * cd * gravity);
   }
 
-  /// h itself (m): the gap beyond the required one.
-  double distance(const double* x) const {
-    const double dv = lead_speed - x[iv];
-    return x[iz] - time_headway * x[iv] - dv * dv / (2.0 * cd * gravity);
-  }
+  /// h itself (m): the gap beyond the required one, evaluated accurately
+  /// (accurate_value.hpp) like the outputs' and the events' h.
+  double distance(const double* x) const { return accurate_value(*this, x); }
 
   static std::vector<FieldInfo> fields() {
     return {{"time_headway",

@@ -1,7 +1,10 @@
 #pragma once
 // Every barrier kind, behind one value type. Adding a kind: write its struct
 // (value<S>(x), distance(x), fields(), make(); see circle_barrier.hpp) and add
-// it to BarrierKinds below. The reader, the validation, the filter, the
+// it to BarrierKinds below. value<S>() is also evaluated with S =
+// DoubleDouble (accurate_value.hpp: +, -, *, /, sqrt, abs), which gives the
+// accurate h that tells a touch from a collision; a kind that needs other
+// functions writes its own value_at(const double*). The reader, the validation, the filter, the
 // integrator's collision events and the outputs then know it.
 #include <optional>
 #include <string>
@@ -10,6 +13,7 @@
 #include <vector>
 
 #include "hocbf/barrier/acc_headway_barrier.hpp"
+#include "hocbf/barrier/accurate_value.hpp"
 #include "hocbf/barrier/barrier_fields.hpp"
 #include "hocbf/barrier/circle_barrier.hpp"
 #include "hocbf/barrier/ellipse_barrier.hpp"
@@ -60,15 +64,18 @@ class AnyBarrier {
     return out;
   }
   double shift() const { return shift_; }
-  /// h at a plain array of state values: the kind's value_at() when it has
-  /// one (an accurate form for outputs and root finding), else value().
+  /// h at a plain array of state values, accurate (no cancellation error,
+  /// exactly 0 only on the boundary; what the outputs, the summaries and the
+  /// integrator's collision events need to tell a touch from an entry): the
+  /// kind's value_at() when it has one, else its value() evaluated in
+  /// double-double and rounded once (accurate_value.hpp).
   double value_at(const double* x) const {
     const double v = std::visit(
         [&](const auto& b) -> double {
           if constexpr (detail::HasValueAt<std::decay_t<decltype(b)>>::value) {
             return b.value_at(x);
           } else {
-            return b.template value<double>(RawState{x});
+            return accurate_value(b, x);
           }
         },
         kind_);

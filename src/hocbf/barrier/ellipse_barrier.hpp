@@ -3,12 +3,13 @@
 //   h(x) = (q_1 / a)^2 + (q_2 / b)^2 - 1,   q = R(-angle) (p - c),
 // safe when h >= 0 (outside). h is dimensionless; a = b = D gives the
 // circle's h divided by D^2.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
 
+#include "hocbf/barrier/accurate_value.hpp"
 #include "hocbf/barrier/barrier_fields.hpp"
-#include "hocbf/barrier/raw_state.hpp"
 #include "hocbf/model/system.hpp"
 #include "hocbf/types.hpp"
 
@@ -34,12 +35,16 @@ struct EllipseBarrier {
 
   /// Distance to the boundary along the ray from the centre, |p - c| (1 -
   /// 1/sqrt(h + 1)) (m): exact for a circle, never below the true distance
-  /// for an ellipse; negative inside.
+  /// for an ellipse; negative inside. Written as r h / (s (1 + s)), s =
+  /// sqrt(1 + h), with the accurate h (accurate_value.hpp), so that it has
+  /// the sign of the h the outputs and the collision events use (0 only on
+  /// the boundary) instead of rounding 1 + h to 1 near it.
   double distance(const double* x) const {
-    const double q = value<double>(RawState{x}) + 1.0;
+    const double h = accurate_value(*this, x);
     const double r = std::hypot(x[ix] - center.x(), x[iy] - center.y());
-    if (q <= 0.0) return -std::min(semi_axes.x(), semi_axes.y());
-    return r * (1.0 - 1.0 / std::sqrt(q));
+    if (!(h > -1.0)) return -std::min(semi_axes.x(), semi_axes.y());  // the centre
+    const double s = std::sqrt(1.0 + h);
+    return r * h / (s * (1.0 + s));
   }
 
   static std::vector<FieldInfo> fields() {

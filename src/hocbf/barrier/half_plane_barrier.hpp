@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "hocbf/barrier/accurate_value.hpp"
 #include "hocbf/barrier/barrier_fields.hpp"
 #include "hocbf/model/system.hpp"
 #include "hocbf/types.hpp"
@@ -24,9 +25,9 @@ struct HalfPlaneBarrier {
     return S(normal.x()) * x(ix) + S(normal.y()) * x(iy) - S(offset);
   }
 
-  double distance(const double* x) const {
-    return normal.x() * x[ix] + normal.y() * x[iy] - offset;
-  }
+  /// h itself (m), evaluated accurately (accurate_value.hpp): the same
+  /// number, and so the same sign, as the outputs' and the events' h.
+  double distance(const double* x) const { return accurate_value(*this, x); }
 
   static std::vector<FieldInfo> fields() {
     return {{"normal",

@@ -96,6 +96,14 @@ struct CvodeIntegrator::Impl {
   // root function is exactly 0 at it and just after it (cvRcheck2's CLOSERT).
   bool close_roots = false;
 
+  // Roots found where the state cannot resolve them (see advance()): while
+  // the state is bit for bit `muted_at`, the root functions marked here read
+  // a constant 1 instead of their value. Cleared at every advance().
+  std::vector<char> muted;
+  bool any_muted = false;
+  StateVector muted_at;
+  StateVector started_at;  // the state CVODE last (re)started from
+
   // --- C callbacks -------------------------------------------------------
   static int rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) noexcept {
     auto* self = static_cast<Impl*>(user_data);
@@ -117,10 +125,16 @@ struct CvodeIntegrator::Impl {
     auto* self = static_cast<Impl*>(user_data);
     try {
       const double* x = N_VGetArrayPointer(y);
+      const bool at_muted = self->any_muted && self->is_muted_state(x);
       for (std::size_t i = 0; i < self->barriers.size(); ++i) {
         const auto [h, dh] = self->value_and_rate(i, x);
         g[kRootsPerObstacle * i] = h;
         g[kRootsPerObstacle * i + 1] = dh;
+        if (at_muted) {
+          for (std::size_t k = kRootsPerObstacle * i; k < kRootsPerObstacle * (i + 1); ++k) {
+            if (self->muted[k]) g[k] = 1.0;
+          }
+        }
         // CVODE's sign tests silently misbehave on inf/NaN; say what happened.
         if (!std::isfinite(h) || !std::isfinite(dh)) {
           throw RuntimeFailure("CVODE root function: non-finite barrier value for barrier " +
@@ -132,6 +146,12 @@ struct CvodeIntegrator::Impl {
       self->callback_error = std::current_exception();
       return -1;  // CVode returns CV_RTFUNC_FAIL
     }
+  }
+
+  bool is_muted_state(const double* x) const {
+    for (int k = 0; k < n; ++k)
+      if (x[k] != muted_at(k)) return false;
+    return true;
   }
 
   // h_i(x) and dh_i/dt = grad h_i . (f(x) + g(x) u) under the held input. h is
@@ -256,6 +276,9 @@ CvodeIntegrator::CvodeIntegrator(const SimulationSettings& sim, const model::Sys
   m.barriers = std::move(barriers);
   const int n_roots = static_cast<int>(kRootsPerObstacle * m.barriers.size());
   m.roots_found.assign(n_roots, 0);
+  m.muted.assign(n_roots, 0);
+  m.muted_at = StateVector::Zero(m.n);
+  m.started_at = StateVector::Zero(m.n);
   m.root_direction.resize(n_roots);
   for (int i = 0; i < n_roots; i += kRootsPerObstacle) {
     m.root_direction[i] = -1;     // h decreasing through 0: entering the obstacle
@@ -321,6 +344,9 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateV
   // does not report a root at the initial time.
   m.record(y);
   m.close_roots = false;
+  m.any_muted = false;
+  std::fill(m.muted.begin(), m.muted.end(), 0);
+  m.started_at = x0;
   if (m.enters_any(y)) m.mark_entry(t0);
   if (t1 == t0) {
     m.result.x_end = x0;
@@ -361,6 +387,7 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateV
       steps_before = steps;
       m.check(CVodeReInit(mem, t, m.y.get()), "CVodeReInit", t);
       m.check(CVodeSetStopTime(mem, t1), "CVodeSetStopTime", t);
+      m.started_at = Eigen::Map<const Eigen::VectorXd>(y, m.n);
       restarted_at = t;
       ++restarts;
       continue;
@@ -386,6 +413,21 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateV
       // 0 exactly and turns back (a touch): judge by h and its derivatives.
       for (std::size_t i = 0; i < m.barriers.size(); ++i) {
         if (m.roots_found[kRootsPerObstacle * i] < 0 && m.enters(i, y)) m.mark_entry(t);
+      }
+      // A root at which the state is still, bit for bit, the state CVODE
+      // started from: the root lies within a time the state's doubles cannot
+      // resolve (e.g. a start on the boundary with a tangent heading, where
+      // dh/dt changes sign 1e-16 s later; issue 22, A8). Each restart would
+      // find it again at the same state, a step of 1e-16 s further, until
+      // the restarts ran out. It says nothing the start state did not (that
+      // was recorded and judged), so its root functions read a constant
+      // while the state stays there, and CVODE can step on.
+      if (Eigen::Map<const Eigen::VectorXd>(y, m.n) == m.started_at) {
+        m.muted_at = m.started_at;
+        m.any_muted = true;
+        for (std::size_t k = 0; k < m.roots_found.size(); ++k) {
+          if (m.roots_found[k] != 0) m.muted[k] = 1;
+        }
       }
     }
     // An entry shows up as a root of h. When a step jumps over a shallow chord,

@@ -60,6 +60,24 @@ inline constexpr NumberRule kClfRate{[](double v) { return v > 0.0; }, "a finite
 /// estimator.false_alarm_rate and sensing.attack.false_alarm_rate.
 inline constexpr NumberRule kProbability{[](double v) { return v > 0.0 && v < 1.0; },
                                          "a number in (0, 1)"};
+/// estimator.initial_std and sensing.measurements[i].noise_std (in the
+/// state's or the measurement's unit). The estimators keep a covariance in
+/// double precision: a standard deviation far below the states' own
+/// rounding (1e-9 of a position of 10 m is 1e6 of its ulps; 1e-12 is not
+/// resolved by the UKF's sigma points any more) or whose square overflows the
+/// products of the update cannot be represented (docs/estimation.md, Numerics).
+inline constexpr NumberRule kStandardDeviation{
+    [](double v) { return v >= 1e-9 && v <= 1e6; },
+    "a number in [1e-9, 1e6]: beyond it the estimator's covariance is lost to round-off"};
+/// estimator.process_noise_std.
+inline constexpr NumberRule kProcessNoiseStd{
+    [](double v) { return v >= 0.0 && v <= 1e6; },
+    "a number in [0, 1e6]: beyond it the estimator's covariance is lost to round-off"};
+/// estimator.ukf.beta: the centre point's extra covariance weight (2 for a
+/// Gaussian); beyond 1e6 it swamps the other sigma points' spread and the
+/// covariance loses its factor (docs/estimation.md, Numerics).
+inline constexpr NumberRule kUkfBeta{[](double v) { return v >= 0.0 && v <= 1e6; },
+                                     "a number in [0, 1e6]"};
 /// sensing.measurements[i].every (control steps between measurements).
 inline constexpr IntegerRule kMeasurementEvery{1, 1000000};
 

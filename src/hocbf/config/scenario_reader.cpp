@@ -685,8 +685,8 @@ void read_measurements(MapReader& r, const model::System& sys,
         const int per = landmarks ? 2 : static_cast<int>(spec.states.size());
         YAML::Node noise;
         const std::string np = p + ".noise_std";
-        const std::string expected = "a number > 0, or a list of " + std::to_string(per) +
-                                     " numbers > 0 (" + kind.noise + ")";
+        const std::string expected = "a number in [1e-9, 1e6], or a list of " +
+                                     std::to_string(per) + " of them (" + kind.noise + ")";
         if (!m.get("noise_std", noise)) {
           r.diag().error(np, "missing", expected);
           ok = false;
@@ -703,14 +703,14 @@ void read_measurements(MapReader& r, const model::System& sys,
               const std::string pj = np + "." + std::to_string(j);
               r.doc().record(pj, noise[static_cast<std::size_t>(j)]);
               ok = m.read_number(noise[static_cast<std::size_t>(j)], pj,
-                                 values[static_cast<std::size_t>(j)], kPositive) &&
+                                 values[static_cast<std::size_t>(j)], rules::kStandardDeviation) &&
                    ok;
             }
             spec.noise_std = values;
           }
         } else {
           double v = 0.0;
-          if (m.read_number(noise, np, v, kPositive)) {
+          if (m.read_number(noise, np, v, rules::kStandardDeviation)) {
             spec.noise_std.assign(static_cast<std::size_t>(std::max(per, 1)), v);
           } else {
             ok = false;
@@ -800,13 +800,13 @@ void read_estimator(MapReader& r, const model::System& sys, sensing::EstimatorSe
     e.initial_mean.assign(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
   }
   per_state("initial_mean", e.initial_mean, 0.0, kAny);
-  per_state("initial_std", e.initial_std, 0.1, kPositive);
+  per_state("initial_std", e.initial_std, 0.1, rules::kStandardDeviation);
   r.boolean("draw_initial_error", e.draw_initial_error);
-  per_state("process_noise_std", e.process_noise_std, 0.0, kNonNegative);
+  per_state("process_noise_std", e.process_noise_std, 0.0, rules::kProcessNoiseStd);
   r.number("false_alarm_rate", e.false_alarm_rate, rules::kProbability);
   sub_map(r, "ukf", [&](MapReader& u) {
     u.number("alpha", e.ukf_alpha, kPositive);
-    u.number("beta", e.ukf_beta, kNonNegative);
+    u.number("beta", e.ukf_beta, rules::kUkfBeta);
     u.number("kappa", e.ukf_kappa, kAny);
     if (!(e.ukf_alpha * e.ukf_alpha * (n + e.ukf_kappa) > 0.0)) {
       u.diag().error(join(u.path(), "kappa"),

@@ -85,6 +85,54 @@ void Estimator::settle(const char* stage, double t) {
   }
 }
 
+bool Estimator::covariance_usable() {
+  for (int i = 0; i < n_; ++i) {
+    for (int j = 0; j < i; ++j) {
+      const double m = 0.5 * (p_(i, j) + p_(j, i));
+      p_(i, j) = m;
+      p_(j, i) = m;
+    }
+  }
+  if (!p_.allFinite()) return false;
+  for (int i = 0; i < n_; ++i)
+    if (!(p_(i, i) > 0.0)) return false;
+  return Eigen::LLT<StateMatrix>(p_).info() == Eigen::Success;
+}
+
+void Estimator::information_update(const StateMatrix& prior, const MeasurementJacobian& h,
+                                   const MeasurementMatrix& r, double t) {
+  const Eigen::LLT<StateMatrix> prior_factor(prior);
+  const Eigen::LLT<MeasurementMatrix> r_factor(r);
+  if (prior_factor.info() != Eigen::Success || r_factor.info() != Eigen::Success) {
+    fail("covariance not positive definite after the update (and no information form)", t);
+  }
+  const StateMatrix identity = StateMatrix::Identity(n_, n_);
+  StateMatrix information = prior_factor.solve(identity);
+  const MeasurementJacobian r_inv_h = r_factor.solve(h);
+  information += h.transpose() * r_inv_h;
+  information = (0.5 * (information + information.transpose())).eval();
+  const Eigen::LLT<StateMatrix> information_factor(information);
+  if (!information.allFinite() || information_factor.info() != Eigen::Success) {
+    fail("covariance not positive definite after the update, in information form too", t);
+  }
+  p_ = information_factor.solve(identity);
+}
+
+void Estimator::keep_positive_definite(const char* stage, double t) {
+  if (Eigen::LLT<StateMatrix>(p_).info() == Eigen::Success) return;
+  const StateVector variances = p_.diagonal();
+  for (double fraction = 1e-15; fraction <= 1.5e-10; fraction *= 10.0) {
+    StateMatrix inflated = p_;
+    inflated.diagonal() += fraction * variances;
+    if (Eigen::LLT<StateMatrix>(inflated).info() == Eigen::Success) {
+      p_ = inflated;
+      return;
+    }
+  }
+  fail(std::string("covariance not positive definite after the ") + stage + " (Cholesky failed)",
+       t);
+}
+
 std::unique_ptr<Estimator> make_estimator(const model::System& system,
                                           const MeasurementModel& measurements,
                                           const EstimatorSettings& settings) {

@@ -8,7 +8,10 @@
 //
 // Numerics: the covariance is kept symmetric (symmetrised after every
 // prediction and update; the EKF corrects in Joseph form, the UKF draws its
-// sigma points from a Cholesky factor). A covariance or innovation
+// sigma points from a Cholesky factor). An update whose covariance is then
+// not positive definite (round-off, with a measurement far more precise than
+// the prior) is redone in information form (information_update); normal
+// updates are not touched by that, bit for bit. A covariance or innovation
 // covariance that is not positive definite, or a non-finite value, throws
 // RuntimeFailure naming the estimator, the stage and the time: never a
 // silent NaN.
@@ -71,6 +74,26 @@ class Estimator {
   void factor_innovation(double t);
   /// Symmetrises p_ and checks that it and x_ are finite (RuntimeFailure).
   void settle(const char* stage, double t);
+  /// Symmetrises p_; true when it is then finite and positive definite (its
+  /// Cholesky factor exists): whether the standard update can stand.
+  bool covariance_usable();
+  /// The fallback of an update whose standard form lost positive
+  /// definiteness to round-off (a measurement so precise that the posterior
+  /// variance is below the rounding of the prior's, 1e-16 of it): the
+  /// information form P = (PRIOR^-1 + H^T R^-1 H)^-1, a sum of positive
+  /// definite terms inverted through Cholesky factors, whose errors are
+  /// relative to each entry instead of to the largest. Into p_
+  /// (RuntimeFailure when even that is not positive definite).
+  void information_update(const StateMatrix& prior, const MeasurementJacobian& h,
+                          const MeasurementMatrix& r, double t);
+  /// After a prediction: when p_ (symmetric, finite, positive variances) has
+  /// no Cholesky factor, a state the belief pins down to below the rounding
+  /// of the others' variances (after a very precise measurement, x and v
+  /// become correlated to 1 - 1e-30), inflates each variance by the smallest
+  /// of 1e-15, 1e-14, ..., 1e-10 of itself that restores one: a conservative
+  /// change below what double precision resolves. RuntimeFailure when none
+  /// does. A covariance that has a factor is left as it is, bit for bit.
+  void keep_positive_definite(const char* stage, double t);
   [[noreturn]] void fail(const std::string& what, double t) const;
 
   const model::System& system_;

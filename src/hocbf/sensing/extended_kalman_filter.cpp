@@ -9,6 +9,7 @@ void ExtendedKalmanFilter::predict(const InputVector& u, double dt, double t_end
   p_ = fp * f_.transpose();
   p_.diagonal() += q_diag_;
   settle("prediction", t_end);
+  keep_positive_definite("prediction", t_end);
 }
 
 void ExtendedKalmanFilter::predict_measurement(int step, double t) {
@@ -26,6 +27,7 @@ void ExtendedKalmanFilter::predict_measurement(int step, double t) {
 }
 
 void ExtendedKalmanFilter::update(const MeasurementVector& residual, double t) {
+  const StateMatrix prior = p_;
   x_ += k_ * residual;
   StateMatrix a = -k_ * h_;
   a.diagonal().array() += 1.0;
@@ -33,6 +35,10 @@ void ExtendedKalmanFilter::update(const MeasurementVector& residual, double t) {
   const GainMatrix kr = k_ * r_diag_.cwiseProduct(r_diag_).asDiagonal();
   p_ = ap * a.transpose();
   p_ += kr * k_.transpose();
+  if (!covariance_usable()) {
+    const MeasurementVector r = r_diag_.cwiseProduct(r_diag_);
+    information_update(prior, h_, MeasurementMatrix(r.asDiagonal()), t);
+  }
   settle("update", t);
 }
 

@@ -50,6 +50,7 @@ void UnscentedKalmanFilter::predict(const InputVector& u, double dt, double t_en
   }
   p_.diagonal() += q_diag_;
   settle("prediction", t_end);
+  keep_positive_definite("prediction", t_end);
 }
 
 void UnscentedKalmanFilter::predict_measurement(int step, double t) {
@@ -76,6 +77,7 @@ void UnscentedKalmanFilter::predict_measurement(int step, double t) {
     }
   }
   z_pred_ = centre + mean_offset;
+  prior_mean_ = x_;
   s_.setZero(m, m);
   pxz_.setZero(n_, m);
   for (int i = 0; i < count; ++i) {
@@ -94,9 +96,22 @@ void UnscentedKalmanFilter::predict_measurement(int step, double t) {
 }
 
 void UnscentedKalmanFilter::update(const MeasurementVector& residual, double t) {
+  const StateMatrix prior = p_;
   x_ += k_ * residual;
   const GainMatrix ks = k_ * s_;
   p_ -= ks * k_.transpose();
+  if (!covariance_usable()) {
+    // The EKF's information form at the mean the sigma points were drawn at,
+    // with the measurement's exact Jacobian: the statistical linearisation
+    // Pxz^T P^-1 carries the round-off of Pxz, 1e-16 of it, which R^-1
+    // magnifies beyond the prior's information when R is that small.
+    MeasurementVector z;
+    MeasurementJacobian h;
+    measurements_.evaluate(step_, prior_mean_, z, h);
+    if (!h.allFinite()) fail("non-finite measurement Jacobian (the update's fallback)", t);
+    const MeasurementVector r = r_diag_.cwiseProduct(r_diag_);
+    information_update(prior, h, MeasurementMatrix(r.asDiagonal()), t);
+  }
   settle("update", t);
 }
 

@@ -38,6 +38,7 @@ class UnscentedKalmanFilter final : public Estimator {
   GainMatrix pxz_;
   GainMatrix k_;
   Eigen::LLT<StateMatrix> p_factor_;
+  StateVector prior_mean_;  ///< the mean the update's sigma points were drawn at
 };
 
 }  // namespace hocbf::sensing

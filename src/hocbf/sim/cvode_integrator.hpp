@@ -54,7 +54,9 @@ class CvodeIntegrator {
   /// failed return code (the integrator stays usable afterwards). A root at
   /// which some root function stays exactly 0 (CVODE's "root found at and very
   /// near t", e.g. a touch far from the origin) is stepped past by restarting
-  /// CVODE there, not reported as a failure. Allocates no
+  /// CVODE there, not reported as a failure; a root found where the state is
+  /// still bit for bit the state CVODE started from (a time its doubles do
+  /// not resolve) is not looked for again until the state moves. Allocates no
   /// heap memory on success. The reference stays valid until the next call.
   const SegmentResult& advance(double t0, double t1, const StateVector& x0, const InputVector& u);
 

@@ -1,0 +1,145 @@
+// The estimators at the edges of double precision (issue 22): measurements
+// far more precise than the prior (A10), a measurement that overflows the
+// update (A11), and a range-bearing landmark at the estimate (A9).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hocbf/errors.hpp"
+#include "hocbf/model/double_integrator.hpp"
+#include "hocbf/model/unicycle.hpp"
+#include "hocbf/sensing/estimator.hpp"
+#include "hocbf/sensing/measurement_model.hpp"
+#include "hocbf/sim/closed_loop.hpp"
+#include "hocbf/sim/scenario_loading.hpp"
+
+namespace hocbf::sensing {
+namespace {
+
+std::string example(const std::string& name) {
+  return std::string(HOCBF_SOURCE_DIR) + "/configs/examples/" + name;
+}
+
+const model::System& point_mass() {
+  static const model::SystemModel<model::DoubleIntegrator> system(std::vector<double>{});
+  return system;
+}
+
+MeasurementSpec position_spec(double noise) {
+  MeasurementSpec position;
+  position.kind = MeasurementKind::kPosition;
+  position.states = {0, 1};
+  position.noise_std = {noise, noise};
+  return position;
+}
+
+// A10. With a diagonal prior and the position measured, the Kalman update
+// decouples: the posterior variance of x is P R / (P + R) exactly, the mean
+// moves by P / (P + R) of the residual, v and its variance do not change.
+// With R = 1e-18 against P = 0.01 (the standard form subtracts two numbers
+// equal to 1e-16 of each other) the standard form lost positive definiteness
+// (the UKF failed at noise_std 1e-9; the EKF's Joseph form at 1e-20).
+TEST(EstimatorNumerics, PreciseMeasurementsKeepAPositiveDefiniteCovariance) {
+  for (EstimatorType type : {EstimatorType::kEkf, EstimatorType::kUkf}) {
+    for (double noise : {1e-9, 1e-7, 1e-6}) {
+      SCOPED_TRACE(std::string(type == EstimatorType::kEkf ? "ekf" : "ukf") + ", noise_std " +
+                   std::to_string(noise));
+      const MeasurementModel measurements({position_spec(noise)}, 4);
+      EstimatorSettings settings;
+      settings.type = type;
+      const auto estimator = make_estimator(point_mass(), measurements, settings);
+      const double p0 = 0.01, r = noise * noise;
+      const StateVector mean = (StateVector(4) << 10.0, -3.0, 1.0, 0.5).finished();
+      estimator->reset(mean, StateMatrix::Identity(4, 4) * p0);
+      estimator->predict_measurement(0, 0.0);
+      MeasurementVector residual(2);
+      residual << 0.05, -0.02;
+      ASSERT_NO_THROW(estimator->update(residual, 0.0));
+      const StateMatrix& p = estimator->covariance();
+      const double expected_variance = p0 * r / (p0 + r);
+      // The standard form (kept where it stays positive definite) is
+      // accurate to the rounding of p0; at 1e-9 only the fallback stands,
+      // and it is accurate relative to the posterior variance itself.
+      const double tolerance = 1e-6 * expected_variance + (noise > 1e-9 ? 1e-14 * p0 : 0.0);
+      EXPECT_GT(p(0, 0), 0.0);
+      EXPECT_NEAR(p(0, 0), expected_variance, tolerance);
+      EXPECT_NEAR(p(1, 1), expected_variance, tolerance);
+      EXPECT_NEAR(p(2, 2), p0, 1e-12);
+      EXPECT_NEAR(p(0, 1), 0.0, tolerance);
+      EXPECT_EQ(Eigen::LLT<StateMatrix>(p).info(), Eigen::Success);
+      const double gain = p0 / (p0 + r);
+      EXPECT_NEAR(estimator->mean()(0), 10.0 + gain * 0.05, 1e-12);
+      EXPECT_NEAR(estimator->mean()(1), -3.0 - gain * 0.02, 1e-12);
+      // The belief goes on: predictions and updates for a second.
+      for (int k = 1; k <= 20; ++k) {
+        ASSERT_NO_THROW(estimator->predict(InputVector::Zero(2), 0.05, 0.05 * k)) << k;
+        estimator->predict_measurement(k, 0.05 * k);
+        MeasurementVector zero = MeasurementVector::Zero(2);
+        ASSERT_NO_THROW(estimator->update(zero, 0.05 * k)) << k;
+        EXPECT_EQ(Eigen::LLT<StateMatrix>(estimator->covariance()).info(), Eigen::Success);
+      }
+    }
+  }
+}
+
+// The issue's runs: the EKF and UKF of configs/examples/estimation_ekf.yaml
+// (the unicycle, its position measured) with noise_std 1e-9 finish, and the
+// landmarks' example too.
+TEST(EstimatorNumerics, PreciseSensorRunsFinish) {
+  for (const char* file : {"estimation_ekf.yaml", "estimation_landmarks.yaml"}) {
+    for (const char* type : {"ekf", "ukf"}) {
+      for (const char* noise : {"1e-9", "1e-8"}) {
+        SCOPED_TRACE(std::string(file) + " " + type + " " + noise);
+        const sim::LoadedScenario loaded = sim::load_scenario(
+            example(file),
+            {std::string("estimator.type=") + type,
+             std::string("sensing.measurements.0.noise_std=") + noise, "simulation.duration=3"});
+        sim::ClosedLoop loop(loaded.scenario);
+        sim::RunSummary s;
+        ASSERT_NO_THROW(s = loop.run().summary);
+        EXPECT_EQ(s.steps, 60);
+        EXPECT_TRUE(std::isfinite(s.estimation.mean_nees));
+      }
+    }
+  }
+}
+
+// What no update in double precision represents is refused by the reader at
+// its key (exit 2): the issue's noise_std 1e-160 and 1e200, initial_std
+// 1e-300, ukf.beta 1e300, process noise beyond 1e6.
+TEST(EstimatorNumerics, TheReaderBoundsWhatTheCovarianceCannotHold) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sensing.measurements.0.noise_std=1e-160", "sensing.measurements.0.noise_std"},
+      {"sensing.measurements.0.noise_std=1e-10", "sensing.measurements.0.noise_std"},
+      {"sensing.measurements.0.noise_std=1e200", "sensing.measurements.0.noise_std"},
+      {"sensing.measurements.0.noise_std=[0.1, 1e-12]", "sensing.measurements.0.noise_std.1"},
+      {"estimator.initial_std.x=1e-300", "estimator.initial_std.x"},
+      {"estimator.initial_std.v=1e7", "estimator.initial_std.v"},
+      {"estimator.ukf.beta=1e300", "estimator.ukf.beta"},
+      {"estimator.process_noise_std.y=2e6", "estimator.process_noise_std.y"},
+  };
+  for (const auto& [set, key] : cases) {
+    SCOPED_TRACE(set);
+    try {
+      sim::load_scenario(example("estimation_ekf.yaml"), {set});
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(key + ": out of range"), std::string::npos) << what;
+    }
+  }
+  // The bounds themselves are accepted.
+  for (const char* set :
+       {"sensing.measurements.0.noise_std=1e-9", "sensing.measurements.0.noise_std=1e6",
+        "estimator.initial_std.x=1e-9", "estimator.ukf.beta=1e6",
+        "estimator.process_noise_std.x=1e6", "estimator.process_noise_std.x=0"}) {
+    SCOPED_TRACE(set);
+    EXPECT_NO_THROW(sim::load_scenario(example("estimation_ekf.yaml"), {set}));
+  }
+}
+
+}  // namespace
+}  // namespace hocbf::sensing

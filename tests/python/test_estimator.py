@@ -209,3 +209,20 @@ def test_numerical_failure_is_a_runtime_error_and_keeps_the_belief():
     assert np.array_equal(est.covariance, huge) and np.array_equal(est.mean, np.zeros(4))
     assert est.time == 0.0
     assert not np.isnan(est.covariance).any()
+
+
+def test_an_overflowing_measurement_is_a_runtime_error_and_keeps_the_belief():
+    # Issue 22, A11: z = [1e308, 10] gave a finite residual whose NIS
+    # overflowed (nan, no alarm) and a mean of 1e306, accepted.
+    for estimator_type in ("ekf", "ukf"):
+        est = hocbf.Estimator(hocbf.load_scenario(os.path.join(EXAMPLES, "estimation_ekf.yaml"),
+                                                  {"estimator.type": estimator_type}))
+        est.update(np.array([0.05, 10.02]), 0)
+        mean, covariance, nis = est.mean, est.covariance, est.nis
+        for z in ([1e308, 10.0], [-1e300, 1e300], [10.0, -1e308]):
+            raises(RuntimeError, f"estimator {estimator_type}: the normalised innovation squared "
+                   "overflows", est.update, np.array(z), 0)
+            assert np.array_equal(est.mean, mean) and np.array_equal(est.covariance, covariance)
+            assert est.nis == nis and not math.isnan(est.nis)
+        est.update(np.array([0.0, 10.0]), 0)  # an ordinary one is taken as usual
+        assert np.isfinite(est.mean).all() and not np.array_equal(est.mean, mean)

@@ -141,5 +141,47 @@ TEST(EstimatorNumerics, TheReaderBoundsWhatTheCovarianceCannotHold) {
   }
 }
 
+// A11. A measurement of 1e308 gave a finite residual whose normalised
+// innovation squared overflowed (NaN: no alarm) and a mean of 1e306,
+// accepted. Now the update is refused with a RuntimeFailure and the belief
+// is kept bit for bit; so is a non-finite residual.
+TEST(EstimatorNumerics, AnOverflowingMeasurementIsRefusedAndTheBeliefKept) {
+  for (EstimatorType type : {EstimatorType::kEkf, EstimatorType::kUkf}) {
+    SCOPED_TRACE(type == EstimatorType::kEkf ? "ekf" : "ukf");
+    const MeasurementModel measurements({position_spec(0.1)}, 4);
+    EstimatorSettings settings;
+    settings.type = type;
+    const auto estimator = make_estimator(point_mass(), measurements, settings);
+    StateMatrix p0 = StateMatrix::Identity(4, 4) * 0.01;
+    p0(0, 2) = p0(2, 0) = 0.002;
+    const StateVector mean = (StateVector(4) << 0.0, 10.0, 1.0, 0.5).finished();
+    estimator->reset(mean, p0);
+    for (const auto& z : {std::vector<double>{1e308, 10.0}, std::vector<double>{-1e300, 1e300},
+                          std::vector<double>{NAN, 10.0}, std::vector<double>{0.0, INFINITY}}) {
+      SCOPED_TRACE(std::to_string(z[0]) + ", " + std::to_string(z[1]));
+      estimator->predict_measurement(0, 0.0);
+      MeasurementVector zv(2);
+      zv << z[0], z[1];
+      MeasurementVector residual;
+      estimator->residual(zv, residual);
+      try {
+        estimator->update(residual, 0.0);
+        ADD_FAILURE() << "accepted: mean " << estimator->mean().transpose();
+      } catch (const RuntimeFailure& e) {
+        EXPECT_NE(std::string(e.what()).find("estimator "), std::string::npos) << e.what();
+      }
+      EXPECT_EQ(estimator->mean(), mean);
+      EXPECT_EQ(estimator->covariance(), p0);
+    }
+    // And an ordinary measurement after them is taken as usual.
+    estimator->predict_measurement(0, 0.0);
+    MeasurementVector residual(2);
+    residual << 0.1, -0.1;
+    ASSERT_NO_THROW(estimator->update(residual, 0.0));
+    EXPECT_NE(estimator->mean(), mean);
+    EXPECT_TRUE(estimator->mean().allFinite());
+  }
+}
+
 }  // namespace
 }  // namespace hocbf::sensing

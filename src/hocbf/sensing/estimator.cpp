@@ -54,6 +54,24 @@ double Estimator::normalised_innovation_squared(const MeasurementVector& residua
   return s_factor_.matrixL().solve(residual).squaredNorm();
 }
 
+void Estimator::update(const MeasurementVector& residual, double t) {
+  if (!residual.allFinite())
+    fail("non-finite innovation (the measurement minus its prediction)", t);
+  if (!std::isfinite(normalised_innovation_squared(residual))) {
+    fail("the normalised innovation squared overflows (a measurement far outside its prediction)",
+         t);
+  }
+  const StateVector mean = x_;
+  const StateMatrix covariance = p_;
+  try {
+    correct(residual, t);
+  } catch (...) {
+    x_ = mean;
+    p_ = covariance;
+    throw;
+  }
+}
+
 void Estimator::fail(const std::string& what, double t) const {
   char when[64];
   std::snprintf(when, sizeof when, " at t = %.6g s", t);

@@ -52,8 +52,11 @@ class Estimator {
   /// measurements due at STEP, at the current belief, and the factor of S.
   virtual void predict_measurement(int step, double t) = 0;
   /// The correction by RESIDUAL = z - predicted measurement (angles wrapped)
-  /// of the measurements predict_measurement was called for.
-  virtual void update(const MeasurementVector& residual, double t) = 0;
+  /// of the measurements predict_measurement was called for. Computed, then
+  /// checked, then committed: a residual that is not finite, whose
+  /// normalised innovation squared overflows (a measurement of 1e308), or a
+  /// correction that fails (RuntimeFailure) leaves the belief as it was.
+  void update(const MeasurementVector& residual, double t);
 
   /// RESIDUAL = Z - the predicted measurement, its angle components wrapped
   /// to (-pi, pi] (after predict_measurement; Z of the due components).
@@ -70,6 +73,8 @@ class Estimator {
   const Eigen::LLT<MeasurementMatrix>& innovation_factor() const { return s_factor_; }
 
  protected:
+  /// The kind's correction of x_ and p_ (update() checks and restores).
+  virtual void correct(const MeasurementVector& residual, double t) = 0;
   /// Factors s_ (RuntimeFailure when it is not positive definite).
   void factor_innovation(double t);
   /// Symmetrises p_ and checks that it and x_ are finite (RuntimeFailure).

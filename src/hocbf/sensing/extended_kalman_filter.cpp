@@ -26,7 +26,7 @@ void ExtendedKalmanFilter::predict_measurement(int step, double t) {
   k_ = s_factor_.solve(hp).transpose();
 }
 
-void ExtendedKalmanFilter::update(const MeasurementVector& residual, double t) {
+void ExtendedKalmanFilter::correct(const MeasurementVector& residual, double t) {
   const StateMatrix prior = p_;
   x_ += k_ * residual;
   StateMatrix a = -k_ * h_;

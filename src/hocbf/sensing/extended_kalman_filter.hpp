@@ -16,9 +16,9 @@ class ExtendedKalmanFilter final : public Estimator {
 
   void predict(const InputVector& u, double dt, double t_end) override;
   void predict_measurement(int step, double t) override;
-  void update(const MeasurementVector& residual, double t) override;
 
  private:
+  void correct(const MeasurementVector& residual, double t) override;
   StateMatrix f_;
   MeasurementJacobian h_;
   GainMatrix k_;

@@ -95,7 +95,7 @@ void UnscentedKalmanFilter::predict_measurement(int step, double t) {
   k_ = s_factor_.solve(pxz_.transpose()).transpose();
 }
 
-void UnscentedKalmanFilter::update(const MeasurementVector& residual, double t) {
+void UnscentedKalmanFilter::correct(const MeasurementVector& residual, double t) {
   const StateMatrix prior = p_;
   x_ += k_ * residual;
   const GainMatrix ks = k_ * s_;

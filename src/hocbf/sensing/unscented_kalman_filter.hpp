@@ -18,9 +18,9 @@ class UnscentedKalmanFilter final : public Estimator {
 
   void predict(const InputVector& u, double dt, double t_end) override;
   void predict_measurement(int step, double t) override;
-  void update(const MeasurementVector& residual, double t) override;
 
  private:
+  void correct(const MeasurementVector& residual, double t) override;
   static constexpr int kMaxSigma = 2 * kMaxStateDim + 1;
   using SigmaStates = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
                                     kMaxStateDim, kMaxSigma>;

@@ -180,8 +180,8 @@ class PyEstimator {
     predicted_ = estimator_->predicted_measurement();
     s_ = estimator_->innovation_covariance();
     nis_ = nis;
-    dof_ = dim;
-    alarm_ = nis > threshold(dim);
+    dof_ = estimator_->degrees_of_freedom();  // less a skipped bearing (docs/estimation.md)
+    alarm_ = dof_ > 0 && nis > threshold(dof_);
   }
 
   double threshold(int dof) const {

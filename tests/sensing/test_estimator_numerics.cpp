@@ -3,6 +3,7 @@
 // update (A11), and a range-bearing landmark at the estimate (A9).
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -180,6 +181,93 @@ TEST(EstimatorNumerics, AnOverflowingMeasurementIsRefusedAndTheBeliefKept) {
     ASSERT_NO_THROW(estimator->update(residual, 0.0));
     EXPECT_NE(estimator->mean(), mean);
     EXPECT_TRUE(estimator->mean().allFinite());
+  }
+}
+
+// A9. A range-bearing landmark at the estimate: atan2 has no derivative
+// there (the EKF stopped with "non-finite measurement Jacobian"). Its
+// bearing is skipped at that step: no row of H, no effect on the belief, not
+// counted by the detector; the range stays.
+MeasurementSpec landmarks_spec(std::vector<Vec2> landmarks) {
+  MeasurementSpec m;
+  m.kind = MeasurementKind::kRangeBearing;
+  m.states = {0, 1, 3};
+  m.landmarks = std::move(landmarks);
+  for (std::size_t l = 0; l < m.landmarks.size(); ++l) {
+    m.noise_std.push_back(0.1);
+    m.noise_std.push_back(0.01);
+  }
+  return m;
+}
+
+TEST(EstimatorNumerics, TheBearingOfALandmarkAtTheEstimateIsSkipped) {
+  const MeasurementModel measurements({landmarks_spec({{0.0, 10.0}, {20.0, 20.0}})}, 4);
+  MeasurementVector mask;
+  const StateVector at = (StateVector(4) << 0.0, 10.0, 2.5, 0.0).finished();
+  EXPECT_EQ(measurements.skip_mask(0, at, mask), 1);
+  EXPECT_EQ(mask, (MeasurementVector(4) << 0.0, 1.0, 0.0, 0.0).finished());
+  StateVector near = at;
+  near(0) = 5e-10;  // within kBearingMinRange = 1e-9 m
+  EXPECT_EQ(measurements.skip_mask(0, near, mask), 1);
+  near(0) = 2e-9;
+  EXPECT_EQ(measurements.skip_mask(0, near, mask), 0);
+  // The Jacobian at the landmark is finite (the range's row 0 there).
+  MeasurementVector z;
+  MeasurementJacobian h;
+  measurements.evaluate(0, at, z, h);
+  EXPECT_TRUE(h.allFinite());
+  EXPECT_TRUE(h.row(0).isZero());
+
+  const model::SystemModel<model::Unicycle> unicycle(std::vector<double>{});
+  for (EstimatorType type : {EstimatorType::kEkf, EstimatorType::kUkf}) {
+    SCOPED_TRACE(type == EstimatorType::kEkf ? "ekf" : "ukf");
+    EstimatorSettings settings;
+    settings.type = type;
+    const auto estimator = make_estimator(unicycle, measurements, settings);
+    const StateMatrix p0 = StateMatrix::Identity(4, 4) * 0.01;
+    // Two readings that differ only in the skipped bearing give the same belief.
+    StateVector means[2];
+    double nis[2];
+    for (int i = 0; i < 2; ++i) {
+      estimator->reset(at, p0);
+      ASSERT_NO_THROW(estimator->predict_measurement(0, 0.0));
+      EXPECT_EQ(estimator->skipped_count(), 1);
+      EXPECT_EQ(estimator->degrees_of_freedom(), 3);
+      MeasurementVector reading = estimator->predicted_measurement();
+      reading(0) += 0.05;                 // the range
+      reading(1) += i == 0 ? 0.5 : -2.0;  // the skipped bearing
+      reading(2) -= 0.1;
+      reading(3) += 0.01;
+      MeasurementVector residual;
+      estimator->residual(reading, residual);
+      EXPECT_EQ(residual(1), 0.0);
+      nis[i] = estimator->normalised_innovation_squared(residual);
+      ASSERT_NO_THROW(estimator->update(residual, 0.0));
+      means[i] = estimator->mean();
+      EXPECT_TRUE(means[i].allFinite());
+      EXPECT_EQ(Eigen::LLT<StateMatrix>(estimator->covariance()).info(), Eigen::Success);
+    }
+    EXPECT_EQ(means[0], means[1]);
+    EXPECT_EQ(nis[0], nis[1]);
+    EXPECT_NE(means[0], at);  // the range and the other landmark were used
+  }
+}
+
+// The run: estimation_landmarks.yaml with its one landmark at the
+// start (the estimate starts there: no initial error drawn).
+TEST(EstimatorNumerics, ALandmarkAtTheStartRunFinishes) {
+  for (const char* type : {"ekf", "ukf"}) {
+    SCOPED_TRACE(type);
+    const sim::LoadedScenario loaded = sim::load_scenario(
+        example("estimation_landmarks.yaml"),
+        {std::string("estimator.type=") + type, "estimator.draw_initial_error=false",
+         "sensing.measurements.0.landmarks=[[0, 10]]"});
+    sim::ClosedLoop loop(loaded.scenario);
+    sim::RunResult r;
+    ASSERT_NO_THROW(r = loop.run());
+    EXPECT_EQ(r.summary.steps, 240);
+    ASSERT_FALSE(r.trajectory.empty());
+    EXPECT_TRUE(r.trajectory.back().x_hat.allFinite());
   }
 }
 

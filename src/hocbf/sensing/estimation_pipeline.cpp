@@ -62,8 +62,8 @@ const EstimationStep& EstimationPipeline::step(int k, double t, const StateVecto
       r_ += bias_;
     }
     out_.nis = estimator_->normalised_innovation_squared(r_);
-    out_.dof = m;
-    out_.alarm = out_.nis > threshold(m);
+    out_.dof = estimator_->degrees_of_freedom();
+    out_.alarm = out_.dof > 0 && out_.nis > threshold(out_.dof);
     out_.measured = true;
     estimator_->update(r_, t);
   }

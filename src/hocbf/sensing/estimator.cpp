@@ -47,10 +47,16 @@ void Estimator::residual(const MeasurementVector& z, MeasurementVector& residual
   for (Eigen::Index r = 0; r < m; ++r) {
     const double d = z(r) - z_pred_(r);
     residual(r) = angles_(r) != 0.0 ? wrap_angle(d) : d;
+    if (skipped_ > 0 && skip_(r) != 0.0) residual(r) = 0.0;
   }
 }
 
 double Estimator::normalised_innovation_squared(const MeasurementVector& residual) const {
+  if (skipped_ > 0) {
+    const MeasurementVector kept =
+        residual.cwiseProduct((MeasurementVector::Ones(residual.size()) - skip_).eval());
+    return s_factor_.matrixL().solve(kept).squaredNorm();
+  }
   return s_factor_.matrixL().solve(residual).squaredNorm();
 }
 
@@ -64,7 +70,16 @@ void Estimator::update(const MeasurementVector& residual, double t) {
   const StateVector mean = x_;
   const StateMatrix covariance = p_;
   try {
-    correct(residual, t);
+    if (skipped_ > 0) {
+      // A skipped component's residual (e.g. an attack's bias added to it)
+      // is not used: its column of K is 0 only in exact arithmetic.
+      MeasurementVector kept = residual;
+      for (Eigen::Index r = 0; r < kept.size(); ++r)
+        if (skip_(r) != 0.0) kept(r) = 0.0;
+      correct(kept, t);
+    } else {
+      correct(residual, t);
+    }
   } catch (...) {
     x_ = mean;
     p_ = covariance;

@@ -62,8 +62,15 @@ class Estimator {
   /// to (-pi, pi] (after predict_measurement; Z of the due components).
   void residual(const MeasurementVector& z, MeasurementVector& residual) const;
   /// The normalised innovation squared RESIDUAL^T S^-1 RESIDUAL (after
-  /// predict_measurement), the detector's statistic.
+  /// predict_measurement), the detector's statistic; skipped components
+  /// count as 0.
   double normalised_innovation_squared(const MeasurementVector& residual) const;
+  /// The components the last predict_measurement skipped (the bearings of
+  /// landmarks within kBearingMinRange of the estimate: their row of H is 0,
+  /// their residual counts as 0, so they change nothing), and the degrees of
+  /// freedom left for the detector: the due components minus those.
+  int skipped_count() const { return skipped_; }
+  int degrees_of_freedom() const { return static_cast<int>(z_pred_.size()) - skipped_; }
 
   const StateVector& mean() const { return x_; }
   const StateMatrix& covariance() const { return p_; }
@@ -113,7 +120,9 @@ class Estimator {
   Eigen::LLT<MeasurementMatrix> s_factor_;
   MeasurementVector r_diag_;  ///< measurement noise variances of the due components
   MeasurementVector angles_;  ///< 1 where a due component is an angle
-  int step_ = -1;             ///< the step predict_measurement was called for
+  MeasurementVector skip_;    ///< 1 where a due component is skipped at this step
+  int skipped_ = 0;
+  int step_ = -1;  ///< the step predict_measurement was called for
 };
 
 /// The estimator of SETTINGS.type (ekf or ukf).

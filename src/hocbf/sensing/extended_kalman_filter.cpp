@@ -15,6 +15,12 @@ void ExtendedKalmanFilter::predict(const InputVector& u, double dt, double t_end
 void ExtendedKalmanFilter::predict_measurement(int step, double t) {
   step_ = step;
   measurements_.evaluate(step, x_, z_pred_, h_);
+  skipped_ = measurements_.skip_mask(step, x_, skip_);
+  if (skipped_ > 0) {
+    // A bearing at the landmark: no information, no row.
+    for (Eigen::Index r = 0; r < h_.rows(); ++r)
+      if (skip_(r) != 0.0) h_.row(r).setZero();
+  }
   if (!h_.allFinite() || !z_pred_.allFinite()) fail("non-finite measurement Jacobian", t);
   measurements_.noise_std(step, r_diag_);
   measurements_.angle_mask(step, angles_);

@@ -15,7 +15,19 @@ using D = math::Dual<double>;
 double atan2_of(double y, double x) { return std::atan2(y, x); }
 D atan2_of(const D& y, const D& x) {
   const double r_sq = x.v * x.v + y.v * y.v;
+  // At the landmark itself the derivative is undefined; the estimators skip
+  // that bearing (skip_mask), so any finite row does.
+  if (!(r_sq > 0.0)) return {std::atan2(y.v, x.v), 0.0};
   return {std::atan2(y.v, x.v), (x.v * y.d - y.v * x.d) / r_sq};
+}
+
+// |(x, y)| with its derivative (x dx + y dy) / r, 0 at the origin (the cone's
+// subgradient there, where sqrt's derivative would be 0 / 0).
+double range_of(double x, double y) { return std::sqrt(x * x + y * y); }
+D range_of(const D& x, const D& y) {
+  const D r_sq = x * x + y * y;
+  if (!(r_sq.v > 0.0)) return {0.0, 0.0};
+  return sqrt(r_sq);
 }
 
 // One block's components at X (a double or a dual state) into OUT.
@@ -25,13 +37,12 @@ void evaluate_block(const MeasurementSpec& m, const S* x, S* out) {
     for (std::size_t j = 0; j < m.states.size(); ++j) out[j] = x[m.states[j]];
     return;
   }
-  using std::sqrt;
   const S& px = x[m.states[0]];
   const S& py = x[m.states[1]];
   for (std::size_t l = 0; l < m.landmarks.size(); ++l) {
     const S dx = S(m.landmarks[l].x()) - px;
     const S dy = S(m.landmarks[l].y()) - py;
-    out[2 * l] = sqrt(dx * dx + dy * dy);
+    out[2 * l] = range_of(dx, dy);
     S bearing = atan2_of(dy, dx);
     if (m.states[2] >= 0) bearing = bearing - x[m.states[2]];
     out[2 * l + 1] = bearing;
@@ -136,6 +147,27 @@ void MeasurementModel::angle_mask(int step, MeasurementVector& mask) const {
     }
     at += n;
   }
+}
+
+int MeasurementModel::skip_mask(int step, const StateVector& x, MeasurementVector& mask) const {
+  mask.setZero(due_dim(step));
+  int at = 0, skipped = 0;
+  for (int i = 0; i < block_count(); ++i) {
+    if (!due(i, step)) continue;
+    const MeasurementSpec& b = block(i);
+    if (b.kind == MeasurementKind::kRangeBearing) {
+      for (std::size_t l = 0; l < b.landmarks.size(); ++l) {
+        const double d =
+            std::hypot(b.landmarks[l].x() - x(b.states[0]), b.landmarks[l].y() - x(b.states[1]));
+        if (!(d >= kBearingMinRange)) {
+          mask(at + 2 * static_cast<int>(l) + 1) = 1.0;
+          ++skipped;
+        }
+      }
+    }
+    at += measurement_dim(b);
+  }
+  return skipped;
 }
 
 }  // namespace hocbf::sensing

@@ -19,6 +19,13 @@ using MeasurementMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 
 using MeasurementJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
                                           kMaxMeasurementDim, kMaxStateDim>;
 
+/// A range_bearing landmark closer than this (m) to the state's position has
+/// no bearing the estimators can use: atan2 is undefined at the landmark and
+/// its derivative grows as 1 / distance. Its bearing is skipped at that step
+/// (docs/estimation.md); the range stays (its derivative is the unit vector,
+/// 0 at the landmark itself).
+inline constexpr double kBearingMinRange = 1e-9;
+
 /// The number of components of one measurement block.
 int measurement_dim(const MeasurementSpec& spec);
 
@@ -48,6 +55,10 @@ class MeasurementModel {
   void noise_std(int step, MeasurementVector& sd) const;
   /// 1 for the components due at STEP that are angles, else 0.
   void angle_mask(int step, MeasurementVector& mask) const;
+  /// 1 for the components due at STEP that an estimator at X skips (the
+  /// bearings of landmarks within kBearingMinRange of X's position), else 0;
+  /// returns how many.
+  int skip_mask(int step, const StateVector& x, MeasurementVector& mask) const;
 
  private:
   std::vector<MeasurementSpec> specs_;

@@ -67,6 +67,14 @@ void UnscentedKalmanFilter::predict_measurement(int step, double t) {
     z_sigma_.col(i) = z;
   }
   if (!z_sigma_.allFinite()) fail("non-finite predicted measurement", t);
+  skipped_ = measurements_.skip_mask(step, x_, skip_);
+  if (skipped_ > 0) {
+    // A bearing at the landmark: the sigma points' bearings scatter over
+    // (-pi, pi] and say nothing; held at the centre's, it has no spread, no
+    // cross-covariance, and so no effect.
+    for (int r = 0; r < m; ++r)
+      if (skip_(r) != 0.0) z_sigma_.row(r).setConstant(z_sigma_(r, 0));
+  }
   // The mean of angles through their wrapped differences from the centre point.
   const MeasurementVector centre = z_sigma_.col(0);
   MeasurementVector mean_offset = MeasurementVector::Zero(m);

@@ -10,6 +10,8 @@
 #include "hocbf/control/mpc_algorithm.hpp"
 #include "hocbf/control/mpc_controller.hpp"
 #include "hocbf/control/performance_controller.hpp"
+#include "hocbf/errors.hpp"
+#include "hocbf/sim/scenario_loading.hpp"
 #include "hocbf/systems/system_registry.hpp"
 #include "recommended_weights.hpp"
 
@@ -87,6 +89,48 @@ TEST(ValidateController, NamesTheOffendingKeys) {
   for (const auto& e : d.errors()) paths.push_back(e.path);
   EXPECT_EQ(paths, (std::vector<std::string>{"controller.algorithm", "controller.horizon",
                                              "controller.max_time", "controller.weights.rate_a"}));
+}
+
+// Issue 22, A5: LD_SLSQP at horizon 1000 (2,000 variables) ran one solve for
+// 19 s with max_time 1 s. A dense algorithm's horizon x inputs is bounded
+// (kDenseMpcMaxVariables = 400), at controller.horizon, where validation
+// happens; the limited-memory algorithms and box_ddp keep 1..1000.
+TEST(ValidateController, BoundsTheDenseAlgorithmsHorizon) {
+  const auto errors = [](const std::string& algorithm, int horizon) {
+    config::Scenario scenario = testing::paper_scenario();  // the unicycle: 2 inputs
+    scenario.controller.algorithm = algorithm;
+    scenario.controller.horizon = horizon;
+    config::Diagnostics d;
+    hocbf::systems::validate_controller(scenario, d);
+    std::vector<std::string> out;
+    for (const auto& e : d.errors()) out.push_back(e.path + ": " + e.what);
+    return out;
+  };
+  EXPECT_TRUE(errors("LD_SLSQP", 200).empty());
+  const auto refused = errors("LD_SLSQP", 201);
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_EQ(refused[0].rfind("controller.horizon: horizon 201 x 2 inputs = 402 variables", 0), 0u)
+      << refused[0];
+  EXPECT_EQ(errors("LD_SLSQP", 1000).size(), 1u);
+  for (const char* limited_memory : {"box_ddp", "LD_LBFGS", "LD_MMA", "LD_VAR2", "LD_TNEWTON"}) {
+    EXPECT_TRUE(errors(limited_memory, 1000).empty()) << limited_memory;
+  }
+  EXPECT_TRUE(is_dense_mpc_algorithm("LD_SLSQP"));
+  EXPECT_FALSE(is_dense_mpc_algorithm("LD_LBFGS"));
+  // One input (acc): 400 steps.
+  EXPECT_EQ(dense_horizon_problem("LD_SLSQP", 400, 1), "");
+  EXPECT_NE(dense_horizon_problem("LD_SLSQP", 401, 1), "");
+  // The issue's command, through the scenario's validation: exit 2 at the key.
+  try {
+    sim::load_scenario(
+        std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml",
+        {"controller.horizon=1000", "controller.algorithm=LD_SLSQP", "simulation.duration=0.05"});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set:1:20: controller.horizon: horizon 1000 x 2"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

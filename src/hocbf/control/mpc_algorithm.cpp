@@ -37,6 +37,18 @@ bool is_supported_mpc_algorithm(const std::string& name) {
   }
 }
 
+bool is_dense_mpc_algorithm(const std::string& name) { return name == "LD_SLSQP"; }
+
+std::string dense_horizon_problem(const std::string& algorithm, long horizon, int inputs) {
+  if (!is_dense_mpc_algorithm(algorithm)) return "";
+  const long variables = horizon * inputs;
+  if (variables <= kDenseMpcMaxVariables) return "";
+  return "horizon " + std::to_string(horizon) + " x " + std::to_string(inputs) +
+         " inputs = " + std::to_string(variables) + " variables for " + algorithm +
+         ", a dense solver whose iteration is cubic in them and which looks at max_time only "
+         "between iterations";
+}
+
 namespace {
 std::string str(double value) {
   std::ostringstream out;
@@ -84,6 +96,15 @@ void validate_controller(const ControllerSettings& c, const model::System& syste
                       "LD_TNEWTON_PRECOND, LD_TNEWTON_PRECOND_RESTART, LD_VAR1 or LD_VAR2");
   }
   require(rules::kHorizon, diagnostics, "controller.horizon", c.horizon);
+  const int input_count = static_cast<int>(system.inputs().size());
+  const std::string dense = dense_horizon_problem(c.algorithm, c.horizon, input_count);
+  if (rules::kHorizon.accepts(c.horizon) && !dense.empty()) {
+    diagnostics.error("controller.horizon", dense,
+                      "horizon x inputs <= " + std::to_string(kDenseMpcMaxVariables) + " with " +
+                          c.algorithm + " (here horizon <= " +
+                          std::to_string(kDenseMpcMaxVariables / std::max(input_count, 1)) +
+                          "), or box_ddp or a limited-memory algorithm (LD_LBFGS, LD_MMA, ...)");
+  }
   require(rules::kPositive, diagnostics, "controller.step", c.step);
   require(rules::kSolverIterations, diagnostics, "controller.max_iterations", c.max_iterations);
   require(rules::kPositive, diagnostics, "controller.max_time", c.max_time);

@@ -56,13 +56,15 @@ inline bool all_finite(const std::vector<double>& v) {
 }
 // The constructor's preconditions (validate_controller reports them with key
 // paths before a run; this guards direct construction).
-inline const ControllerSettings& checked(const ControllerSettings& c) {
+inline const ControllerSettings& checked(const ControllerSettings& c, int inputs) {
   if (c.horizon < 1) throw InputError("controller.horizon: must be >= 1");
   if (!(c.step > 0.0) || !std::isfinite(c.step)) throw InputError("controller.step: must be > 0");
   if (!is_supported_mpc_algorithm(c.algorithm)) {
     throw InputError("controller.algorithm: '" + c.algorithm +
                      "' is not a supported gradient-based NLopt algorithm");
   }
+  const std::string dense = dense_horizon_problem(c.algorithm, c.horizon, inputs);
+  if (!dense.empty()) throw InputError("controller.horizon: " + dense);
   return c;
 }
 inline MpcCostParameters cost_parameters(const ControllerSettings& c, double approach_distance) {
@@ -88,7 +90,7 @@ class MpcControllerT final : public PerformanceController {
   MpcControllerT(const Sys& sys, const ControllerSettings& config, const model::InputBounds& bounds,
                  double approach_distance)
       : sys_(sys),
-        config_(detail::checked(config)),
+        config_(detail::checked(config, Sys::kInputDim)),
         lo_(bounds.lo),
         hi_(bounds.hi),
         approach_distance_(approach_distance),

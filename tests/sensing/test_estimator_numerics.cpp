@@ -184,6 +184,23 @@ TEST(EstimatorNumerics, AnOverflowingMeasurementIsRefusedAndTheBeliefKept) {
   }
 }
 
+// The same through a run (the command line's exit 1): a position bias of
+// 1e308 makes the first reading overflow the detector's statistic.
+TEST(EstimatorNumerics, AnOverflowingReadingStopsTheRunWithAMessage) {
+  const sim::LoadedScenario loaded =
+      sim::load_scenario(example("estimation_ekf.yaml"),
+                         {"sensing.error={type: constant_bias, bias: {x: 1e308, y: 0}}"});
+  sim::ClosedLoop loop(loaded.scenario);
+  try {
+    loop.run();
+    ADD_FAILURE() << "the run finished";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "estimator ekf: the normalised innovation squared overflows (a measurement far "
+              "outside its prediction) at t = 0 s");
+  }
+}
+
 // A9. A range-bearing landmark at the estimate: atan2 has no derivative
 // there (the EKF stopped with "non-finite measurement Jacobian"). Its
 // bearing is skipped at that step: no row of H, no effect on the belief, not

@@ -116,6 +116,8 @@ void UnscentedKalmanFilter::correct(const MeasurementVector& residual, double t)
     MeasurementVector z;
     MeasurementJacobian h;
     measurements_.evaluate(step_, prior_mean_, z, h);
+    for (Eigen::Index r = 0; r < h.rows(); ++r)
+      if (skipped_ > 0 && skip_(r) != 0.0) h.row(r).setZero();  // as the standard form has it
     if (!h.allFinite()) fail("non-finite measurement Jacobian (the update's fallback)", t);
     const MeasurementVector r = r_diag_.cwiseProduct(r_diag_);
     information_update(prior, h, MeasurementMatrix(r.asDiagonal()), t);

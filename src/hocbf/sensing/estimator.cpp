@@ -47,11 +47,44 @@ void Estimator::residual(const MeasurementVector& z, MeasurementVector& residual
   for (Eigen::Index r = 0; r < m; ++r) {
     const double d = z(r) - z_pred_(r);
     residual(r) = angles_(r) != 0.0 ? wrap_angle(d) : d;
+    if (skipped_ > 0 && skip_(r) != 0.0) residual(r) = 0.0;
   }
 }
 
 double Estimator::normalised_innovation_squared(const MeasurementVector& residual) const {
+  if (skipped_ > 0) {
+    const MeasurementVector kept =
+        residual.cwiseProduct((MeasurementVector::Ones(residual.size()) - skip_).eval());
+    return s_factor_.matrixL().solve(kept).squaredNorm();
+  }
   return s_factor_.matrixL().solve(residual).squaredNorm();
+}
+
+void Estimator::update(const MeasurementVector& residual, double t) {
+  if (!residual.allFinite())
+    fail("non-finite innovation (the measurement minus its prediction)", t);
+  if (!std::isfinite(normalised_innovation_squared(residual))) {
+    fail("the normalised innovation squared overflows (a measurement far outside its prediction)",
+         t);
+  }
+  const StateVector mean = x_;
+  const StateMatrix covariance = p_;
+  try {
+    if (skipped_ > 0) {
+      // A skipped component's residual (e.g. an attack's bias added to it)
+      // is not used: its column of K is 0 only in exact arithmetic.
+      MeasurementVector kept = residual;
+      for (Eigen::Index r = 0; r < kept.size(); ++r)
+        if (skip_(r) != 0.0) kept(r) = 0.0;
+      correct(kept, t);
+    } else {
+      correct(residual, t);
+    }
+  } catch (...) {
+    x_ = mean;
+    p_ = covariance;
+    throw;
+  }
 }
 
 void Estimator::fail(const std::string& what, double t) const {
@@ -83,6 +116,54 @@ void Estimator::settle(const char* stage, double t) {
       p_(j, i) = m;
     }
   }
+}
+
+bool Estimator::covariance_usable() {
+  for (int i = 0; i < n_; ++i) {
+    for (int j = 0; j < i; ++j) {
+      const double m = 0.5 * (p_(i, j) + p_(j, i));
+      p_(i, j) = m;
+      p_(j, i) = m;
+    }
+  }
+  if (!p_.allFinite()) return false;
+  for (int i = 0; i < n_; ++i)
+    if (!(p_(i, i) > 0.0)) return false;
+  return Eigen::LLT<StateMatrix>(p_).info() == Eigen::Success;
+}
+
+void Estimator::information_update(const StateMatrix& prior, const MeasurementJacobian& h,
+                                   const MeasurementMatrix& r, double t) {
+  const Eigen::LLT<StateMatrix> prior_factor(prior);
+  const Eigen::LLT<MeasurementMatrix> r_factor(r);
+  if (prior_factor.info() != Eigen::Success || r_factor.info() != Eigen::Success) {
+    fail("covariance not positive definite after the update (and no information form)", t);
+  }
+  const StateMatrix identity = StateMatrix::Identity(n_, n_);
+  StateMatrix information = prior_factor.solve(identity);
+  const MeasurementJacobian r_inv_h = r_factor.solve(h);
+  information += h.transpose() * r_inv_h;
+  information = (0.5 * (information + information.transpose())).eval();
+  const Eigen::LLT<StateMatrix> information_factor(information);
+  if (!information.allFinite() || information_factor.info() != Eigen::Success) {
+    fail("covariance not positive definite after the update, in information form too", t);
+  }
+  p_ = information_factor.solve(identity);
+}
+
+void Estimator::keep_positive_definite(const char* stage, double t) {
+  if (Eigen::LLT<StateMatrix>(p_).info() == Eigen::Success) return;
+  const StateVector variances = p_.diagonal();
+  for (double fraction = 1e-15; fraction <= 1.5e-10; fraction *= 10.0) {
+    StateMatrix inflated = p_;
+    inflated.diagonal() += fraction * variances;
+    if (Eigen::LLT<StateMatrix>(inflated).info() == Eigen::Success) {
+      p_ = inflated;
+      return;
+    }
+  }
+  fail(std::string("covariance not positive definite after the ") + stage + " (Cholesky failed)",
+       t);
 }
 
 std::unique_ptr<Estimator> make_estimator(const model::System& system,

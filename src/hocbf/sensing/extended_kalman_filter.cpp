@@ -9,11 +9,18 @@ void ExtendedKalmanFilter::predict(const InputVector& u, double dt, double t_end
   p_ = fp * f_.transpose();
   p_.diagonal() += q_diag_;
   settle("prediction", t_end);
+  keep_positive_definite("prediction", t_end);
 }
 
 void ExtendedKalmanFilter::predict_measurement(int step, double t) {
   step_ = step;
   measurements_.evaluate(step, x_, z_pred_, h_);
+  skipped_ = measurements_.skip_mask(step, x_, skip_);
+  if (skipped_ > 0) {
+    // A bearing at the landmark: no information, no row.
+    for (Eigen::Index r = 0; r < h_.rows(); ++r)
+      if (skip_(r) != 0.0) h_.row(r).setZero();
+  }
   if (!h_.allFinite() || !z_pred_.allFinite()) fail("non-finite measurement Jacobian", t);
   measurements_.noise_std(step, r_diag_);
   measurements_.angle_mask(step, angles_);
@@ -25,7 +32,8 @@ void ExtendedKalmanFilter::predict_measurement(int step, double t) {
   k_ = s_factor_.solve(hp).transpose();
 }
 
-void ExtendedKalmanFilter::update(const MeasurementVector& residual, double t) {
+void ExtendedKalmanFilter::correct(const MeasurementVector& residual, double t) {
+  const StateMatrix prior = p_;
   x_ += k_ * residual;
   StateMatrix a = -k_ * h_;
   a.diagonal().array() += 1.0;
@@ -33,6 +41,10 @@ void ExtendedKalmanFilter::update(const MeasurementVector& residual, double t) {
   const GainMatrix kr = k_ * r_diag_.cwiseProduct(r_diag_).asDiagonal();
   p_ = ap * a.transpose();
   p_ += kr * k_.transpose();
+  if (!covariance_usable()) {
+    const MeasurementVector r = r_diag_.cwiseProduct(r_diag_);
+    information_update(prior, h_, MeasurementMatrix(r.asDiagonal()), t);
+  }
   settle("update", t);
 }
 

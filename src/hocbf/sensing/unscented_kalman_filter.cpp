@@ -50,6 +50,7 @@ void UnscentedKalmanFilter::predict(const InputVector& u, double dt, double t_en
   }
   p_.diagonal() += q_diag_;
   settle("prediction", t_end);
+  keep_positive_definite("prediction", t_end);
 }
 
 void UnscentedKalmanFilter::predict_measurement(int step, double t) {
@@ -66,6 +67,14 @@ void UnscentedKalmanFilter::predict_measurement(int step, double t) {
     z_sigma_.col(i) = z;
   }
   if (!z_sigma_.allFinite()) fail("non-finite predicted measurement", t);
+  skipped_ = measurements_.skip_mask(step, x_, skip_);
+  if (skipped_ > 0) {
+    // A bearing at the landmark: the sigma points' bearings scatter over
+    // (-pi, pi] and say nothing; held at the centre's, it has no spread, no
+    // cross-covariance, and so no effect.
+    for (int r = 0; r < m; ++r)
+      if (skip_(r) != 0.0) z_sigma_.row(r).setConstant(z_sigma_(r, 0));
+  }
   // The mean of angles through their wrapped differences from the centre point.
   const MeasurementVector centre = z_sigma_.col(0);
   MeasurementVector mean_offset = MeasurementVector::Zero(m);
@@ -76,6 +85,7 @@ void UnscentedKalmanFilter::predict_measurement(int step, double t) {
     }
   }
   z_pred_ = centre + mean_offset;
+  prior_mean_ = x_;
   s_.setZero(m, m);
   pxz_.setZero(n_, m);
   for (int i = 0; i < count; ++i) {
@@ -93,10 +103,25 @@ void UnscentedKalmanFilter::predict_measurement(int step, double t) {
   k_ = s_factor_.solve(pxz_.transpose()).transpose();
 }
 
-void UnscentedKalmanFilter::update(const MeasurementVector& residual, double t) {
+void UnscentedKalmanFilter::correct(const MeasurementVector& residual, double t) {
+  const StateMatrix prior = p_;
   x_ += k_ * residual;
   const GainMatrix ks = k_ * s_;
   p_ -= ks * k_.transpose();
+  if (!covariance_usable()) {
+    // The EKF's information form at the mean the sigma points were drawn at,
+    // with the measurement's exact Jacobian: the statistical linearisation
+    // Pxz^T P^-1 carries the round-off of Pxz, 1e-16 of it, which R^-1
+    // magnifies beyond the prior's information when R is that small.
+    MeasurementVector z;
+    MeasurementJacobian h;
+    measurements_.evaluate(step_, prior_mean_, z, h);
+    for (Eigen::Index r = 0; r < h.rows(); ++r)
+      if (skipped_ > 0 && skip_(r) != 0.0) h.row(r).setZero();  // as the standard form has it
+    if (!h.allFinite()) fail("non-finite measurement Jacobian (the update's fallback)", t);
+    const MeasurementVector r = r_diag_.cwiseProduct(r_diag_);
+    information_update(prior, h, MeasurementMatrix(r.asDiagonal()), t);
+  }
   settle("update", t);
 }
 

@@ -5,10 +5,36 @@
 # One translation unit a concern, so that pybind11's templates do not all
 # land in one file: the module and errors, scenario and run, the safety
 # filter, sweep and bound map, the estimator and sensors.
-if(HOCBF_SANITIZE OR HOCBF_BUILD_FUZZ)
-  # An extension module under ASan would need libasan preloaded into Python.
-  message(STATUS "Python module hocbf: not built (sanitizer or fuzz build)")
+if(HOCBF_BUILD_FUZZ)
+  message(STATUS "Python module hocbf: not built (fuzz build)")
   return()
+endif()
+# The sanitized build (HOCBF_SANITIZE) builds the module too, instrumented as
+# the library. A shared module gets no sanitizer runtime of its own (the
+# compiler links it into executables only), so the interpreter that imports it
+# must have the runtime loaded first: the python.* tests run it with
+# HOCBF_PYTHON_PRELOAD as LD_PRELOAD (tests/python/tests.cmake). clang's
+# shared ASan runtime carries UBSan's handlers too; GCC has two libraries.
+set(HOCBF_PYTHON_PRELOAD "")
+if(HOCBF_SANITIZE)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(hocbf_sanitizer_runtimes libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so)
+  else()
+    set(hocbf_sanitizer_runtimes libasan.so libubsan.so)
+  endif()
+  foreach(runtime IN LISTS hocbf_sanitizer_runtimes)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime}
+                    OUTPUT_VARIABLE runtime_path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    # -print-file-name prints the name alone when it finds no such file.
+    if(NOT IS_ABSOLUTE "${runtime_path}" OR NOT EXISTS "${runtime_path}")
+      message(STATUS "Python module hocbf: not built: no ${runtime} for the sanitized "
+                     "interpreter (${CMAKE_CXX_COMPILER} -print-file-name=${runtime})")
+      return()
+    endif()
+    list(APPEND HOCBF_PYTHON_PRELOAD ${runtime_path})
+  endforeach()
+  # LD_PRELOAD separates its libraries with spaces or colons.
+  string(REPLACE ";" ":" HOCBF_PYTHON_PRELOAD "${HOCBF_PYTHON_PRELOAD}")
 endif()
 include(${PROJECT_SOURCE_DIR}/cmake/find_python_with_numpy.cmake)
 hocbf_find_python_with_numpy()
@@ -61,3 +87,4 @@ endforeach()
 
 set(HOCBF_PYTHON_MODULE_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(HOCBF_PYTHON_FOUND ON PARENT_SCOPE)
+set(HOCBF_PYTHON_PRELOAD "${HOCBF_PYTHON_PRELOAD}" PARENT_SCOPE)

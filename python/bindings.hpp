@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 
 #include <functional>
+#include <string>
 
 namespace hocbf::python {
 
@@ -14,6 +15,11 @@ namespace py = pybind11;
 
 /// The module's exception type hocbf.ScenarioError (set by bind_errors).
 PyObject* scenario_error_type();
+
+/// PATH (a str or os.PathLike of str) as the file system's bytes of the name
+/// (os.fsencode). TypeError for bytes and what is no path, ValueError for an
+/// embedded NUL (as open() says); NAME is the argument's name in the message.
+std::string path_argument(const py::handle& path, const char* name);
 
 /// Runs WORK with the GIL released, on a thread of its own, while the
 /// calling thread waits with the GIL and checks for signals every 50 ms: on

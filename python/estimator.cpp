@@ -14,6 +14,7 @@
 
 #include "array_arguments.hpp"
 #include "bindings.hpp"
+#include "constructed_only.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/sensing/chi_squared.hpp"
 #include "hocbf/sensing/sensor_readings.hpp"
@@ -293,6 +294,12 @@ class PySensors {
 };
 
 }  // namespace
+}  // namespace hocbf::python
+
+HOCBF_PYTHON_CONSTRUCTED_ONLY(hocbf::python::PyEstimator, "hocbf.Estimator(scenario)");
+HOCBF_PYTHON_CONSTRUCTED_ONLY(hocbf::python::PySensors, "hocbf.Sensors(scenario)");
+
+namespace hocbf::python {
 
 void bind_estimator(py::module_& m) {
   py::class_<PyEstimator>(

@@ -13,6 +13,7 @@
 
 #include "array_arguments.hpp"
 #include "bindings.hpp"
+#include "constructed_only.hpp"
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/systems/system_registry.hpp"
 #include "scenario_handle.hpp"
@@ -214,6 +215,11 @@ class PySafetyFilter {
 };
 
 }  // namespace
+}  // namespace hocbf::python
+
+HOCBF_PYTHON_CONSTRUCTED_ONLY(hocbf::python::PySafetyFilter, "hocbf.SafetyFilter(scenario)");
+
+namespace hocbf::python {
 
 void bind_safety_filter(py::module_& m) {
   py::tuple status_names(std::size(kStatusNames));

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "constructed_only.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
 
 namespace hocbf::python {
@@ -19,3 +20,7 @@ struct ScenarioHandle {
 using Scenario = std::shared_ptr<const ScenarioHandle>;
 
 }  // namespace hocbf::python
+
+// Scenario.__new__(Scenario) is no scenario: TypeError wherever it is used.
+HOCBF_PYTHON_CONSTRUCTED_ONLY_SHARED(hocbf::python::ScenarioHandle,
+                                     "hocbf.load_scenario(path, overrides)");

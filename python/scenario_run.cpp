@@ -3,6 +3,7 @@
 // trajectory comes back as numpy arrays keyed by trajectory.csv's columns.
 #include <pybind11/numpy.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "bindings.hpp"
@@ -15,44 +16,101 @@
 namespace hocbf::python {
 namespace {
 
+// How deep an override value may nest lists and dicts (docs/python.md): the
+// deepest value a scenario takes is a few levels (a list of barriers, each a
+// dict with lists); the limit keeps a self-referencing or absurdly deep value
+// from recursing until the stack is gone.
+constexpr std::size_t kMaxOverrideDepth = 64;
+
+std::string type_name(const py::handle& value) {
+  return py::str(value.get_type().attr("__name__"));
+}
+
+// A str as UTF-8, refused with ValueError when it holds a NUL: the command
+// line cannot carry one, and the C++ side would cut the text there.
+std::string text_without_nul(const py::handle& text, const std::string& what) {
+  std::string out = text.cast<std::string>();
+  if (out.find('\0') != std::string::npos) throw py::value_error(what + ": embedded null byte");
+  return out;
+}
+
 // A Python value as the YAML text of a --set VALUE. A str is taken as YAML
 // text, exactly as the command line reads VALUE ("[5, 6]" is a list, "1" a
 // number, "'1'" a string); numbers, bools, None, sequences and mappings are
-// written out. KEY names the override in a TypeError.
-std::string yaml_text(const py::handle& value, const std::string& key) {
+// written out, numpy arrays as (nested) lists and numpy scalars as the Python
+// number they hold. KEY names the override in an error; OPEN holds the lists
+// and dicts being written, outermost first (a value found among them refers
+// to itself).
+std::string yaml_text(const py::handle& original, const std::string& key,
+                      std::vector<PyObject*>& open) {
+  const std::string where = "overrides['" + key + "']";
+  py::object value = py::reinterpret_borrow<py::object>(original);
+  // numpy: an array becomes its nested lists (a 0-d array its scalar), a
+  // numpy scalar (np.float64, np.int64, np.bool_) the Python scalar it holds.
+  if (py::isinstance<py::array>(value)) {
+    value = value.attr("tolist")();
+  } else if (py::isinstance(value, py::module_::import("numpy").attr("generic"))) {
+    value = value.attr("item")();
+  }
   if (value.is_none()) return "~";
   if (PyBool_Check(value.ptr())) return value.ptr() == Py_True ? "true" : "false";
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::str>(value)) return text_without_nul(value, where);
+  // bytes are no text and no list of numbers: say so rather than write their
+  // bytes as a list of ints.
+  if (PyBytes_Check(value.ptr()) || PyByteArray_Check(value.ptr()) ||
+      PyMemoryView_Check(value.ptr())) {
+    throw py::type_error(where + ": a " + type_name(value) +
+                         " is not a scenario value (decode it to a str)");
+  }
   if (PyLong_Check(value.ptr()) || (PyIndex_Check(value.ptr()) && !PyFloat_Check(value.ptr()))) {
-    return py::str(py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr())));
+    // The int itself (an IntEnum's number, not its name).
+    PyObject* index = PyNumber_Index(value.ptr());
+    if (index != nullptr) return py::str(py::reinterpret_steal<py::object>(index));
+    if (PyLong_Check(value.ptr())) throw py::error_already_set();
+    PyErr_Clear();  // an __index__ that refuses: try it as a float, or refuse it below
   }
   if (PyFloat_Check(value.ptr()) || py::hasattr(value, "__float__")) {
-    const double v = py::float_(py::reinterpret_borrow<py::object>(value));
+    PyObject* number = PyNumber_Float(value.ptr());
+    if (number == nullptr) {
+      PyErr_Clear();
+      throw py::type_error(where + ": a " + type_name(value) + " is not a number");
+    }
+    const double v = PyFloat_AS_DOUBLE(number);
+    Py_DECREF(number);
     if (std::isnan(v)) return ".nan";
     if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
     return py::repr(py::float_(v));  // the shortest text that reads back as v
   }
-  if (py::isinstance<py::dict>(value)) {
-    std::string out = "{";
-    bool first = true;
+  const bool mapping = py::isinstance<py::dict>(value);
+  if (!mapping && !py::isinstance<py::sequence>(value)) {
+    throw py::type_error(where + ": cannot write a " + type_name(value) +
+                         " as a scenario value (a number, bool, str, None, list or dict)");
+  }
+  if (std::find(open.begin(), open.end(), value.ptr()) != open.end()) {
+    throw py::type_error(where + ": the value contains itself (a " + type_name(value) +
+                         " that refers to itself cannot be written as a scenario value)");
+  }
+  if (open.size() >= kMaxOverrideDepth) {
+    throw py::type_error(where + ": nested deeper than " + std::to_string(kMaxOverrideDepth) +
+                         " levels of lists and dicts (the limit of an override value)");
+  }
+  open.push_back(value.ptr());
+  std::string out = mapping ? "{" : "[";
+  bool first = true;
+  if (mapping) {
     for (const auto& item : py::reinterpret_borrow<py::dict>(value)) {
-      out += (first ? "" : ", ") + yaml_text(item.first, key) + ": " + yaml_text(item.second, key);
+      out += (first ? "" : ", ") + yaml_text(item.first, key, open) + ": " +
+             yaml_text(item.second, key, open);
       first = false;
     }
-    return out + "}";
-  }
-  if (py::isinstance<py::sequence>(value)) {
-    std::string out = "[";
-    bool first = true;
+  } else {
     for (const auto& item : py::reinterpret_borrow<py::sequence>(value)) {
-      out += (first ? "" : ", ") + yaml_text(item, key);
+      out += (first ? "" : ", ") + yaml_text(item, key, open);
       first = false;
     }
-    return out + "]";
   }
-  throw py::type_error("overrides['" + key + "']: cannot write a " +
-                       std::string(py::str(value.get_type().attr("__name__"))) +
-                       " as a scenario value (a number, bool, str, None, list or dict)");
+  open.pop_back();
+  return out + (mapping ? "}" : "]");
 }
 
 // OVERRIDES as --set assignments: a dict {KEY.PATH: value} (applied in its
@@ -63,21 +121,22 @@ std::vector<std::string> assignments(const py::object& overrides) {
   if (py::isinstance<py::dict>(overrides)) {
     for (const auto& item : py::reinterpret_borrow<py::dict>(overrides)) {
       if (!py::isinstance<py::str>(item.first)) {
-        throw py::type_error("overrides: a key is a " +
-                             std::string(py::str(item.first.get_type().attr("__name__"))) +
+        throw py::type_error("overrides: a key is a " + type_name(item.first) +
                              ", not a str (a dotted key path such as 'filter.epsilon')");
       }
-      const std::string key = item.first.cast<std::string>();
-      out.push_back(key + "=" + yaml_text(item.second, key));
+      const std::string key = text_without_nul(item.first, "overrides: a key");
+      std::vector<PyObject*> open;
+      out.push_back(key + "=" + yaml_text(item.second, key, open));
     }
     return out;
   }
-  if (py::isinstance<py::sequence>(overrides) && !py::isinstance<py::str>(overrides)) {
+  if (py::isinstance<py::sequence>(overrides) && !py::isinstance<py::str>(overrides) &&
+      !PyBytes_Check(overrides.ptr()) && !PyByteArray_Check(overrides.ptr())) {
     for (const auto& item : py::reinterpret_borrow<py::sequence>(overrides)) {
       if (!py::isinstance<py::str>(item)) {
         throw py::type_error("overrides: each item of a list must be a str 'KEY.PATH=VALUE'");
       }
-      out.push_back(item.cast<std::string>());
+      out.push_back(text_without_nul(item, "overrides: an item"));
     }
     return out;
   }
@@ -85,9 +144,27 @@ std::vector<std::string> assignments(const py::object& overrides) {
       "overrides must be a dict {'key.path': value} or a list of 'KEY.PATH=VALUE' strings");
 }
 
-std::string path_text(const py::object& path) {
-  return py::str(py::module_::import("os").attr("fspath")(path));
+}  // namespace
+
+std::string path_argument(const py::handle& path, const char* name) {
+  const py::module_ os = py::module_::import("os");
+  // os.fspath: a str or an os.PathLike (TypeError for anything else).
+  const py::object text = os.attr("fspath")(path);
+  if (!py::isinstance<py::str>(text)) {
+    throw py::type_error(std::string(name) + ": a " + type_name(text) +
+                         " path is not taken (a str or an os.PathLike of str; decode a bytes "
+                         "path with os.fsdecode)");
+  }
+  // The file system's bytes of the name, as open() takes them (os.fsencode:
+  // names that are not UTF-8 come back as they were).
+  const std::string out = os.attr("fsencode")(text).cast<std::string>();
+  if (out.find('\0') != std::string::npos) {
+    throw py::value_error(std::string(name) + ": embedded null byte");
+  }
+  return out;
 }
+
+namespace {
 
 template <class Vector>
 py::array_t<double> to_array(const Vector& v) {
@@ -265,7 +342,7 @@ py::dict summary_dict(const sim::RunSummary& s, const config::Scenario& scenario
 
 Scenario load(const py::object& path, const py::object& overrides) {
   auto handle = std::make_shared<ScenarioHandle>();
-  handle->file = path_text(path);
+  handle->file = path_argument(path, "path");
   handle->overrides = assignments(overrides);
   handle->loaded = sim::load_scenario(handle->file, handle->overrides);
   // The command line prints them as "warning: ..." on stderr.

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "bindings.hpp"
+#include "constructed_only.hpp"
 #include "hocbf/analysis/bound_map.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/io/atomic_output.hpp"
@@ -103,14 +104,14 @@ class SweepResult {
   int begin = 0, end = 0, total = 0;
 
   void write(const py::object& path) const {
-    const std::string file = py::str(py::module_::import("os").attr("fspath")(path));
+    const std::string file = path_argument(path, "path");
     py::gil_scoped_release release;
     io::write_file_atomically(file, csv);
   }
 };
 
 SweepResult sweep_of(const py::object& path, const py::object& jobs, const py::object& shard) {
-  const std::string file = py::str(py::module_::import("os").attr("fspath")(path));
+  const std::string file = path_argument(path, "path");
   const int threads = default_jobs(jobs);
   const auto [shard_index, shards] = shard_of(shard);
   SweepResult result;
@@ -218,6 +219,11 @@ py::dict bound_map_of(const Scenario& scenario, const py::object& jobs) {
 }
 
 }  // namespace
+}  // namespace hocbf::python
+
+HOCBF_PYTHON_CONSTRUCTED_ONLY(hocbf::python::SweepResult, "hocbf.sweep(path)");
+
+namespace hocbf::python {
 
 void bind_sweep_and_bound_map(py::module_& m) {
   py::class_<SweepResult>(m, "SweepResult", "The rows of a sweep (or of one shard), in run order.")

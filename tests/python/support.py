@@ -15,9 +15,29 @@ GOLDEN = os.path.join(SOURCE_DIR, "tests", "regression", "golden")
 FIXTURES = os.path.join(SOURCE_DIR, "tests", "regression", "fixtures")
 
 
+# What tests/python/tests.cmake appends to ASAN_OPTIONS for the interpreter.
+INTERPRETER_ASAN_OPTIONS = ":detect_leaks=0"
+
+
+def tool_environment():
+    """The environment for the project's own programs (hocbf-sim,
+    hocbf-csv-compare). In the sanitized build ctest runs the interpreter with
+    the sanitizers' runtime preloaded and without leak checks
+    (tests/python/tests.cmake); the programs link their own runtime (a second
+    one would not load) and check their leaks, so both come off here."""
+    env = dict(os.environ)
+    preload = env.get("HOCBF_SANITIZER_PRELOAD")
+    if preload and env.get("LD_PRELOAD") == preload:
+        del env["LD_PRELOAD"]
+        options = env.get("ASAN_OPTIONS", "")
+        if options.endswith(INTERPRETER_ASAN_OPTIONS):
+            env["ASAN_OPTIONS"] = options[:-len(INTERPRETER_ASAN_OPTIONS)]
+    return env
+
+
 def cli(*args, check=True):
     """Runs hocbf-sim with ARGS; returns the CompletedProcess (text)."""
-    done = subprocess.run([CLI, *args], capture_output=True, text=True)
+    done = subprocess.run([CLI, *args], capture_output=True, text=True, env=tool_environment())
     if check and done.returncode != 0:
         raise AssertionError(f"hocbf-sim {' '.join(args)} exited {done.returncode}: {done.stderr}")
     return done

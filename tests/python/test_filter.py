@@ -9,7 +9,7 @@ import subprocess
 import numpy as np
 
 import hocbf
-from support import (CSV_COMPARE, FIXTURES, GOLDEN, PAPER, cli, number, read,
+from support import (CSV_COMPARE, FIXTURES, GOLDEN, PAPER, cli, number, read, tool_environment,
                      temporary_directory)
 
 # golden.sh's cases: scenario and --set overrides (baseline_sets).
@@ -51,7 +51,8 @@ def compare_with_golden(name, text):
         with open(out, "wb") as f:
             f.write(text)
         done = subprocess.run([CSV_COMPARE, os.path.join(GOLDEN, name + ".csv"), out,
-                               "--abs", "1e-12", "--rel", "1e-12"], capture_output=True, text=True)
+                               "--abs", "1e-12", "--rel", "1e-12"], capture_output=True, text=True,
+                              env=tool_environment())
         assert done.returncode == 0, f"{name}: {done.stdout}{done.stderr}"
 
 

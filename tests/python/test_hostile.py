@@ -44,10 +44,10 @@ def outcomes(setup, expressions, **names):
     done = subprocess.run([sys.executable, "-c", RUNNER, prelude + setup, *expressions],
                           capture_output=True, text=True, timeout=240)
     lines = done.stdout.splitlines()
+    at = expressions[len(lines)] if len(lines) < len(expressions) else "the end"
     assert done.returncode == 0, (
         f"the interpreter died (exit {done.returncode}) after {len(lines)} of "
-        f"{len(expressions)} expressions, at {expressions[len(lines)] if len(lines) < len(expressions) else 'the end'!r}: "
-        f"{done.stderr[-2000:]}")
+        f"{len(expressions)} expressions, at {at!r}: {done.stderr[-2000:]}")
     assert len(lines) == len(expressions), done.stdout
     return lines
 
@@ -161,7 +161,17 @@ def test_an_uninitialised_scenario_is_refused_by_everything_that_takes_one():
                       "hocbf.Sensors(s)", "hocbf.bound_map(s)"])
     for line in lines:
         assert line == ("TypeError: hocbf.Scenario: the object was never initialised (__new__ "
-                        "without __init__); make one with hocbf.load_scenario(path, overrides)"), line
+                        "without __init__); make one with hocbf.load_scenario(path, "
+                        "overrides)"), line
+
+
+def test_a_subclass_made_with_new_alone_is_refused_too():
+    lines = outcomes("class Mine(hocbf.SafetyFilter):\n    pass\n",
+                     ["Mine.__new__(Mine).state_dim", "Mine.__new__(Mine).reset()"])
+    for line in lines:
+        assert line == ("TypeError: hocbf.SafetyFilter: the object was never initialised "
+                        "(__new__ without __init__); make one with "
+                        "hocbf.SafetyFilter(scenario)"), line
 
 
 def test_initialised_objects_still_work():

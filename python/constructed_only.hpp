@@ -14,6 +14,7 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <typeinfo>
 
 namespace hocbf::python {
@@ -55,7 +56,7 @@ template <class T, class Holder>
 class ConstructedHolderCaster : public pybind11::detail::copyable_holder_caster<T, Holder> {
  public:
   bool load(pybind11::handle src, bool convert) {
-    require_constructed(src, typeid(T), constructed_by<T>());
+    require_constructed(src, typeid(T), constructed_by<std::remove_const_t<T>>());
     return pybind11::detail::copyable_holder_caster<T, Holder>::load(src, convert);
   }
 };
@@ -69,10 +70,6 @@ class ConstructedHolderCaster : public pybind11::detail::copyable_holder_caster<
   namespace hocbf::python {                                                     \
   template <>                                                                   \
   inline const char* constructed_by<TYPE>() {                                   \
-    return MADE_BY;                                                             \
-  }                                                                             \
-  template <>                                                                   \
-  inline const char* constructed_by<const TYPE>() {                             \
     return MADE_BY;                                                             \
   }                                                                             \
   }                                                                             \

@@ -113,7 +113,9 @@ class SweepResult {
 SweepResult sweep_of(const py::object& path, const py::object& jobs, const py::object& shard) {
   const std::string file = path_argument(path, "path");
   const int threads = default_jobs(jobs);
-  const auto [shard_index, shards] = shard_of(shard);
+  // Not a structured binding: the lambda below captures them (C++20; clang 14 refuses).
+  const std::pair<int, int> shard_pair = shard_of(shard);
+  const int shard_index = shard_pair.first, shards = shard_pair.second;
   SweepResult result;
   std::unique_ptr<CollectingObserver> observer;
   sweep::SweepFile sweep_file;

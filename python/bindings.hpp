@@ -21,6 +21,14 @@ PyObject* scenario_error_type();
 /// embedded NUL (as open() says); NAME is the argument's name in the message.
 std::string path_argument(const py::handle& path, const char* name);
 
+/// TEXT, a str, as the bytes the command line would get: UTF-8, a name that
+/// os.fsdecode made of bytes that are not UTF-8 back to those bytes
+/// (surrogateescape). text_of is the way back: the library's bytes (a file
+/// name in a message) as a str that os.fsencode turns into the same bytes,
+/// never a UnicodeDecodeError in place of the message.
+std::string utf8_of(const py::handle& text);
+py::str text_of(const std::string& bytes);
+
 /// Runs WORK with the GIL released, on a thread of its own, while the
 /// calling thread waits with the GIL and checks for signals every 50 ms: on
 /// Ctrl-C (a pending KeyboardInterrupt) the library's stop request is made,

@@ -31,7 +31,7 @@ py::dict problem_of(const std::string& line) {
   problem["line"] = py::none();
   problem["column"] = py::none();
   problem["key"] = py::none();
-  problem["message"] = line;
+  problem["message"] = text_of(line);
   // The first ":DIGITS:DIGITS: " ends the location.
   const auto digits = [&](std::size_t at, std::size_t& end) {
     end = at;
@@ -45,16 +45,16 @@ py::dict problem_of(const std::string& line) {
         !digits(line_end + 1, column_end) || line.compare(column_end, 2, ": ") != 0) {
       continue;
     }
-    problem["file"] = line.substr(0, colon);
+    problem["file"] = text_of(line.substr(0, colon));
     problem["line"] = std::stoi(line.substr(colon + 1, line_end - colon - 1));
     problem["column"] = std::stoi(line.substr(line_end + 1, column_end - line_end - 1));
     const std::string rest = line.substr(column_end + 2);
     const auto key_end = rest.find(": ");
     if (key_end != std::string::npos) {
-      problem["key"] = rest.substr(0, key_end);
-      problem["message"] = rest.substr(key_end + 2);
+      problem["key"] = text_of(rest.substr(0, key_end));
+      problem["message"] = text_of(rest.substr(key_end + 2));
     } else {
-      problem["message"] = rest;
+      problem["message"] = text_of(rest);
     }
     break;
   }
@@ -71,7 +71,7 @@ void raise_scenario_error(const std::string& what) {
     if (!line.empty()) problems.append(problem_of(line));
   }
   if (problems.empty()) problems.append(problem_of(what));
-  py::object error = py::reinterpret_borrow<py::object>(g_scenario_error)(what);
+  py::object error = py::reinterpret_borrow<py::object>(g_scenario_error)(text_of(what));
   const py::dict first = problems[0];
   for (const char* field : {"file", "line", "column", "key", "message"}) {
     error.attr(field) = first[field];
@@ -145,7 +145,7 @@ void bind_errors(py::module_& m) {
     } catch (const InputError& e) {
       raise_scenario_error(e.what());
     } catch (const RuntimeFailure& e) {
-      PyErr_SetString(PyExc_RuntimeError, e.what());
+      PyErr_SetObject(PyExc_RuntimeError, text_of(e.what()).ptr());
     }
   });
 }

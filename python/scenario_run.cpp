@@ -29,7 +29,7 @@ std::string type_name(const py::handle& value) {
 // A str as UTF-8, refused with ValueError when it holds a NUL: the command
 // line cannot carry one, and the C++ side would cut the text there.
 std::string text_without_nul(const py::handle& text, const std::string& what) {
-  std::string out = text.cast<std::string>();
+  std::string out = utf8_of(text);
   if (out.find('\0') != std::string::npos) throw py::value_error(what + ": embedded null byte");
   return out;
 }
@@ -145,6 +145,21 @@ std::vector<std::string> assignments(const py::object& overrides) {
 }
 
 }  // namespace
+
+std::string utf8_of(const py::handle& text) {
+  PyObject* bytes = PyUnicode_AsEncodedString(text.ptr(), "utf-8", "surrogateescape");
+  if (bytes == nullptr) throw py::error_already_set();  // UnicodeEncodeError: a lone surrogate
+  std::string out(PyBytes_AS_STRING(bytes), static_cast<std::size_t>(PyBytes_GET_SIZE(bytes)));
+  Py_DECREF(bytes);
+  return out;
+}
+
+py::str text_of(const std::string& bytes) {
+  PyObject* text =
+      PyUnicode_DecodeUTF8(bytes.data(), static_cast<Py_ssize_t>(bytes.size()), "surrogateescape");
+  if (text == nullptr) throw py::error_already_set();
+  return py::reinterpret_steal<py::str>(text);
+}
 
 std::string path_argument(const py::handle& path, const char* name) {
   const py::module_ os = py::module_::import("os");
@@ -347,7 +362,9 @@ Scenario load(const py::object& path, const py::object& overrides) {
   handle->loaded = sim::load_scenario(handle->file, handle->overrides);
   // The command line prints them as "warning: ..." on stderr.
   for (const auto& w : handle->loaded.warnings) {
-    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+    // (warnings.warn rather than PyErr_WarnEx, which takes UTF-8 only: a
+    // warning may name a file whose name is not)
+    py::module_::import("warnings").attr("warn")(text_of(w), py::handle(PyExc_UserWarning), 1);
   }
   return handle;
 }
@@ -375,12 +392,12 @@ void bind_scenario_and_run(py::module_& m) {
       m, "Scenario",
       "A validated scenario (from hocbf.load_scenario). Immutable; one object can feed runs, "
       "filters and bound maps at the same time.")
-      .def_property_readonly("file", [](const ScenarioHandle& h) { return h.file; })
+      .def_property_readonly("file", [](const ScenarioHandle& h) { return text_of(h.file); })
       .def_property_readonly(
           "overrides",
           [](const ScenarioHandle& h) {
             py::list out;
-            for (const auto& o : h.overrides) out.append(o);
+            for (const auto& o : h.overrides) out.append(text_of(o));
             return out;
           },
           "The overrides as the command line's --set KEY.PATH=VALUE")
@@ -412,13 +429,13 @@ void bind_scenario_and_run(py::module_& m) {
       .def_property_readonly("warnings",
                              [](const ScenarioHandle& h) {
                                py::list out;
-                               for (const auto& w : h.loaded.warnings) out.append(w);
+                               for (const auto& w : h.loaded.warnings) out.append(text_of(w));
                                return out;
                              })
       .def("__repr__", [](const ScenarioHandle& h) {
-        return "<hocbf.Scenario " + h.file + " (" + h.loaded.scenario.model + ", filter " +
-               filter::filter_type_name(h.loaded.scenario.filter.type) + ", " +
-               std::to_string(h.overrides.size()) + " overrides)>";
+        return text_of("<hocbf.Scenario " + h.file + " (" + h.loaded.scenario.model + ", filter " +
+                       filter::filter_type_name(h.loaded.scenario.filter.type) + ", " +
+                       std::to_string(h.overrides.size()) + " overrides)>");
       });
 
   m.def("load_scenario", &load, py::arg("path"), py::arg("overrides") = py::none(),

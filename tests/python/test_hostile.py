@@ -265,3 +265,30 @@ def test_bytes_values_and_embedded_nulls_in_overrides_are_refused():
         hocbf.load_scenario(FIG2, b"filter.type=none")
     # The same values as str are taken.
     assert hocbf.load_scenario(FIG2, {"filter.type": "none"}).filter_type == "none"
+
+
+def test_a_file_name_that_is_not_utf8_is_taken_and_given_back_as_os_fsdecode_gives_it():
+    with temporary_directory() as tmp:
+        name = os.path.join(os.fsencode(tmp), b"fig2-\xff.yaml")  # Latin-1 y-umlaut: not UTF-8
+        with open(FIG2, "rb") as f, open(name, "wb") as g:
+            g.write(f.read())
+        path = os.fsdecode(name)  # '...fig2-\udcff.yaml'
+        # (a warning that names the file: filter.epsilon is ignored by hocbf)
+        with pytest.warns(UserWarning) as warned:
+            s = hocbf.load_scenario(path, {"filter.type": "hocbf"})
+        assert str(warned[0].message).startswith(path + ":")
+        assert s.warnings[0].startswith(path + ":")
+        assert s.file == path and os.fsencode(s.file) == name
+        assert path in repr(s)
+        missing = os.fsdecode(os.path.join(os.fsencode(tmp), b"missing-\xff.yaml"))
+        with pytest.raises(hocbf.ScenarioError) as e:
+            hocbf.load_scenario(missing)
+        assert e.value.file == missing and e.value.key == "(file)"
+        assert str(e.value).startswith(missing + ":1:1: (file): cannot open the scenario file")
+    # An override's text is handed on as the command line would get its bytes.
+    with pytest.raises(hocbf.ScenarioError) as e:
+        hocbf.load_scenario(FIG2, {"filter.type": os.fsdecode(b"h\xffcbf")})
+    assert e.value.key == "filter.type" and os.fsdecode(b"'h\xffcbf'") in e.value.message
+    # A lone surrogate no bytes make is no text: UnicodeEncodeError (a ValueError).
+    with pytest.raises(ValueError):
+        hocbf.load_scenario(FIG2, {"filter.type": "\ud800"})

@@ -99,8 +99,12 @@ std::string yaml_text(const py::handle& original, const std::string& key,
   bool first = true;
   if (mapping) {
     for (const auto& item : py::reinterpret_borrow<py::dict>(value)) {
-      out += (first ? "" : ", ") + yaml_text(item.first, key, open) + ": " +
-             yaml_text(item.second, key, open);
+      // The dict lends its key and value (PyDict_Next): hold both, since
+      // writing the key may run Python code (__float__) that empties the dict.
+      const auto item_key = py::reinterpret_borrow<py::object>(item.first);
+      const auto item_value = py::reinterpret_borrow<py::object>(item.second);
+      out += (first ? "" : ", ") + yaml_text(item_key, key, open) + ": " +
+             yaml_text(item_value, key, open);
       first = false;
     }
   } else {
@@ -119,7 +123,11 @@ std::vector<std::string> assignments(const py::object& overrides) {
   std::vector<std::string> out;
   if (overrides.is_none()) return out;
   if (py::isinstance<py::dict>(overrides)) {
-    for (const auto& item : py::reinterpret_borrow<py::dict>(overrides)) {
+    for (const auto& borrowed : py::reinterpret_borrow<py::dict>(overrides)) {
+      // Held, not lent (see yaml_text): a value's __float__ may empty the dict.
+      const std::pair<py::object, py::object> item{
+          py::reinterpret_borrow<py::object>(borrowed.first),
+          py::reinterpret_borrow<py::object>(borrowed.second)};
       if (!py::isinstance<py::str>(item.first)) {
         throw py::type_error("overrides: a key is a " + type_name(item.first) +
                              ", not a str (a dotted key path such as 'filter.epsilon')");

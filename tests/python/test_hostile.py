@@ -89,6 +89,26 @@ def test_override_values_nest_at_most_64_levels():
     assert "obstacles" in lines[2]
 
 
+def test_a_key_whose_conversion_empties_its_dict_is_no_use_after_free():
+    # Writing the key 1.0 calls its __float__, which drops the dict's hold on
+    # the value about to be written. Until the converter held what the dict
+    # lends it, the value was read after it was freed (a SEGV at exit under
+    # ASan; the release build happened to survive).
+    lines = outcomes(
+        "d = {}\n"
+        "class Key:\n"
+        "    def __float__(self):\n"
+        "        d.clear()\n"
+        "        return 1.0\n"
+        "d[Key()] = [[1.0, 2.0] * 3] * 2\n",
+        ["hocbf.load_scenario(FIG2, {'obstacles': [d]})", "len(d)",
+         # A list freed twice is handed out twice: new lists and a collection
+         # then meet the damage.
+         "len([[i] for i in range(100000)])", "__import__('gc').collect() >= 0"], FIG2=FIG2)
+    assert "obstacles.0.1.0: unknown key (one of: center, radius)" in lines[0], lines[0]
+    assert lines[1:] == ["ok: 0", "ok: 100000", "ok: True"]
+
+
 def test_one_list_twice_in_a_value_is_no_cycle():
     center = [5.0, 6.0]
     s = hocbf.load_scenario(FIG2, {"obstacles": [{"center": center, "radius": 1.0},

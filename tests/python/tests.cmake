@@ -27,7 +27,10 @@ foreach(python_test filter run sweep errors inputs example estimator hostile)
   if(HOCBF_PYTHON_PRELOAD)
     # Appended to the caller's ASAN_OPTIONS (the last setting of a flag wins).
     set_property(TEST python.${python_test} APPEND PROPERTY ENVIRONMENT
-                 "LD_PRELOAD=${HOCBF_PYTHON_PRELOAD}" "HOCBF_SANITIZER_PRELOAD=${HOCBF_PYTHON_PRELOAD}")
+                 "LD_PRELOAD=${HOCBF_PYTHON_PRELOAD}" "HOCBF_SANITIZER_PRELOAD=${HOCBF_PYTHON_PRELOAD}"
+                 # Python objects from malloc, not from CPython's own arenas:
+                 # ASan then sees a Python object used after it was freed.
+                 "PYTHONMALLOC=malloc")
     set_property(TEST python.${python_test} PROPERTY ENVIRONMENT_MODIFICATION
                  "ASAN_OPTIONS=string_append::detect_leaks=0")
   endif()

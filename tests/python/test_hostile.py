@@ -312,3 +312,21 @@ def test_a_file_name_that_is_not_utf8_is_taken_and_given_back_as_os_fsdecode_giv
     # A lone surrogate no bytes make is no text: UnicodeEncodeError (a ValueError).
     with pytest.raises(ValueError):
         hocbf.load_scenario(FIG2, {"filter.type": "\ud800"})
+
+
+# --- the sanitized suite: the interpreter really runs with the runtime --------
+
+@pytest.mark.skipif(not os.environ.get("HOCBF_SANITIZER_PRELOAD"),
+                    reason="not the sanitized build (tests/python/tests.cmake)")
+def test_the_sanitized_interpreter_has_the_sanitizer_runtime_and_the_programs_do_not():
+    with open("/proc/self/maps") as f:
+        maps = f.read()
+    for runtime in os.environ["HOCBF_SANITIZER_PRELOAD"].split(":"):
+        assert runtime in maps, runtime
+    assert os.environ.get("PYTHONMALLOC") == "malloc"
+    assert os.environ["ASAN_OPTIONS"].endswith(":detect_leaks=0")
+    # The project's programs get their own runtime only, and their leak checks.
+    from support import tool_environment
+    env = tool_environment()
+    assert "LD_PRELOAD" not in env and not env.get("ASAN_OPTIONS", "").endswith(
+        ":detect_leaks=0")

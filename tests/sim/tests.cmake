@@ -7,3 +7,5 @@ hocbf_add_test(test_sim_no_allocation sim/test_no_allocation.cpp)
 hocbf_add_test(test_closed_loop_alloc sim/test_closed_loop_allocation.cpp)
 # Its own program too (operator new replaced): streaming rows allocates nothing per step.
 hocbf_add_test(test_streaming_alloc sim/test_streaming_allocation.cpp)
+# Scenarios from text (sim::load_scenario_text).
+hocbf_add_test(test_scenario_loading sim/test_scenario_loading.cpp)

@@ -19,11 +19,24 @@ LoadedScenario validate_document(config::YamlDocument& document, config::Diagnos
   return loaded;
 }
 
-LoadedScenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
-  config::YamlDocument document = config::YamlDocument::from_file(file);
+namespace {
+
+LoadedScenario apply_and_validate(config::YamlDocument document,
+                                  const std::vector<std::string>& overrides) {
   config::Diagnostics diagnostics;
   for (const auto& o : overrides) document.apply_override(o, diagnostics);
   return validate_document(document, diagnostics);
+}
+
+}  // namespace
+
+LoadedScenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+  return apply_and_validate(config::YamlDocument::from_file(file), overrides);
+}
+
+LoadedScenario load_scenario_text(const std::string& text, const std::string& name,
+                                  const std::vector<std::string>& overrides) {
+  return apply_and_validate(config::YamlDocument::from_string(text, name), overrides);
 }
 
 }  // namespace hocbf::sim

@@ -25,4 +25,11 @@ LoadedScenario validate_document(config::YamlDocument& document, config::Diagnos
 /// Reads FILE, applies OVERRIDES ("key.path=value"), validates.
 LoadedScenario load_scenario(const std::string& file, const std::vector<std::string>& overrides);
 
+/// The same for TEXT, a scenario's YAML held in memory (the Python module's
+/// Scenario.from_yaml and from_dict), read as if it were the file NAME: NAME
+/// stands for the file in every message ("NAME:LINE:COL: KEY.PATH: ...") and
+/// in Scenario::source.
+LoadedScenario load_scenario_text(const std::string& text, const std::string& name,
+                                  const std::vector<std::string>& overrides);
+
 }  // namespace hocbf::sim

@@ -4,9 +4,12 @@
 #include <pybind11/numpy.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <optional>
 
 #include "bindings.hpp"
+#include "hocbf/barrier/barrier_kinds.hpp"
 #include "hocbf/config/scenario_reader.hpp"
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/io/run_output.hpp"
@@ -34,27 +37,71 @@ std::string text_without_nul(const py::handle& text, const std::string& what) {
   return out;
 }
 
-// A Python value as the YAML text of a --set VALUE. A str is taken as YAML
-// text, exactly as the command line reads VALUE ("[5, 6]" is a list, "1" a
-// number, "'1'" a string); numbers, bools, None, sequences and mappings are
-// written out, numpy arrays as (nested) lists and numpy scalars as the Python
-// number they hold. KEY names the override in an error; OPEN holds the lists
-// and dicts being written, outermost first (a value found among them refers
-// to itself).
-std::string yaml_text(const py::handle& original, const std::string& key,
-                      std::vector<PyObject*>& open) {
-  const std::string where = "overrides['" + key + "']";
-  py::object value = py::reinterpret_borrow<py::object>(original);
-  // numpy: an array becomes its nested lists (a 0-d array its scalar), a
-  // numpy scalar (np.float64, np.int64, np.bool_) the Python scalar it holds.
-  if (py::isinstance<py::array>(value)) {
-    value = value.attr("tolist")();
-  } else if (py::isinstance(value, py::module_::import("numpy").attr("generic"))) {
-    value = value.attr("item")();
+// A str as a YAML double-quoted scalar: always a string, whatever its
+// characters ("1", "true" and "~" stay strings, as `"1"` in a file is).
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (byte < 0x20 || byte == 0x7f) {
+      static const char* const kHex = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xf];
+    } else {
+      out += c;  // UTF-8 (and surrogate-escaped bytes) as they are
+    }
   }
-  if (value.is_none()) return "~";
-  if (PyBool_Check(value.ptr())) return value.ptr() == Py_True ? "true" : "false";
-  if (py::isinstance<py::str>(value)) return text_without_nul(value, where);
+  return out + "\"";
+}
+
+// How a Python value becomes YAML text: the rules an override value and a
+// scenario dict share (numpy, bytes, numbers, depth, cycles), and the one
+// they do not: a str is YAML text in an override (as --set reads VALUE) and
+// a string in a dict (as json.load or yaml.safe_load made it).
+struct ValueRules {
+  bool str_is_yaml = true;
+  const char* what = "an override value";  // for the depth limit's message
+  /// 1e-08 written 1.0e-08: the same double for yaml-cpp, and a float rather
+  /// than a str for a YAML 1.1 reader (PyYAML) reading Scenario.dict_to_yaml's text.
+  bool dotted_exponent = false;
+};
+
+// numpy made plain: an array becomes its nested lists (a 0-d array its
+// scalar), a numpy scalar (np.float64, np.int64, np.bool_) the Python scalar
+// it holds.
+py::object without_numpy(const py::handle& original) {
+  py::object value = py::reinterpret_borrow<py::object>(original);
+  if (py::isinstance<py::array>(value)) return value.attr("tolist")();
+  if (py::isinstance(value, py::module_::import("numpy").attr("generic"))) {
+    return value.attr("item")();
+  }
+  return value;
+}
+
+bool is_container(const py::handle& value) {
+  return py::isinstance<py::dict>(value) ||
+         (py::isinstance<py::sequence>(value) && !py::isinstance<py::str>(value) &&
+          !PyBytes_Check(value.ptr()) && !PyByteArray_Check(value.ptr()));
+}
+
+// VALUE (without numpy) as one YAML scalar, or nothing when it is a list or
+// dict. TypeError for what is neither; WHERE names the value in messages.
+std::optional<std::string> scalar_text(const py::object& value, const std::string& where,
+                                       const ValueRules& rules) {
+  if (value.is_none()) return std::string("~");
+  if (PyBool_Check(value.ptr())) return std::string(value.ptr() == Py_True ? "true" : "false");
+  if (py::isinstance<py::str>(value)) {
+    std::string text = text_without_nul(value, where);
+    return rules.str_is_yaml ? text : quoted(text);
+  }
   // bytes are no text and no list of numbers: say so rather than write their
   // bytes as a list of ints.
   if (PyBytes_Check(value.ptr()) || PyByteArray_Check(value.ptr()) ||
@@ -65,7 +112,7 @@ std::string yaml_text(const py::handle& original, const std::string& key,
   if (PyLong_Check(value.ptr()) || (PyIndex_Check(value.ptr()) && !PyFloat_Check(value.ptr()))) {
     // The int itself (an IntEnum's number, not its name).
     PyObject* index = PyNumber_Index(value.ptr());
-    if (index != nullptr) return py::str(py::reinterpret_steal<py::object>(index));
+    if (index != nullptr) return std::string(py::str(py::reinterpret_steal<py::object>(index)));
     if (PyLong_Check(value.ptr())) throw py::error_already_set();
     PyErr_Clear();  // an __index__ that refuses: try it as a float, or refuse it below
   }
@@ -77,23 +124,50 @@ std::string yaml_text(const py::handle& original, const std::string& key,
     }
     const double v = PyFloat_AS_DOUBLE(number);
     Py_DECREF(number);
-    if (std::isnan(v)) return ".nan";
-    if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-    return py::repr(py::float_(v));  // the shortest text that reads back as v
+    if (std::isnan(v)) return std::string(".nan");
+    if (std::isinf(v)) return std::string(v > 0 ? ".inf" : "-.inf");
+    std::string text = py::repr(py::float_(v));  // the shortest text that reads back as v
+    const std::size_t e = text.find('e');
+    if (rules.dotted_exponent && e != std::string::npos && text.find('.') == std::string::npos) {
+      text.insert(e, ".0");
+    }
+    return text;
   }
-  const bool mapping = py::isinstance<py::dict>(value);
-  if (!mapping && !py::isinstance<py::sequence>(value)) {
+  if (!is_container(value)) {
     throw py::type_error(where + ": cannot write a " + type_name(value) +
                          " as a scenario value (a number, bool, str, None, list or dict)");
   }
+  return std::nullopt;
+}
+
+// Refuses VALUE, a list or dict, when it is one of OPEN (the containers being
+// written, outermost first: it would contain itself) or nests too deep.
+void check_nesting(const py::object& value, const std::string& where,
+                   const std::vector<PyObject*>& open, const ValueRules& rules) {
   if (std::find(open.begin(), open.end(), value.ptr()) != open.end()) {
     throw py::type_error(where + ": the value contains itself (a " + type_name(value) +
                          " that refers to itself cannot be written as a scenario value)");
   }
   if (open.size() >= kMaxOverrideDepth) {
     throw py::type_error(where + ": nested deeper than " + std::to_string(kMaxOverrideDepth) +
-                         " levels of lists and dicts (the limit of an override value)");
+                         " levels of lists and dicts (the limit of " + rules.what + ")");
   }
+}
+
+// A Python value as the YAML text of a --set VALUE, in flow style. A str is
+// taken as YAML text, exactly as the command line reads VALUE ("[5, 6]" is a
+// list, "1" a number, "'1'" a string); numbers, bools, None, sequences and
+// mappings are written out (ValueRules). KEY names the override in an error;
+// OPEN holds the lists and dicts being written, outermost first (a value
+// found among them refers to itself).
+std::string yaml_text(const py::handle& original, const std::string& key,
+                      std::vector<PyObject*>& open) {
+  static const ValueRules kOverride{};
+  const std::string where = "overrides['" + key + "']";
+  const py::object value = without_numpy(original);
+  if (auto scalar = scalar_text(value, where, kOverride)) return *scalar;
+  check_nesting(value, where, open, kOverride);
+  const bool mapping = py::isinstance<py::dict>(value);
   open.push_back(value.ptr());
   std::string out = mapping ? "{" : "[";
   bool first = true;
@@ -116,6 +190,121 @@ std::string yaml_text(const py::handle& original, const std::string& key,
   open.pop_back();
   return out + (mapping ? "}" : "]");
 }
+
+// A scenario dict as a YAML document in block style, one key a line, so
+// that a problem's LINE:COL points at its key's own line (Scenario.from_dict,
+// Scenario.dict_to_yaml). A list of scalars is one flow line `[a, b]`; a list
+// that holds lists or dicts has one `- ` item a line. Keys must be str.
+class DocumentWriter {
+ public:
+  std::string document(const py::handle& scenario) {
+    const py::object value = without_numpy(scenario);
+    if (!py::isinstance<py::dict>(value)) {
+      throw py::type_error("from_dict: the scenario is a " + type_name(value) +
+                           ", not a dict (of the scenario file's keys)");
+    }
+    if (py::len(value) == 0) return "{}\n";
+    mapping(py::reinterpret_borrow<py::dict>(value), 0, "");
+    return std::move(out_);
+  }
+
+ private:
+  static constexpr ValueRules kDocument{false, "a scenario value", true};
+
+  static std::string where(const std::string& path) {
+    return "from_dict: " + (path.empty() ? std::string("(document)") : path);
+  }
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  // A key as written: plain when that reads back as the same string, quoted otherwise.
+  static std::string key_text(const std::string& key) {
+    static const char* const kWords[] = {"true", "false", "yes", "no", "on", "off", "null"};
+    bool plain =
+        !key.empty() && (std::isalpha(static_cast<unsigned char>(key[0])) || key[0] == '_');
+    for (const char c : key) {
+      plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+    }
+    std::string lower;
+    for (const char c : key)
+      lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* word : kWords) plain = plain && lower != word;
+    return plain ? key : quoted(key);
+  }
+
+  void mapping(const py::dict& dict, int indent, const std::string& path) {
+    const py::object held = dict;
+    check_nesting(held, where(path), open_, kDocument);
+    open_.push_back(held.ptr());
+    for (const auto& borrowed : dict) {
+      // Held, not lent (see yaml_text).
+      const auto key = py::reinterpret_borrow<py::object>(borrowed.first);
+      const auto item = py::reinterpret_borrow<py::object>(borrowed.second);
+      if (!py::isinstance<py::str>(key)) {
+        throw py::type_error(where(path) + ": a key is a " + type_name(key) +
+                             ", not a str (the scenario's keys are names)");
+      }
+      const std::string name = text_without_nul(key, where(path) + ": a key");
+      out_ += std::string(static_cast<std::size_t>(indent), ' ') + key_text(name) + ":";
+      value(item, indent, join(path, name));
+    }
+    open_.pop_back();
+  }
+
+  // VALUE after `key:` or `-`, ending its last line.
+  void value(const py::handle& original, int indent, const std::string& path) {
+    const py::object v = without_numpy(original);
+    if (auto scalar = scalar_text(v, where(path), kDocument)) {
+      out_ += " " + *scalar + "\n";
+      return;
+    }
+    if (py::len(v) == 0) {
+      out_ += py::isinstance<py::dict>(v) ? " {}\n" : " []\n";
+      return;
+    }
+    if (py::isinstance<py::dict>(v)) {
+      out_ += "\n";
+      mapping(py::reinterpret_borrow<py::dict>(v), indent + 2, path);
+      return;
+    }
+    check_nesting(v, where(path), open_, kDocument);
+    open_.push_back(v.ptr());
+    // The items, held: a list of scalars is one flow line.
+    std::vector<py::object> items;
+    for (const auto& item : py::reinterpret_borrow<py::sequence>(v)) {
+      items.push_back(without_numpy(item));
+    }
+    const bool flat = std::none_of(items.begin(), items.end(),
+                                   [](const py::object& item) { return is_container(item); });
+    if (flat) {
+      std::string line = " [";
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        auto scalar = scalar_text(items[i], where(join(path, std::to_string(i))), kDocument);
+        line += (i == 0 ? "" : ", ") + *scalar;
+      }
+      out_ += line + "]\n";
+    } else {
+      out_ += "\n";
+      const std::string dash = std::string(static_cast<std::size_t>(indent + 2), ' ') + "-";
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        const std::string item_path = join(path, std::to_string(i));
+        if (py::isinstance<py::dict>(items[i]) && py::len(items[i]) != 0) {
+          // `- key: value` with the dict's other keys under the first.
+          const std::size_t start = out_.size();
+          mapping(py::reinterpret_borrow<py::dict>(items[i]), indent + 4, item_path);
+          out_.replace(start, static_cast<std::size_t>(indent + 4), dash + " ");
+        } else {
+          out_ += dash;
+          value(items[i], indent + 2, item_path);
+        }
+      }
+    }
+    open_.pop_back();
+  }
+
+  std::string out_;
+  std::vector<PyObject*> open_;  // the lists and dicts being written, outermost first
+};
 
 // OVERRIDES as --set assignments: a dict {KEY.PATH: value} (applied in its
 // order) or a sequence of "KEY.PATH=VALUE" strings, or None.
@@ -363,18 +552,114 @@ py::dict summary_dict(const sim::RunSummary& s, const config::Scenario& scenario
   return out;
 }
 
+// The loader's warnings as UserWarning (the command line prints them as
+// "warning: ..." on stderr).
+void warn_about(const ScenarioHandle& handle) {
+  for (const auto& w : handle.loaded.warnings) {
+    // (warnings.warn rather than PyErr_WarnEx, which takes UTF-8 only: a
+    // warning may name a file whose name is not)
+    py::module_::import("warnings").attr("warn")(text_of(w), py::handle(PyExc_UserWarning), 1);
+  }
+}
+
 Scenario load(const py::object& path, const py::object& overrides) {
   auto handle = std::make_shared<ScenarioHandle>();
   handle->file = path_argument(path, "path");
   handle->overrides = assignments(overrides);
   handle->loaded = sim::load_scenario(handle->file, handle->overrides);
-  // The command line prints them as "warning: ..." on stderr.
-  for (const auto& w : handle->loaded.warnings) {
-    // (warnings.warn rather than PyErr_WarnEx, which takes UTF-8 only: a
-    // warning may name a file whose name is not)
-    py::module_::import("warnings").attr("warn")(text_of(w), py::handle(PyExc_UserWarning), 1);
-  }
+  warn_about(*handle);
   return handle;
+}
+
+// TEXT read as the file NAME (from_yaml, from_dict).
+Scenario load_text(std::string text, std::string name, const py::object& overrides) {
+  auto handle = std::make_shared<ScenarioHandle>();
+  handle->file = std::move(name);
+  handle->overrides = assignments(overrides);
+  handle->loaded = sim::load_scenario_text(text, handle->file, handle->overrides);
+  handle->text = std::move(text);
+  warn_about(*handle);
+  return handle;
+}
+
+// The display name of from_yaml: it stands for a file in every message, so
+// it must keep them one line a problem and "NAME:LINE:COL: " parsable.
+std::string display_name(const py::handle& name) {
+  if (!py::isinstance<py::str>(name)) {
+    throw py::type_error("name: a " + type_name(name) + ", not a str");
+  }
+  const std::string out = text_without_nul(name, "name");
+  if (out.empty()) throw py::value_error("name: empty (it stands for the file in messages)");
+  if (out.find_first_of("\n\r") != std::string::npos) {
+    throw py::value_error("name: a line break (each problem is one line 'NAME:LINE:COL: ...')");
+  }
+  return out;
+}
+
+Scenario from_yaml(const py::object& text, const py::object& overrides, const py::object& name) {
+  if (!py::isinstance<py::str>(text)) {
+    throw py::type_error("text: a " + type_name(text) +
+                         " is not YAML text (a str; decode bytes, or use hocbf.load_scenario "
+                         "for a file)");
+  }
+  return load_text(text_without_nul(text, "text"), display_name(name), overrides);
+}
+
+std::string dict_to_yaml(const py::object& scenario) { return DocumentWriter().document(scenario); }
+
+Scenario from_dict(const py::object& scenario, const py::object& overrides) {
+  return load_text(dict_to_yaml(scenario), "<dict>", overrides);
+}
+
+// A barrier's values as {field: value} in the kind's field order: a number
+// as a float, a pair as a list, a state's name as a str.
+py::dict barrier_dict(const barrier::BarrierSpec& spec, const std::string& key) {
+  py::dict out;
+  out["type"] = spec.type;
+  const barrier::KindInfo* kind = barrier::find_barrier_kind(spec.type);
+  if (kind != nullptr) {
+    for (const auto& field : kind->fields) {
+      if (field.type == barrier::FieldType::kStateName) {
+        const auto found = spec.values.names.find(field.name);
+        if (found != spec.values.names.end()) out[py::str(field.name)] = found->second;
+        continue;
+      }
+      const auto found = spec.values.numbers.find(field.name);
+      if (found == spec.values.numbers.end()) continue;
+      if (field.type == barrier::FieldType::kNumber && found->second.size() == 1) {
+        out[py::str(field.name)] = found->second[0];
+      } else {
+        py::list values;
+        for (const double v : found->second) values.append(v);
+        out[py::str(field.name)] = values;
+      }
+    }
+  }
+  out["key"] = key;
+  return out;
+}
+
+// Every barrier the filter sees, in its order (the margins' order): the
+// obstacles as circles, then the barriers list.
+py::list barrier_list(const config::Scenario& s) {
+  py::list out;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    barrier::BarrierSpec circle;
+    circle.type = "circle";
+    circle.values.numbers["center"] = {s.obstacles[i].center.x(), s.obstacles[i].center.y()};
+    circle.values.numbers["radius"] = {s.obstacles[i].radius};
+    out.append(barrier_dict(circle, "obstacles." + std::to_string(i)));
+  }
+  for (std::size_t i = 0; i < s.barriers.size(); ++i) {
+    out.append(barrier_dict(s.barriers[i], "barriers." + std::to_string(i)));
+  }
+  return out;
+}
+
+py::list units(const std::vector<model::VariableInfo>& vars) {
+  py::list out;
+  for (const auto& v : vars) out.append(v.unit);
+  return out;
 }
 
 py::dict run(const Scenario& scenario) {
@@ -400,7 +685,30 @@ void bind_scenario_and_run(py::module_& m) {
       m, "Scenario",
       "A validated scenario (from hocbf.load_scenario). Immutable; one object can feed runs, "
       "filters and bound maps at the same time.")
-      .def_property_readonly("file", [](const ScenarioHandle& h) { return text_of(h.file); })
+      .def_static("from_dict", &from_dict, py::arg("scenario"), py::arg("overrides") = py::none(),
+                  "Validates SCENARIO, a dict of the scenario file's keys ({'filter': {'type': "
+                  "'hocbf'}, 'obstacles': [{'center': [10, 12], 'radius': 2}], ...}), as "
+                  "load_scenario validates a file: it is written as the YAML text "
+                  "Scenario.dict_to_yaml(scenario) returns, one key a line, and read as the file "
+                  "'<dict>' (problems are '<dict>:LINE:COL: KEY.PATH: ...', LINE:COL in that "
+                  "text, KEY.PATH the dict's keys). Values as for overrides (numpy, no bytes, 64 "
+                  "levels at most, no cycles), except that a str is a string, never YAML text.")
+      .def_static("from_yaml", &from_yaml, py::arg("text"), py::arg("overrides") = py::none(),
+                  py::arg("name") = "<string>",
+                  "Validates TEXT, a scenario file's YAML as a str, as load_scenario validates a "
+                  "file; NAME stands for the file in messages and in .file.")
+      .def_static("dict_to_yaml", &dict_to_yaml, py::arg("scenario"),
+                  "The YAML text from_dict reads for SCENARIO (its messages' LINE:COL are in it).")
+      .def_property_readonly(
+          "file", [](const ScenarioHandle& h) { return text_of(h.file); },
+          "The file, or the name that stands for it ('<dict>', from_yaml's name)")
+      .def_property_readonly(
+          "text",
+          [](const ScenarioHandle& h) -> py::object {
+            if (!h.text) return py::none();
+            return text_of(*h.text);
+          },
+          "The YAML text read (from_dict, from_yaml); None for a file")
       .def_property_readonly(
           "overrides",
           [](const ScenarioHandle& h) {
@@ -417,6 +725,51 @@ void bind_scenario_and_run(py::module_& m) {
       .def_property_readonly(
           "inputs",
           [](const ScenarioHandle& h) { return names(h.loaded.scenario.system_model().inputs()); })
+      .def_property_readonly(
+          "state_units",
+          [](const ScenarioHandle& h) { return units(h.loaded.scenario.system_model().states()); })
+      .def_property_readonly(
+          "input_units",
+          [](const ScenarioHandle& h) { return units(h.loaded.scenario.system_model().inputs()); })
+      .def_property_readonly(
+          "control_period",
+          [](const ScenarioHandle& h) { return h.loaded.scenario.simulation.control_period; },
+          "simulation.control_period (s)")
+      .def_property_readonly(
+          "duration", [](const ScenarioHandle& h) { return h.loaded.scenario.simulation.duration; },
+          "simulation.duration (s)")
+      .def_property_readonly(
+          "barriers", [](const ScenarioHandle& h) { return barrier_list(h.loaded.scenario); },
+          "Every barrier in the filter's order (its margins'): each obstacle as {'type': "
+          "'circle', 'center': [xo, yo], 'radius': D, 'key': 'obstacles.I'}, then each entry "
+          "of barriers: with its type, its fields (defaults filled in) and 'key': 'barriers.I'")
+      .def_property_readonly(
+          "goal",
+          [](const ScenarioHandle& h) -> py::object {
+            const config::Scenario& s = h.loaded.scenario;
+            if (!s.system_model().planar()) return py::none();
+            return to_array(s.controller.goal);
+          },
+          "controller.goal [x, y] (None for a system without a planar position)")
+      .def_property_readonly(
+          "goal_tolerance",
+          [](const ScenarioHandle& h) -> py::object {
+            const config::Scenario& s = h.loaded.scenario;
+            if (!s.system_model().planar()) return py::none();
+            return py::float_(s.controller.goal_tolerance);
+          },
+          "controller.goal_tolerance (m; None without a planar position)")
+      .def_property_readonly(
+          "epsilon",
+          [](const ScenarioHandle& h) -> py::object {
+            const filter::FilterSettings& f = h.loaded.scenario.filter;
+            if (!f.epsilon_from_covariance) return py::float_(f.epsilon);
+            py::dict out;
+            out["from"] = "covariance";
+            out["sigma"] = f.epsilon_sigma;
+            return out;
+          },
+          "filter.epsilon: a float, or {'from': 'covariance', 'sigma': S}")
       .def_property_readonly(
           "filter_type",
           [](const ScenarioHandle& h) {

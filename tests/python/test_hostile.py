@@ -143,6 +143,9 @@ for cls in CLASSES:
             continue
         if not (callable(member) or isinstance(member, property)):
             continue
+        # (a static method, Scenario.from_dict and the like, takes no instance)
+        if isinstance(member, staticmethod):
+            continue
         members.append((cls, name, isinstance(member, property)))
 def use(cls, name, is_property):
     obj = cls.__new__(cls)
@@ -166,7 +169,8 @@ def test_every_method_and_property_of_an_uninitialised_object_is_a_type_error():
     assert len(members) >= 45, members
     lines = outcomes(UNINITIALISED, [
         f"use(hocbf.{cls}, {name!r}, {bool(int(prop))})" for cls, name, prop in members])
-    made_by = {"Scenario": "hocbf.load_scenario(path, overrides)",
+    made_by = {"Scenario": "hocbf.load_scenario(path, overrides), hocbf.Scenario.from_dict or "
+                            "from_yaml",
                "SafetyFilter": "hocbf.SafetyFilter(scenario)",
                "Estimator": "hocbf.Estimator(scenario)", "Sensors": "hocbf.Sensors(scenario)",
                "SweepResult": "hocbf.sweep(path)"}
@@ -182,7 +186,7 @@ def test_an_uninitialised_scenario_is_refused_by_everything_that_takes_one():
     for line in lines:
         assert line == ("TypeError: hocbf.Scenario: the object was never initialised (__new__ "
                         "without __init__); make one with hocbf.load_scenario(path, "
-                        "overrides)"), line
+                        "overrides), hocbf.Scenario.from_dict or from_yaml"), line
 
 
 def test_a_subclass_made_with_new_alone_is_refused_too():

@@ -236,10 +236,13 @@ class DocumentWriter {
     const py::object held = dict;
     check_nesting(held, where(path), open_, kDocument);
     open_.push_back(held.ptr());
-    for (const auto& borrowed : dict) {
-      // Held, not lent (see yaml_text).
-      const auto key = py::reinterpret_borrow<py::object>(borrowed.first);
-      const auto item = py::reinterpret_borrow<py::object>(borrowed.second);
+    // A snapshot of the items: writing a value may run Python code
+    // (__float__) that changes the dict.
+    const py::list items = py::reinterpret_steal<py::list>(PyDict_Items(dict.ptr()));
+    if (!items) throw py::error_already_set();
+    for (const auto& pair : items) {
+      const auto key = py::reinterpret_borrow<py::object>(PyTuple_GET_ITEM(pair.ptr(), 0));
+      const auto item = py::reinterpret_borrow<py::object>(PyTuple_GET_ITEM(pair.ptr(), 1));
       if (!py::isinstance<py::str>(key)) {
         throw py::type_error(where(path) + ": a key is a " + type_name(key) +
                              ", not a str (the scenario's keys are names)");

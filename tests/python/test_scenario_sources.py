@@ -306,3 +306,21 @@ def test_a_system_without_a_position_and_an_eps_from_the_covariance():
     d = file_dict(COVARIANCE_EPS)
     assert d["filter"]["epsilon"] == {"from": "covariance", "sigma": 3}
     assert hocbf.Scenario.from_dict(d).epsilon == {"from": "covariance", "sigma": 3.0}
+
+
+def test_a_value_that_empties_its_dict_while_written_is_no_crash():
+    d = {}
+
+    class Emptying:
+        def __float__(self):
+            inner.clear()
+            d.clear()
+            return 0.05
+
+    inner = {"control_period": 0.05, "duration": Emptying(), "class": "x"}
+    d.update({"simulation": inner, "filter": {"type": "hocbf"}})
+    # The items were taken before any was written: all of them are.
+    assert hocbf.Scenario.dict_to_yaml(d) == (
+        "simulation:\n  control_period: 0.05\n  duration: 0.05\n  class: \"x\"\nfilter:\n"
+        "  type: \"hocbf\"\n")
+    assert d == {} and inner == {}

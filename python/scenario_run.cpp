@@ -566,6 +566,11 @@ void warn_about(const ScenarioHandle& handle) {
 }
 
 Scenario load(const py::object& path, const py::object& overrides) {
+  if (py::isinstance<py::dict>(path)) {
+    throw py::type_error(
+        "path: a dict is no path (hocbf.Scenario.from_dict takes a scenario as a dict, "
+        "from_yaml as YAML text)");
+  }
   auto handle = std::make_shared<ScenarioHandle>();
   handle->file = path_argument(path, "path");
   handle->overrides = assignments(overrides);
@@ -804,7 +809,8 @@ void bind_scenario_and_run(py::module_& m) {
 
   m.def("load_scenario", &load, py::arg("path"), py::arg("overrides") = py::none(),
         "Reads and validates a scenario file exactly as `hocbf-sim validate FILE --set ...` "
-        "does. overrides: a dict {'key.path': value} (a str value is YAML text, as --set reads "
+        "does (a dict or YAML text: hocbf.Scenario.from_dict, from_yaml). overrides: a dict "
+        "{'key.path': value} (a str value is YAML text, as --set reads "
         "it) or a list of 'KEY.PATH=VALUE' strings. Raises hocbf.ScenarioError with the command "
         "line's message; warnings become UserWarning.");
   m.def(

@@ -324,3 +324,9 @@ def test_a_value_that_empties_its_dict_while_written_is_no_crash():
         "simulation:\n  control_period: 0.05\n  duration: 0.05\n  class: \"x\"\nfilter:\n"
         "  type: \"hocbf\"\n")
     assert d == {} and inner == {}
+
+
+def test_load_scenario_points_a_dict_to_from_dict():
+    assert type_error_of(lambda: hocbf.load_scenario(file_dict(FIG2))) == (
+        "path: a dict is no path (hocbf.Scenario.from_dict takes a scenario as a dict, "
+        "from_yaml as YAML text)")

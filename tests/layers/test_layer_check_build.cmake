@@ -37,6 +37,12 @@ endif()
 
 set(planted "${project}/src/hocbf/filter/filter_settings.hpp")
 file(READ "${planted}" original)
+# The kernel stamps files from a coarse clock (a few milliseconds a tick): a
+# file written in the tick the check's stamp was touched has the stamp's
+# mtime, ninja then takes the stamp as up to date and the filter layer
+# compiles without the check (seen once in a full ctest run). A second later,
+# the planted file is newer whatever the tick.
+execute_process(COMMAND ${CMAKE_COMMAND} -E sleep 1)
 plant_line("${planted}" 3 "#include \"hocbf/config/scenario.hpp\"")
 step("build hocbf_filter with filter/ including config/"
      ${CMAKE_COMMAND} --build "${build}" --target hocbf_filter)

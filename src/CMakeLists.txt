@@ -7,7 +7,7 @@ set(HOCBF_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hocbf/version.cpp
                        ${CMAKE_CURRENT_SOURCE_DIR}/hocbf/interrupt.cpp
                        ${CMAKE_CURRENT_SOURCE_DIR}/hocbf/worker_threads.cpp)
 set(HOCBF_SRC ${CMAKE_CURRENT_SOURCE_DIR}/hocbf)
-foreach(concern model barrier robust sensing control filter systems sim config io analysis sweep)
+foreach(concern expression model barrier robust sensing control filter systems sim config io analysis sweep)
   include(${HOCBF_SRC}/${concern}/sources.cmake)
 endforeach()
 include(${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)

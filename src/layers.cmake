@@ -67,6 +67,9 @@ endfunction()
 # Types, errors, diagnostics, value rules, version, the stop request, the
 # NLopt handle; dual and uncertain numbers.
 hocbf_layer(base DIRS . math)
+# The expression engine: text -> a compiled program, evaluated for every
+# scalar (double, Dual, MultiDual).
+hocbf_layer(expression DIRS expression DEPS base)
 # The systems: f and g templated on the scalar, names, units, input bounds.
 hocbf_layer(model DIRS model DEPS base)
 # Barrier kinds, class-K functions, the derivative chain.

@@ -81,6 +81,73 @@ struct Dual {
     const T s = sqrt(a.v);
     return {s, a.d / (T(2) * s)};
   }
+  // The rest of the elementary functions (the expression evaluator,
+  // expression/, calls them for every scalar). Each derivative is written as
+  // one factor times a.d so that MultiDual (multi_dual.hpp) can compute the
+  // factor once and give the same double per tangent.
+  HOCBF_DUAL_INLINE friend Dual tan(const Dual& a) {
+    using std::tan;
+    const T t = tan(a.v);
+    return {t, (T(1) + t * t) * a.d};
+  }
+  HOCBF_DUAL_INLINE friend Dual asin(const Dual& a) {
+    using std::asin;
+    using std::sqrt;
+    return {asin(a.v), a.d / sqrt(T(1) - a.v * a.v)};
+  }
+  HOCBF_DUAL_INLINE friend Dual acos(const Dual& a) {
+    using std::acos;
+    using std::sqrt;
+    return {acos(a.v), -a.d / sqrt(T(1) - a.v * a.v)};
+  }
+  HOCBF_DUAL_INLINE friend Dual atan(const Dual& a) {
+    using std::atan;
+    return {atan(a.v), a.d / (T(1) + a.v * a.v)};
+  }
+  /// atan2(y, x), the angle of the point (x, y).
+  HOCBF_DUAL_INLINE friend Dual atan2(const Dual& y, const Dual& x) {
+    using std::atan2;
+    return {atan2(y.v, x.v), (x.v * y.d - y.v * x.d) / (x.v * x.v + y.v * y.v)};
+  }
+  HOCBF_DUAL_INLINE friend Dual sinh(const Dual& a) {
+    using std::cosh;
+    using std::sinh;
+    return {sinh(a.v), cosh(a.v) * a.d};
+  }
+  HOCBF_DUAL_INLINE friend Dual cosh(const Dual& a) {
+    using std::cosh;
+    using std::sinh;
+    return {cosh(a.v), sinh(a.v) * a.d};
+  }
+  HOCBF_DUAL_INLINE friend Dual tanh(const Dual& a) {
+    using std::tanh;
+    const T t = tanh(a.v);
+    return {t, (T(1) - t * t) * a.d};
+  }
+  HOCBF_DUAL_INLINE friend Dual log(const Dual& a) {
+    using std::log;
+    return {log(a.v), a.d / a.v};
+  }
+  /// a^k for a constant exponent: defined for a < 0 too (integer k), where
+  /// the general a^b's derivative in b (log a) is not.
+  HOCBF_DUAL_INLINE friend Dual pow(const Dual& a, double k) {
+    using std::pow;
+    if (k == 0.0) return Dual(T(1));  // k a^(k-1) would be 0 * inf at a = 0
+    return {pow(a.v, k), T(k) * pow(a.v, k - 1.0) * a.d};
+  }
+  /// a^b with both varying: b a^(b-1) a' + a^b log(a) b' (a > 0).
+  HOCBF_DUAL_INLINE friend Dual pow(const Dual& a, const Dual& b) {
+    using std::log;
+    using std::pow;
+    const T p = pow(a.v, b.v);
+    return {p, b.v * pow(a.v, b.v - T(1)) * a.d + p * log(a.v) * b.d};
+  }
+  /// sqrt(a^2 + b^2) without overflow; its derivative is undefined at (0, 0).
+  HOCBF_DUAL_INLINE friend Dual hypot(const Dual& a, const Dual& b) {
+    using std::hypot;
+    const T h = hypot(a.v, b.v);
+    return {h, (a.v * a.d + b.v * b.d) / h};
+  }
   /// |a|, with the derivative sign(a) a' (0 at a = 0: a valid subgradient).
   HOCBF_DUAL_INLINE friend Dual abs(const Dual& a) {
     if (a.v > T(0)) return a;

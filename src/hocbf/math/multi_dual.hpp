@@ -134,6 +134,101 @@ struct MultiDual {
                          std::make_integer_sequence<int, K>{});
     return r;
   }
+  // The rest of the elementary functions, each tangent by Dual's expression
+  // (dual.hpp) with the factor computed once.
+  HOCBF_DUAL_INLINE friend MultiDual tan(const MultiDual& a) {
+    const double t = std::tan(a.v);
+    const double slope = 1.0 + t * t;
+    MultiDual r(t);
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = slope * a.d[k]; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual asin(const MultiDual& a) {
+    const double root = std::sqrt(1.0 - a.v * a.v);
+    MultiDual r(std::asin(a.v));
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = a.d[k] / root; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual acos(const MultiDual& a) {
+    const double root = std::sqrt(1.0 - a.v * a.v);
+    MultiDual r(std::acos(a.v));
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = -a.d[k] / root; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual atan(const MultiDual& a) {
+    const double denominator = 1.0 + a.v * a.v;
+    MultiDual r(std::atan(a.v));
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = a.d[k] / denominator; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual sinh(const MultiDual& a) {
+    const double slope = std::cosh(a.v);
+    MultiDual r(std::sinh(a.v));
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = slope * a.d[k]; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual cosh(const MultiDual& a) {
+    const double slope = std::sinh(a.v);
+    MultiDual r(std::cosh(a.v));
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = slope * a.d[k]; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual tanh(const MultiDual& a) {
+    const double t = std::tanh(a.v);
+    const double slope = 1.0 - t * t;
+    MultiDual r(t);
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = slope * a.d[k]; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual log(const MultiDual& a) {
+    MultiDual r(std::log(a.v));
+    detail::each_tangent([&](auto k) HOCBF_DUAL_LAMBDA { r.d[k] = a.d[k] / a.v; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual atan2(const MultiDual& y, const MultiDual& x) {
+    const double r2 = x.v * x.v + y.v * y.v;
+    MultiDual r(std::atan2(y.v, x.v));
+    detail::each_tangent([&](auto k)
+                             HOCBF_DUAL_LAMBDA { r.d[k] = (x.v * y.d[k] - y.v * x.d[k]) / r2; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  /// a^k for a constant exponent (Dual's pow(Dual, double)).
+  HOCBF_DUAL_INLINE friend MultiDual pow(const MultiDual& a, double k) {
+    if (k == 0.0) return MultiDual(1.0);
+    const double slope = k * std::pow(a.v, k - 1.0);
+    MultiDual r(std::pow(a.v, k));
+    detail::each_tangent([&](auto j) HOCBF_DUAL_LAMBDA { r.d[j] = slope * a.d[j]; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  /// a^b with both varying (a > 0), as Dual's.
+  HOCBF_DUAL_INLINE friend MultiDual pow(const MultiDual& a, const MultiDual& b) {
+    const double p = std::pow(a.v, b.v);
+    const double slope_a = b.v * std::pow(a.v, b.v - 1.0);
+    const double slope_b = p * std::log(a.v);
+    MultiDual r(p);
+    detail::each_tangent([&](auto k)
+                             HOCBF_DUAL_LAMBDA { r.d[k] = slope_a * a.d[k] + slope_b * b.d[k]; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
+  HOCBF_DUAL_INLINE friend MultiDual hypot(const MultiDual& a, const MultiDual& b) {
+    const double h = std::hypot(a.v, b.v);
+    MultiDual r(h);
+    detail::each_tangent([&](auto k)
+                             HOCBF_DUAL_LAMBDA { r.d[k] = (a.v * a.d[k] + b.v * b.d[k]) / h; },
+                         std::make_integer_sequence<int, K>{});
+    return r;
+  }
   /// |a|, with the derivatives sign(a) a' (0 at a = 0), as Dual's abs.
   HOCBF_DUAL_INLINE friend MultiDual abs(const MultiDual& a) {
     if (a.v > 0.0) return a;

@@ -29,6 +29,6 @@ function(hocbf_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(concern model barrier robust sensing control filter systems sim config io sweep cli regression studies slurm layers python install)
+foreach(concern expression model barrier robust sensing control filter systems sim config io sweep cli regression studies slurm layers python install)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${concern}/tests.cmake)
 endforeach()

@@ -6,6 +6,6 @@ function(hocbf_add_bench name)
   target_compile_definitions(${name} PRIVATE HOCBF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(part filter mpc loop bound_map estimation)
+foreach(part filter mpc loop bound_map estimation expression)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
 endforeach()

@@ -1,0 +1,221 @@
+// The expression engine (src/hocbf/expression/): the unicycle's f and g
+// written as expressions against the compiled model::Unicycle's drift and
+// input_matrix, in double and in Dual<double> (one tangent, as the barrier
+// chain's Lie derivative along f); and a 7-state, 2-input system (a dynamic
+// bicycle with Pacejka tyres, every intermediate written out, as an
+// expression system without local names has to) whose f and g hold several
+// hundred operations: its parse time and one f + g evaluation. Issue 23's
+// targets: parse + load of such a system <= 0.5 s, one f + g evaluation <= 5 us.
+//
+//   build/bin/bench_expression --benchmark_min_time=1
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "hocbf/expression/evaluator.hpp"
+#include "hocbf/expression/parser.hpp"
+#include "hocbf/math/dual.hpp"
+#include "hocbf/model/unicycle.hpp"
+
+namespace hx = hocbf::expression;
+using hocbf::math::Dual;
+using hocbf::model::Unicycle;
+
+namespace {
+
+// f and g of an expression system, compiled: what the scenario reader will
+// build from model: {type: expression} (not wired yet).
+struct ExpressionSystemText {
+  hx::Declarations names;
+  std::vector<std::string> f;
+  std::vector<std::vector<std::string>> g;
+};
+
+struct CompiledSystem {
+  std::vector<hx::Program> f;
+  std::vector<std::vector<hx::Program>> g;
+  std::vector<double> parameters;
+
+  int instructions() const {
+    int n = 0;
+    for (const auto& p : f) n += static_cast<int>(p.code.size());
+    for (const auto& row : g) {
+      for (const auto& p : row) n += static_cast<int>(p.code.size());
+    }
+    return n;
+  }
+};
+
+CompiledSystem compile(const ExpressionSystemText& text, std::vector<double> parameters) {
+  const hx::SymbolTable symbols(text.names);
+  CompiledSystem s;
+  for (const auto& e : text.f) s.f.push_back(hx::parse(e, symbols));
+  for (const auto& row : text.g) {
+    s.g.emplace_back();
+    for (const auto& e : row) s.g.back().push_back(hx::parse(e, symbols));
+  }
+  s.parameters = std::move(parameters);
+  return s;
+}
+
+// f(x) and g(x) into out (row-major g after f). A program that is one
+// constant (the zeros of g) is read, not run.
+template <class S>
+void evaluate_system(const CompiledSystem& s, const S* x, S* out) {
+  const hx::Variables<S> at{x, nullptr, s.parameters.data(), S(0.0)};
+  auto run = [&](const hx::Program& p) {
+    return p.code.size() == 1 && p.code[0].op == hx::Op::kConstant ? S(p.code[0].value)
+                                                                   : hx::evaluate(p, at);
+  };
+  int k = 0;
+  for (const auto& p : s.f) out[k++] = run(p);
+  for (const auto& row : s.g) {
+    for (const auto& p : row) out[k++] = run(p);
+  }
+}
+
+ExpressionSystemText unicycle_text() {
+  return {{{"x", "y", "v", "theta"}, {"a", "omega"}, {}, ""},
+          {"v*cos(theta)", "v*sin(theta)", "0", "0"},
+          {{"0", "0"}, {"0", "0"}, {"1", "0"}, {"0", "1"}}};
+}
+
+// The 7-state system: x, y, psi (yaw), vx, vy, r (yaw rate), delta (steering
+// angle); inputs: the longitudinal force and the steering rate.
+ExpressionSystemText bicycle_text() {
+  const std::string alpha_f = "(delta - atan((vy + lf*r)/vx))";
+  const std::string alpha_r = "(-atan((vy - lr*r)/vx))";
+  auto pacejka = [](const std::string& d, const std::string& alpha) {
+    return "(" + d + "*sin(Cp*atan(Bp*" + alpha + " - Ep*(Bp*" + alpha + " - atan(Bp*" + alpha +
+           ")))))";
+  };
+  const std::string fyf = pacejka("Df", alpha_f);
+  const std::string fyr = pacejka("Dr", alpha_r);
+  const std::string drag = "(cd*vx*hypot(vx, vy) + crr*m*9.81*tanh(vx/0.1))";
+  return {{{"x", "y", "psi", "vx", "vy", "r", "delta"},
+           {"F", "ddelta"},
+           {"m", "Iz", "lf", "lr", "Bp", "Cp", "Ep", "Df", "Dr", "cd", "crr"},
+           ""},
+          {"vx*cos(psi) - vy*sin(psi)", "vx*sin(psi) + vy*cos(psi)", "r",
+           "vy*r - (" + fyf + "*sin(delta) + " + drag + ")/m",
+           "-vx*r + (" + fyf + "*cos(delta) + " + fyr + ")/m",
+           "(lf*" + fyf + "*cos(delta) - lr*" + fyr + ")/Iz", "0"},
+          {{"0", "0"},
+           {"0", "0"},
+           {"0", "0"},
+           {"cos(delta)^2/m + sin(delta)^2/(m + 0.1*Iz/(lf^2))", "0"},
+           {"sin(delta)*cos(delta)*(1/m - 1/(m + 0.1*Iz/(lf^2)))", "0"},
+           {"0", "0"},
+           {"0", "1/(1 + exp(-10*(1.2 - abs(delta))))"}}};
+}
+const std::vector<double> kBicycleParameters = {1500.0, 2500.0, 1.2,    1.4, 10.0, 1.9,
+                                                0.97,   6000.0, 5500.0, 0.4, 0.015};
+const double kBicycleState[] = {1.0, 2.0, 0.3, 12.0, 0.4, 0.1, 0.05};
+
+void BM_UnicycleCompiledDouble(benchmark::State& state) {
+  Unicycle::StateT<double> x(1.0, 2.0, 1.5, 0.3);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    auto f = Unicycle::drift<double>(x);
+    auto g = Unicycle::input_matrix<double>(x);
+    benchmark::DoNotOptimize(f);
+    benchmark::DoNotOptimize(g);
+  }
+}
+BENCHMARK(BM_UnicycleCompiledDouble);
+
+void BM_UnicycleExpressionDouble(benchmark::State& state) {
+  const CompiledSystem s = compile(unicycle_text(), {});
+  double x[4] = {1.0, 2.0, 1.5, 0.3};
+  double out[12];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    evaluate_system(s, x, out);
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_UnicycleExpressionDouble);
+
+void BM_UnicycleCompiledDual(benchmark::State& state) {
+  Unicycle::StateT<Dual<double>> x;
+  x << Dual<double>(1.0, 0.5), Dual<double>(2.0, -0.2), Dual<double>(1.5, 0.1),
+      Dual<double>(0.3, 1.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    auto f = Unicycle::drift<Dual<double>>(x);
+    auto g = Unicycle::input_matrix<Dual<double>>(x);
+    benchmark::DoNotOptimize(f);
+    benchmark::DoNotOptimize(g);
+  }
+}
+BENCHMARK(BM_UnicycleCompiledDual);
+
+void BM_UnicycleExpressionDual(benchmark::State& state) {
+  const CompiledSystem s = compile(unicycle_text(), {});
+  Dual<double> x[4] = {{1.0, 0.5}, {2.0, -0.2}, {1.5, 0.1}, {0.3, 1.0}};
+  Dual<double> out[12];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    evaluate_system(s, x, out);
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_UnicycleExpressionDual);
+
+void BM_SevenStateParse(benchmark::State& state) {
+  const ExpressionSystemText text = bicycle_text();
+  int instructions = 0;
+  for (auto _ : state) {
+    const CompiledSystem s = compile(text, kBicycleParameters);
+    instructions = s.instructions();
+    benchmark::DoNotOptimize(instructions);
+  }
+  state.counters["instructions"] = instructions;
+}
+BENCHMARK(BM_SevenStateParse)->Unit(benchmark::kMicrosecond);
+
+void BM_SevenStateEvaluateDouble(benchmark::State& state) {
+  const CompiledSystem s = compile(bicycle_text(), kBicycleParameters);
+  double x[7];
+  std::copy(std::begin(kBicycleState), std::end(kBicycleState), x);
+  double out[21];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    evaluate_system(s, x, out);
+    benchmark::DoNotOptimize(out);
+  }
+  state.counters["instructions"] = s.instructions();
+}
+BENCHMARK(BM_SevenStateEvaluateDouble);
+
+void BM_SevenStateEvaluateDual(benchmark::State& state) {
+  const CompiledSystem s = compile(bicycle_text(), kBicycleParameters);
+  Dual<double> x[7];
+  for (int i = 0; i < 7; ++i) x[i] = Dual<double>(kBicycleState[i], 0.1 * (i + 1));
+  Dual<double> out[21];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    evaluate_system(s, x, out);
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_SevenStateEvaluateDual);
+
+void BM_SevenStateEvaluateDual2(benchmark::State& state) {
+  using D2 = Dual<Dual<double>>;
+  const CompiledSystem s = compile(bicycle_text(), kBicycleParameters);
+  D2 x[7];
+  for (int i = 0; i < 7; ++i) {
+    x[i] = D2(Dual<double>(kBicycleState[i], 0.1 * (i + 1)), Dual<double>(0.2 * i, 0.0));
+  }
+  D2 out[21];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    evaluate_system(s, x, out);
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_SevenStateEvaluateDual2);
+
+}  // namespace

@@ -45,6 +45,7 @@ TEST(ExpressionParser, PrecedenceAndAssociativityGiveTheHandComputedValues) {
       {".5", 0.5},
       {"3.", 3.0},
       {"  x *\ty ", 6.0},
+      {"x *\r\n  y\n", 6.0},
       {"x*y^2/v", 3.0 * 4.0 / 1.5},
       {"x - y*v + theta", 3.0 - 3.0 + 0.25},
       {"(x - y)*(v + theta)", 1.0 * 1.75},

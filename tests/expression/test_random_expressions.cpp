@@ -312,6 +312,21 @@ TEST(ExpressionRandom, EngineAndTreeAgreeBitForBitInDoubleDualAndMultiDual) {
     // differ from the double's a / b in the last bit.)
     ASSERT_TRUE(same_bits(e3.v, r3.v));
     for (int j = 0; j < 3; ++j) ASSERT_TRUE(same_bits(e3.d[j], r3.d[j])) << j;
+    // MultiDual nested under Dual, as the chain's condition uses it.
+    using Mixed = math::Dual<math::MultiDual<2>>;
+    Point<Mixed> at4;
+    for (int i = 0; i < 4; ++i) {
+      math::MultiDual<2> value(at.state[i]);
+      value.d = {1.0 * (i == 1), 0.5 * (i == 2)};
+      at4.state[i] = Mixed(value, math::MultiDual<2>(0.25 * i));
+    }
+    at4.time = Mixed(math::MultiDual<2>(at.time), math::MultiDual<2>(1.0));
+    at4.parameter = at.parameter;
+    const Mixed e4 = engine(program, at4), r4 = reference(*tree, at4);
+    ASSERT_TRUE(same_bits(e4.v.v, r4.v.v) && same_bits(e4.d.v, r4.d.v));
+    for (int j = 0; j < 2; ++j) {
+      ASSERT_TRUE(same_bits(e4.v.d[j], r4.v.d[j]) && same_bits(e4.d.d[j], r4.d.d[j])) << j;
+    }
   }
   // The comparison means something only if most cases have a value.
   EXPECT_GT(finite, cases / 3);

@@ -108,7 +108,11 @@ class Parser {
   // --- the tokens -------------------------------------------------------
   void advance() {
     std::size_t i = position_;
-    while (i < text_.size() && (text_[i] == ' ' || text_[i] == '\t')) ++i;
+    // Line breaks too: a YAML block scalar may split a long expression.
+    while (i < text_.size() &&
+           (text_[i] == ' ' || text_[i] == '\t' || text_[i] == '\n' || text_[i] == '\r')) {
+      ++i;
+    }
     Token t;
     t.column = static_cast<int>(i);
     if (i == text_.size()) {

@@ -41,6 +41,7 @@ TEST(ExpressionParser, PrecedenceAndAssociativityGiveTheHandComputedValues) {
       {"+-+2", -2.0},
       {"1e3", 1000.0},
       {"1.5E-1", 0.15},
+      {"1.e1", 10.0},
       {"2e+2", 200.0},
       {".5", 0.5},
       {"3.", 3.0},
@@ -170,7 +171,13 @@ TEST(ExpressionErrors, EveryMessageWithItsColumn) {
       {"1e", 0, "malformed number '1e': expected the digits of the exponent"},
       {"x + 2e+", 4, "malformed number '2e+': expected the digits of the exponent"},
       {"1e999", 0,
-       "the number '1e999' is out of range (the largest finite double is about 1.8e308)"},
+       "the number '1e999' is out of the range of a double (magnitude 0 or about 4.9e-324 to "
+       "1.8e308)"},
+      {"x*1e-400", 2,
+       "the number '1e-400' is out of the range of a double (magnitude 0 or about 4.9e-324 to "
+       "1.8e308)"},
+      {"x \xe9", 2, "unexpected character '\\xe9'"},
+      {"x + caf\xe9", 7, "unexpected character '\\xe9'"},  // a name is ASCII
       {"x + q", 4, "unknown name 'q' (known: " + kKnown + ")"},
       {"sin", 0, "'sin' is a function: call it as sin(...)"},
       {"2*cos + 1", 2, "'cos' is a function: call it as cos(...)"},

@@ -1,6 +1,5 @@
 #include "hocbf/expression/parser.hpp"
 
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -35,9 +34,12 @@ const FunctionInfo* find_function(std::string_view name) {
   return nullptr;
 }
 
-bool is_name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+// ASCII only, whatever the locale (std::isalpha would take a Latin-1 letter
+// under a Latin-1 locale, and the same text would parse differently).
+bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_name_start(char c) { return is_letter(c) || c == '_'; }
+bool is_name_char(char c) { return is_name_start(c) || is_digit(c); }
 
 bool is_name(const std::string& s) {
   if (s.empty() || !is_name_start(s[0])) return false;
@@ -56,7 +58,7 @@ std::string join(const std::vector<std::string>& names) {
 
 // A character as the messages show it: itself when printable, \xNN otherwise.
 std::string shown(char c) {
-  if (std::isprint(static_cast<unsigned char>(c))) return std::string(1, c);
+  if (c >= ' ' && c <= '~') return std::string(1, c);
   static const char* hex = "0123456789abcdef";
   const auto u = static_cast<unsigned char>(c);
   return std::string("\\x") + hex[u >> 4] + hex[u & 15];
@@ -163,8 +165,8 @@ class Parser {
                                               t.number, std::chars_format::general);
     if (error != std::errc() || end != t.text.data() + t.text.size() || !std::isfinite(t.number)) {
       throw ParseError(t.column, "the number '" + std::string(t.text) +
-                                     "' is out of range (the largest finite double is about "
-                                     "1.8e308)");
+                                     "' is out of the range of a double (magnitude 0 or "
+                                     "about 4.9e-324 to 1.8e308)");
     }
     return t;
   }
@@ -401,9 +403,9 @@ class Parser {
     int depth = 0;
     for (std::size_t i = 0; i < program_.code.size(); ++i) {
       const Op op = program_.code[i].op;
-      if (op <= Op::kTime) {
+      if (is_push(op)) {
         ++depth;
-      } else if (op >= Op::kAdd) {
+      } else if (is_binary(op)) {
         --depth;
       }
       if (depth > kMaxStackDepth) {

@@ -13,6 +13,8 @@
 
 namespace hocbf::expression {
 
+// In three groups, in this order: pushes, unary operations, binary
+// operations (is_push and is_binary below rely on it).
 enum class Op : std::uint8_t {
   // Push a value.
   kConstant,   ///< Instruction::value
@@ -50,6 +52,11 @@ enum class Op : std::uint8_t {
   kMin,
   kMax,
 };
+
+/// Pushes one value (kConstant ... kTime).
+inline bool is_push(Op op) { return op <= Op::kTime; }
+/// Replaces the two top values by one (kAdd ... kMax).
+inline bool is_binary(Op op) { return op >= Op::kAdd; }
 
 struct Instruction {
   Op op = Op::kConstant;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # scripts/fuzz.sh TARGET SECONDS [LIBFUZZER_FLAG...]
-# Runs the libFuzzer target TARGET (scenario, sweep or states; tests/fuzz/)
+# Runs the libFuzzer target TARGET (scenario, sweep, states or expression; tests/fuzz/)
 # for SECONDS seconds, building it first into build-fuzz/ with clang if needed.
 # New interesting inputs go to a working corpus outside the repository
 # ($HOCBF_FUZZ_WORK/TARGET, default /tmp/hocbf-fuzz/TARGET); the committed
@@ -10,14 +10,14 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 usage() {
-  echo "usage: scripts/fuzz.sh TARGET SECONDS [LIBFUZZER_FLAG...]  (TARGET: scenario, sweep, states)" >&2
+  echo "usage: scripts/fuzz.sh TARGET SECONDS [LIBFUZZER_FLAG...]  (TARGET: scenario, sweep, states, expression)" >&2
   exit 2
 }
 [ $# -ge 2 ] || usage
 target="$1"
 seconds="$2"
 shift 2
-case "$target" in scenario | sweep | states) ;; *) usage ;; esac
+case "$target" in scenario | sweep | states | expression) ;; *) usage ;; esac
 [[ "$seconds" =~ ^[0-9]+$ ]] || usage
 
 "$root/scripts/setup.sh"

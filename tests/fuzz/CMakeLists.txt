@@ -6,7 +6,7 @@
 #    of corpus/TARGET and crashers/TARGET, registered with ctest as
 #    fuzz_replay.TARGET, so the committed corpus and every past finding are
 #    rerun by the normal suite and, under the sanitizers, by --sanitize.
-foreach(target scenario sweep states)
+foreach(target scenario sweep states expression)
   set(entry ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${target}.cpp)
   if(HOCBF_BUILD_FUZZ)
     add_executable(fuzz_${target} ${entry})

@@ -10,6 +10,8 @@
 //   build/bin/bench_expression --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -72,6 +74,93 @@ void evaluate_system(const CompiledSystem& s, const S* x, S* out) {
   for (const auto& p : s.f) out[k++] = run(p);
   for (const auto& row : s.g) {
     for (const auto& p : row) out[k++] = run(p);
+  }
+}
+
+// The alternative to the flat program, for the measurement only: a compact
+// tree (nodes in one array, children by index) built from the program and
+// evaluated recursively.
+struct TreeNode {
+  hx::Op op;
+  std::int32_t slot;
+  double value;
+  std::int32_t left = -1, right = -1;
+};
+struct Tree {
+  std::vector<TreeNode> nodes;
+  int root = -1;
+};
+
+Tree tree_of(const hx::Program& p) {
+  Tree t;
+  std::vector<int> stack;
+  for (const hx::Instruction& in : p.code) {
+    TreeNode n{in.op, in.slot, in.value};
+    if (hx::is_binary(in.op)) {
+      n.right = stack.back();
+      stack.pop_back();
+      n.left = stack.back();
+      stack.pop_back();
+    } else if (!hx::is_push(in.op)) {
+      n.left = stack.back();
+      stack.pop_back();
+    }
+    t.nodes.push_back(n);
+    stack.push_back(static_cast<int>(t.nodes.size()) - 1);
+  }
+  t.root = stack.back();
+  return t;
+}
+
+// Double only, and only the operations the bicycle uses besides the pushes.
+double evaluate_tree(const Tree& t, int i, const hx::Variables<double>& at) {
+  const TreeNode& n = t.nodes[static_cast<std::size_t>(i)];
+  switch (n.op) {
+    case hx::Op::kConstant:
+      return n.value;
+    case hx::Op::kState:
+      return at.state[n.slot];
+    case hx::Op::kParameter:
+      return at.parameters[n.slot];
+    default:
+      break;
+  }
+  const double a = evaluate_tree(t, n.left, at);
+  switch (n.op) {
+    case hx::Op::kNegate:
+      return -a;
+    case hx::Op::kSin:
+      return std::sin(a);
+    case hx::Op::kCos:
+      return std::cos(a);
+    case hx::Op::kAtan:
+      return std::atan(a);
+    case hx::Op::kTanh:
+      return std::tanh(a);
+    case hx::Op::kExp:
+      return std::exp(a);
+    case hx::Op::kAbs:
+      return std::abs(a);
+    default:
+      break;
+  }
+  const double b = evaluate_tree(t, n.right, at);
+  switch (n.op) {
+    case hx::Op::kAdd:
+      return a + b;
+    case hx::Op::kSubtract:
+      return a - b;
+    case hx::Op::kMultiply:
+      return a * b;
+    case hx::Op::kDivide:
+      return a / b;
+    case hx::Op::kPower:
+    case hx::Op::kPowerFixedExponent:
+      return std::pow(a, b);
+    case hx::Op::kHypot:
+      return std::hypot(a, b);
+    default:
+      return std::nan("");
   }
 }
 
@@ -188,6 +277,40 @@ void BM_SevenStateEvaluateDouble(benchmark::State& state) {
   state.counters["instructions"] = s.instructions();
 }
 BENCHMARK(BM_SevenStateEvaluateDouble);
+
+// The same f + g through the compact tree (tree_of): the flat program's
+// alternative, checked to give the same doubles.
+void BM_SevenStateEvaluateTreeDouble(benchmark::State& state) {
+  const CompiledSystem s = compile(bicycle_text(), kBicycleParameters);
+  std::vector<Tree> trees;
+  for (const auto& p : s.f) trees.push_back(tree_of(p));
+  for (const auto& row : s.g) {
+    for (const auto& p : row) trees.push_back(tree_of(p));
+  }
+  double x[7];
+  std::copy(std::begin(kBicycleState), std::end(kBicycleState), x);
+  const hx::Variables<double> at{x, nullptr, s.parameters.data(), 0.0};
+  double flat[21];
+  evaluate_system(s, x, flat);
+  for (std::size_t k = 0; k < trees.size(); ++k) {
+    if (evaluate_tree(trees[k], trees[k].root, at) != flat[k]) {
+      state.SkipWithError("the tree and the flat program disagree");
+      return;
+    }
+  }
+  double out[21];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    for (std::size_t k = 0; k < trees.size(); ++k) {
+      const Tree& t = trees[k];
+      out[k] = t.nodes.size() == 1 && t.nodes[0].op == hx::Op::kConstant
+                   ? t.nodes[0].value
+                   : evaluate_tree(t, t.root, at);
+    }
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_SevenStateEvaluateTreeDouble);
 
 void BM_SevenStateEvaluateDual(benchmark::State& state) {
   const CompiledSystem s = compile(bicycle_text(), kBicycleParameters);

@@ -27,7 +27,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   ctest --output-on-failure -j "$(nproc)" "$@" || status=$?
   echo "sanitize: skipped by design, since they replace operator new or malloc, which ASan owns:" \
     "test_control_alloc, test_closed_loop_alloc, test_sim_no_allocation," \
-    "SafetyFilter.NoHeapAllocationInOurSolvePath, StreamingAllocation.*;" \
+    "SafetyFilter.NoHeapAllocationInOurSolvePath, StreamingAllocation.*, ExpressionAllocation.*;" \
     "since ASan's shadow memory is the resident memory they measure: CliMemory.*"
   exit "$status"
 fi

@@ -52,8 +52,7 @@ void register_bound_map(CLI::App& app, Action& action) {
                          " has no default axes (two state keys with [min, max, count], the "
                          "others held at a number)");
       }
-      int threads =
-          args->threads > 0 ? args->threads : default_worker_threads();
+      int threads = args->threads > 0 ? args->threads : default_worker_threads();
       const std::string dir =
           args->output.empty() ? default_output_dir(args->scenario) : args->output;
       io::OutputFolder out(dir, {"bound_map.csv", "bound_map.yaml"});

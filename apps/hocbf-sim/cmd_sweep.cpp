@@ -167,8 +167,7 @@ void register_sweep(CLI::App& app, Action& action) {
       int shard = 0, shards = 1;
       if (!args->shard.empty()) parse_shard(args->shard, shard, shards);
       const sweep::SweepFile file = sweep::read_sweep_file(args->sweep);
-      int threads =
-          args->threads > 0 ? args->threads : default_worker_threads();
+      int threads = args->threads > 0 ? args->threads : default_worker_threads();
       if (threads < 1) threads = 1;
       const std::string dir = args->output.empty() ? default_output_dir(args->sweep) : args->output;
       io::OutputFolder out(dir, kSweepOutputs);

@@ -46,7 +46,7 @@ int default_worker_threads() {
   const unsigned cores = std::thread::hardware_concurrency();
   if (cores == 0) return 1;
   return cores > static_cast<unsigned>(kMaxWorkerThreads) ? kMaxWorkerThreads
-                                                           : static_cast<int>(cores);
+                                                          : static_cast<int>(cores);
 }
 
 void run_on_threads(int count, const std::function<void(int)>& work) {

@@ -49,7 +49,8 @@ TEST_F(CliThreads, BoundMapWhoseThreadCannotStartExitsOneAndLeavesNothing) {
   const ChildExit r = refused_from(2, {"bound-map", kFig2, "-o", "bm", "-q", "-j", "8"});
   EXPECT_EQ(r.signal, 0) << r.err;
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(r.err, "hocbf-sim: failure: cannot start thread 3 of 8: Resource temporarily unavailable\n");
+  EXPECT_EQ(r.err,
+            "hocbf-sim: failure: cannot start thread 3 of 8: Resource temporarily unavailable\n");
   EXPECT_EQ(folder_entries(dir_), (std::set<std::string>{"sweep.yaml"}));
 }
 
@@ -58,7 +59,8 @@ TEST_F(CliThreads, SweepWhoseThreadCannotStartExitsOneAndLeavesNothing) {
   const ChildExit r = refused_from(1, {"sweep", "sweep.yaml", "-o", "sw", "-q", "-j", "4"});
   EXPECT_EQ(r.signal, 0) << r.err;
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(r.err, "hocbf-sim: failure: cannot start thread 2 of 3: Resource temporarily unavailable\n");
+  EXPECT_EQ(r.err,
+            "hocbf-sim: failure: cannot start thread 2 of 3: Resource temporarily unavailable\n");
   EXPECT_EQ(folder_entries(dir_), (std::set<std::string>{"sweep.yaml"}));
 }
 

@@ -8,10 +8,10 @@
 #include "hocbf/filter/filter_problem.hpp"
 #include "hocbf/filter/filter_settings_check.hpp"
 #include "hocbf/interrupt.hpp"
-#include "hocbf/worker_threads.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/io/yaml_format.hpp"
 #include "hocbf/systems/system_registry.hpp"
+#include "hocbf/worker_threads.hpp"
 
 namespace hocbf::analysis {
 namespace {

@@ -16,10 +16,10 @@
 #include "hocbf/diagnostics.hpp"
 #include "hocbf/errors.hpp"
 #include "hocbf/interrupt.hpp"
-#include "hocbf/worker_threads.hpp"
 #include "hocbf/io/fnv1a.hpp"
 #include "hocbf/printable_text.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
+#include "hocbf/worker_threads.hpp"
 
 namespace hocbf::sweep {
 namespace {

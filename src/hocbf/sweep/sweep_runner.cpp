@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "hocbf/interrupt.hpp"
-#include "hocbf/worker_threads.hpp"
 #include "hocbf/io/output_file.hpp"
+#include "hocbf/worker_threads.hpp"
 
 namespace hocbf::sweep {
 namespace {

@@ -46,6 +46,14 @@ void register_filter(CLI::App& app, Action& action) {
     action = [args] {
       const sim::LoadedScenario loaded = sim::load_scenario(args->scenario, args->sets);
       print_warnings(loaded.warnings);
+      if (!loaded.scenario.moving_barrier_key.empty()) {
+        // The states file has no time column: a moving obstacle's h(x, t)
+        // cannot be evaluated from it.
+        throw InputError(loaded.scenario.moving_barrier_location + ": " +
+                         loaded.scenario.moving_barrier_key +
+                         ": the filter command reads states without a time, and this obstacle "
+                         "moves (obstacles without velocity for filter)");
+      }
       const model::System& sys = loaded.scenario.system_model();
       io::FilterStateNames names;
       for (const auto& s : sys.states()) names.states.push_back(s.name);

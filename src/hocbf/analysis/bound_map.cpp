@@ -5,13 +5,14 @@
 #include <chrono>
 
 #include "hocbf/analysis/error_bounds.hpp"
+#include "hocbf/errors.hpp"
 #include "hocbf/filter/filter_problem.hpp"
 #include "hocbf/filter/filter_settings_check.hpp"
 #include "hocbf/interrupt.hpp"
-#include "hocbf/worker_threads.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/io/yaml_format.hpp"
 #include "hocbf/systems/system_registry.hpp"
+#include "hocbf/worker_threads.hpp"
 
 namespace hocbf::analysis {
 namespace {
@@ -42,6 +43,13 @@ Stats stats(std::vector<double> v) {
 }  // namespace
 
 BoundMap compute_bound_map(const config::Scenario& scenario, int threads) {
+  if (!scenario.moving_barrier_key.empty()) {
+    // A map cell is a state alone; a moving obstacle's barrier also needs a
+    // time, and a map at t = 0 would pass for a statement about every time.
+    throw InputError(scenario.moving_barrier_location + ": " + scenario.moving_barrier_key +
+                     ": the bound map evaluates each state without a time, and this obstacle "
+                     "moves (obstacles without velocity for bound-map)");
+  }
   const auto start = std::chrono::steady_clock::now();
   const config::BoundMapConfig& g = scenario.bound_map;
   BoundMap map;

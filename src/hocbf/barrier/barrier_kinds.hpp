@@ -1,6 +1,8 @@
 #pragma once
 // Every barrier kind, behind one value type. Adding a kind: write its struct
-// (value<S>(x), distance(x), fields(), make(); see circle_barrier.hpp) and add
+// (value<S>(x), distance(x), fields(), make(), and for an h that depends on
+// time value<S>(x, t), time_varying(), value_at(x, t), distance(x, t); see
+// circle_barrier.hpp) and add
 // it to BarrierKinds below. value<S>() is also evaluated with S =
 // DoubleDouble (accurate_value.hpp: +, -, *, /, sqrt, abs), which gives the
 // accurate h that tells a touch from a collision; a kind that needs other
@@ -8,6 +10,7 @@
 // integrator's collision events and the outputs then know it.
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -20,6 +23,7 @@
 #include "hocbf/barrier/half_plane_barrier.hpp"
 #include "hocbf/barrier/raw_state.hpp"
 #include "hocbf/barrier/state_bound_barrier.hpp"
+#include "hocbf/barrier/time_dependence.hpp"
 #include "hocbf/model/system.hpp"
 
 namespace hocbf::barrier {
@@ -40,6 +44,24 @@ template <class K>
 struct HasValueAt<
     K, std::void_t<decltype(std::declval<const K&>().value_at(std::declval<const double*>()))>>
     : std::true_type {};
+// The optional members of a kind whose h depends on time (circle_barrier.hpp).
+template <class K, class = void>
+struct HasTimeVarying : std::false_type {};
+template <class K>
+struct HasTimeVarying<K, std::void_t<decltype(std::declval<const K&>().time_varying())>>
+    : std::true_type {};
+template <class K, class = void>
+struct HasTimedValueAt : std::false_type {};
+template <class K>
+struct HasTimedValueAt<
+    K, std::void_t<decltype(std::declval<const K&>().value_at(std::declval<const double*>(), 0.0))>>
+    : std::true_type {};
+template <class K, class = void>
+struct HasTimedDistance : std::false_type {};
+template <class K>
+struct HasTimedDistance<
+    K, std::void_t<decltype(std::declval<const K&>().distance(std::declval<const double*>(), 0.0))>>
+    : std::true_type {};
 }  // namespace detail
 
 /// One barrier of any kind; a barrier for DerivativeChain like each kind.
@@ -49,11 +71,32 @@ class AnyBarrier {
   template <class Kind, class = std::enable_if_t<!std::is_same_v<std::decay_t<Kind>, AnyBarrier>>>
   AnyBarrier(Kind kind) : kind_(std::move(kind)) {}  // NOLINT: every kind converts
 
+  /// h at t = 0 (a static barrier's h at every time); the library evaluates
+  /// value(x, t).
   template <class S, class X>
   S value(const X& x) const {
     const S v = std::visit([&](const auto& b) { return b.template value<S>(x); }, kind_);
     if (shift_ == 0.0) return v;
     return v - S(shift_);
+  }
+  /// h(x, t): the kind's value(x, t) when its h depends on time, else value(x).
+  template <class S, class X>
+  S value(const X& x, const S& t) const {
+    const S v = std::visit([&](const auto& b) { return barrier_value<S>(b, x, t); }, kind_);
+    if (shift_ == 0.0) return v;
+    return v - S(shift_);
+  }
+  /// h depends on time (a moving obstacle): the chain then carries dh/dt.
+  bool time_varying() const {
+    return std::visit(
+        [](const auto& b) {
+          if constexpr (detail::HasTimeVarying<std::decay_t<decltype(b)>>::value) {
+            return b.time_varying();
+          } else {
+            return false;
+          }
+        },
+        kind_);
   }
   /// This barrier minus a constant: h(x) - shift, the barrier the `inflated`
   /// filter runs its HOCBF on (filter/inflated_barrier.hpp). value() and
@@ -64,15 +107,19 @@ class AnyBarrier {
     return out;
   }
   double shift() const { return shift_; }
-  /// h at a plain array of state values, accurate (no cancellation error,
-  /// exactly 0 only on the boundary; what the outputs, the summaries and the
-  /// integrator's collision events need to tell a touch from an entry): the
-  /// kind's value_at() when it has one, else its value() evaluated in
-  /// double-double and rounded once (accurate_value.hpp).
-  double value_at(const double* x) const {
+  /// h at a plain array of state values at time t, accurate (no cancellation
+  /// error, exactly 0 only on the boundary; what the outputs, the summaries
+  /// and the integrator's collision events need to tell a touch from an
+  /// entry): the kind's value_at(x, t) or value_at(x) when it has one, else
+  /// its value() evaluated in double-double and rounded once
+  /// (accurate_value.hpp; such kinds do not depend on time).
+  double value_at(const double* x, double t) const {
     const double v = std::visit(
         [&](const auto& b) -> double {
-          if constexpr (detail::HasValueAt<std::decay_t<decltype(b)>>::value) {
+          using K = std::decay_t<decltype(b)>;
+          if constexpr (detail::HasTimedValueAt<K>::value) {
+            return b.value_at(x, t);
+          } else if constexpr (detail::HasValueAt<K>::value) {
             return b.value_at(x);
           } else {
             return accurate_value(b, x);
@@ -81,9 +128,18 @@ class AnyBarrier {
         kind_);
     return v - shift_;  // exactly v when there is no shift
   }
-  /// The kind's distance to its boundary (see each kind; negative when unsafe).
-  double distance(const double* x) const {
-    return std::visit([&](const auto& b) { return b.distance(x); }, kind_);
+  /// The kind's distance to its boundary at time t (see each kind; negative
+  /// when unsafe).
+  double distance(const double* x, double t) const {
+    return std::visit(
+        [&](const auto& b) {
+          if constexpr (detail::HasTimedDistance<std::decay_t<decltype(b)>>::value) {
+            return b.distance(x, t);
+          } else {
+            return b.distance(x);
+          }
+        },
+        kind_);
   }
   const char* type() const {
     return std::visit([](const auto& b) { return std::decay_t<decltype(b)>::kType; }, kind_);

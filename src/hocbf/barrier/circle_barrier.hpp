@@ -58,15 +58,20 @@ inline double circle_boundary_distance(double dx, double dy, double radius) {
 
 struct CircleBarrier {
   static constexpr const char* kType = "circle";
-  Vec2 center{0.0, 0.0};
+  Vec2 center{0.0, 0.0};  ///< the centre at t = 0
   double radius = 1.0;
-  int ix = 0;  ///< state index of the position's x
-  int iy = 1;  ///< state index of the position's y
+  Vec2 velocity{0.0, 0.0};  ///< of the centre (m/s): c(t) = center + velocity t
+  int ix = 0;               ///< state index of the position's x
+  int iy = 1;               ///< state index of the position's y
 
   CircleBarrier() = default;
   CircleBarrier(const Vec2& c, double r, int x_index = 0, int y_index = 1)
       : center(c), radius(r), ix(x_index), iy(y_index) {}
 
+  /// The centre moves (velocity not [0, 0]).
+  bool time_varying() const { return velocity.x() != 0.0 || velocity.y() != 0.0; }
+
+  /// h with the centre at t = 0 (for a static circle, h at every time).
   template <class S, class X>
   S value(const X& x) const {
     const S dx = x(ix) - S(center.x());
@@ -74,21 +79,52 @@ struct CircleBarrier {
     return dx * dx + dy * dy - S(radius * radius);
   }
 
+  /// h(x, t) = |p - c(t)|^2 - D^2: the chain differentiates it in x and t. A
+  /// static circle takes value(x), the same operations as before time came
+  /// in, so its results stay bit for bit what they were.
+  template <class S, class X>
+  S value(const X& x, const S& t) const {
+    if (!time_varying()) return value<S>(x);
+    const S dx = x(ix) - (S(center.x()) + S(velocity.x()) * t);
+    const S dy = x(iy) - (S(center.y()) + S(velocity.y()) * t);
+    return dx * dx + dy * dy - S(radius * radius);
+  }
+
+  /// The centre at time t.
+  Vec2 center_at(double t) const { return time_varying() ? Vec2(center + velocity * t) : center; }
+
   /// h at a plain array, without cancellation (circle_barrier_value): the
   /// outputs, the summaries and the integrator's root functions use it; the
   /// filter's chain differentiates value().
   double value_at(const double* x) const {
     return circle_barrier_value(x[ix] - center.x(), x[iy] - center.y(), radius);
   }
+  /// The same at time t (the offset from c(t) is rounded once, then exact).
+  double value_at(const double* x, double t) const {
+    const Vec2 c = center_at(t);
+    return circle_barrier_value(x[ix] - c.x(), x[iy] - c.y(), radius);
+  }
 
   /// |p - c| - D (m), negative inside, with the sign of value_at.
   double distance(const double* x) const {
     return circle_boundary_distance(x[ix] - center.x(), x[iy] - center.y(), radius);
   }
+  /// |p - c(t)| - D (m).
+  double distance(const double* x, double t) const {
+    const Vec2 c = center_at(t);
+    return circle_boundary_distance(x[ix] - c.x(), x[iy] - c.y(), radius);
+  }
 
   static std::vector<FieldInfo> fields() {
     return {{"center", FieldType::kVector2, "m", model::ParameterRule::kAny, true, {}, "[xo, yo]"},
-            {"radius", FieldType::kNumber, "m", model::ParameterRule::kPositive, true, {}, "D"}};
+            {"radius", FieldType::kNumber, "m", model::ParameterRule::kPositive, true, {}, "D"},
+            {"velocity",
+             FieldType::kVector2,
+             "m/s",
+             model::ParameterRule::kAny,
+             false,
+             {0.0, 0.0},
+             "[vx, vy] of the centre: c(t) = center + velocity t"}};
   }
   static std::optional<BuildError> make(const FieldValues& v, const model::System& sys,
                                         CircleBarrier& out) {
@@ -100,6 +136,8 @@ struct CircleBarrier {
     }
     const auto& c = v.vector("center");
     out = CircleBarrier(Vec2(c[0], c[1]), v.number("radius"), sys.position_x(), sys.position_y());
+    const auto& w = v.vector("velocity");
+    out.velocity = Vec2(w[0], w[1]);
     return std::nullopt;
   }
 };

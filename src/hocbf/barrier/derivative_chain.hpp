@@ -14,6 +14,14 @@
 // M = MaxRelativeDegreeOf<Model> (at most 4): the cost of compiling depth k
 // grows steeply with k, and a model that declares a smaller bound is compiled
 // for the depths it can have only.
+//
+// Time: h may depend on t (a moving obstacle, barrier/time_dependence.hpp).
+// The chain treats t as one more state with t' = 1 and no input: every
+// function of it takes (x, t), the derivative along f is seeded with (f(x), 1)
+// and along a column of g with (g_k(x), 0), so "Lf" below is the derivative
+// along (f, 1), which includes the partial derivative in t. A barrier that
+// does not depend on t never reads it, and its results are the same doubles
+// as without time.
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -24,6 +32,7 @@
 #include <vector>
 
 #include "hocbf/barrier/class_k.hpp"
+#include "hocbf/barrier/time_dependence.hpp"
 #include "hocbf/math/dual.hpp"
 #include "hocbf/math/multi_dual.hpp"
 #include "hocbf/math/uncertain.hpp"
@@ -54,20 +63,22 @@ struct MaxRelativeDegreeOf<Model, std::void_t<decltype(Model::kMaxRelativeDegree
 
 namespace detail {
 
-/// fn evaluated at x + dir e (e^2 = 0): the value and the directional derivative.
+/// fn evaluated at (x + dir e, t + dt e) (e^2 = 0): the value and the
+/// directional derivative.
 template <class S, int N, class Fn>
-auto seeded(const Fn& fn, const Eigen::Matrix<S, N, 1>& x, const Eigen::Matrix<S, N, 1>& dir) {
+auto seeded(const Fn& fn, const Eigen::Matrix<S, N, 1>& x, const Eigen::Matrix<S, N, 1>& dir,
+            const S& t, const S& dt) {
   Eigen::Matrix<Dual<S>, N, 1> xd;
   for (int j = 0; j < N; ++j) xd(j) = Dual<S>(x(j), dir(j));
-  return fn(xd);
+  return fn(xd, Dual<S>(t, dt));
 }
 
 template <class Barrier>
 struct BarrierValue {
   const Barrier* barrier;
   template <class X>
-  typename X::Scalar operator()(const X& x) const {
-    return barrier->template value<typename X::Scalar>(x);
+  typename X::Scalar operator()(const X& x, const typename X::Scalar& t) const {
+    return barrier_value<typename X::Scalar>(*barrier, x, t);
   }
 };
 
@@ -78,13 +89,13 @@ struct Psi {
   const Barrier* barrier;
   const ClassK* class_k;
   template <class X>
-  typename X::Scalar operator()(const X& x) const {
+  typename X::Scalar operator()(const X& x, const typename X::Scalar& t) const {
     using S = typename X::Scalar;
     if constexpr (I == 0) {
-      return barrier->template value<S>(x);
+      return barrier_value<S>(*barrier, x, t);
     } else {
       const auto r = seeded(Psi<Model, Barrier, I - 1>{model, barrier, class_k}, x,
-                            model->template drift<S>(x));
+                            model->template drift<S>(x), t, S(1.0));
       return r.d + class_k->apply(I, r.v);  // Lf psi_{I-1} + alpha_I(psi_{I-1})
     }
   }
@@ -96,12 +107,12 @@ struct LieF {
   const Model* model;
   Fn fn;
   template <class X>
-  typename X::Scalar operator()(const X& x) const {
+  typename X::Scalar operator()(const X& x, const typename X::Scalar& t) const {
     using S = typename X::Scalar;
     if constexpr (N == 0) {
-      return fn(x);
+      return fn(x, t);
     } else {
-      return seeded(LieF<Model, N - 1, Fn>{model, fn}, x, model->template drift<S>(x)).d;
+      return seeded(LieF<Model, N - 1, Fn>{model, fn}, x, model->template drift<S>(x), t, S(1.0)).d;
     }
   }
 };
@@ -113,8 +124,8 @@ struct AlphaOf {
   const ClassK* class_k;
   int order;
   template <class X>
-  typename X::Scalar operator()(const X& x) const {
-    return class_k->apply(order, fn(x));
+  typename X::Scalar operator()(const X& x, const typename X::Scalar& t) const {
+    return class_k->apply(order, fn(x, t));
   }
 };
 
@@ -185,7 +196,8 @@ class DerivativeChain {
   const ClassK& class_k() const { return class_k_; }
 
   /// The relative degree: the smallest m with Lg psi_{m-1} (= Lg Lf^{m-1} h)
-  /// not identically 0, judged at the probe states: Lg psi_i is evaluated with
+  /// not identically 0, judged at the probe states (at t = 0: a moving
+  /// obstacle's shift of the centre does not change where Lg vanishes): Lg psi_i is evaluated with
   /// a bound on its rounding error (Uncertain), and counts as nonzero at a
   /// probe where it exceeds that bound. So the test scales with the numbers
   /// that make up Lg psi_i (a penalty of 1e12 does not hide it), while a
@@ -225,22 +237,27 @@ class DerivativeChain {
     return probes;
   }
 
-  /// F and G at x: what the filter needs each step (1 + kU evaluations of psi_{m-1}).
-  Condition condition(const StateVec& x) const {
-    return dispatch([&](auto mc) { return condition_at<decltype(mc)::value>(x); });
+  /// F and G at (x, t): what the filter needs each step (1 + kU evaluations
+  /// of psi_{m-1}). t matters only for a barrier that depends on time.
+  Condition condition(const StateVec& x, double t = 0.0) const {
+    return dispatch([&](auto mc) { return condition_at<decltype(mc)::value>(x, t); });
   }
 
-  /// Every term at x.
-  Terms terms(const StateVec& x) const {
-    return dispatch([&](auto mc) { return terms_at<decltype(mc)::value, double>(x); });
+  /// Every term at (x, t).
+  Terms terms(const StateVec& x, double t = 0.0) const {
+    return dispatch([&](auto mc) { return terms_at<decltype(mc)::value, double>(x, t); });
   }
 
-  /// psi_i(x), i < m.
-  double psi(int i, const StateVec& x) const { return terms(x).psi[static_cast<size_t>(i)]; }
+  /// psi_i(x, t), i < m.
+  double psi(int i, const StateVec& x, double t = 0.0) const {
+    return terms(x, t).psi[static_cast<size_t>(i)];
+  }
 
-  /// Gradient norms over the state components listed (indices into x).
-  Sensitivity sensitivity(const StateVec& x, const std::vector<int>& components) const {
-    return dispatch([&](auto mc) { return sensitivity_at<decltype(mc)::value>(x, components); });
+  /// Gradient norms over the state components listed (indices into x) at
+  /// time t; t itself has no error, so it is never differentiated here.
+  Sensitivity sensitivity(const StateVec& x, const std::vector<int>& components,
+                          double t = 0.0) const {
+    return dispatch([&](auto mc) { return sensitivity_at<decltype(mc)::value>(x, components, t); });
   }
 
  private:
@@ -282,7 +299,8 @@ class DerivativeChain {
         const auto g = model.template input_matrix<Uncertain>(x);
         for (int k = 0; k < kU; ++k) {
           const StateT<Uncertain> dir = g.col(k);
-          const auto r = detail::seeded(psi, x, dir);  // r.v = psi_I, r.d = (Lg psi_I)_k
+          // r.v = psi_I, r.d = (Lg psi_I)_k; g moves x only (t' has no input)
+          const auto r = detail::seeded(psi, x, dir, Uncertain(0.0), Uncertain(0.0));
           if (!r.v.finite() || !r.d.finite()) return {0, true};
           nonzero = nonzero || r.d.surely_nonzero();
         }
@@ -298,7 +316,7 @@ class DerivativeChain {
   // so), and the value and the lower levels are computed once, not 1 + kU
   // times.
   template <int M>
-  Condition condition_at(const StateVec& x) const {
+  Condition condition_at(const StateVec& x, double t) const {
     using Jet = math::MultiDual<1 + kU>;
     const detail::Psi<Model, Barrier, M - 1> top{&model_, &barrier_, &class_k_};
     const StateVec f = model_.template drift<double>(x);
@@ -309,7 +327,9 @@ class DerivativeChain {
       xj(j).d[0] = f(j);
       for (int k = 0; k < kU; ++k) xj(j).d[static_cast<size_t>(1 + k)] = g(j, k);
     }
-    const Jet r = top(xj);
+    Jet tj(t);  // t' = 1 along f, 0 along the columns of g
+    tj.d[0] = 1.0;
+    const Jet r = top(xj, tj);
     Condition c;
     c.F = r.d[0] + class_k_.apply(M, r.v);
     c.psi = r.v;  // psi_{m-1}, for the tunable baselines (tissf, trcbf)
@@ -318,35 +338,35 @@ class DerivativeChain {
   }
 
   template <int I, int M, class S>
-  void fill_levels(TermsT<S>& t, const StateT<S>& x) const {
+  void fill_levels(TermsT<S>& t, const StateT<S>& x, const S& time) const {
     if constexpr (I < M) {
       const detail::Psi<Model, Barrier, I> psi{&model_, &barrier_, &class_k_};
-      t.psi[I] = psi(x);
+      t.psi[I] = psi(x, time);
       if constexpr (I >= 1) {
         // sum term i = M - I: Lf^{M-I}(alpha_I o psi_{I-1})
         using Lower = detail::Psi<Model, Barrier, I - 1>;
         const detail::AlphaOf<Lower> alpha_of{Lower{&model_, &barrier_, &class_k_}, &class_k_, I};
         t.sum_terms[M - I] =
-            detail::LieF<Model, M - I, detail::AlphaOf<Lower>>{&model_, alpha_of}(x);
+            detail::LieF<Model, M - I, detail::AlphaOf<Lower>>{&model_, alpha_of}(x, time);
       }
-      fill_levels<I + 1, M>(t, x);
+      fill_levels<I + 1, M>(t, x, time);
     }
   }
 
   template <int M, class S>
-  TermsT<S> terms_at(const StateT<S>& x) const {
+  TermsT<S> terms_at(const StateT<S>& x, const S& time) const {
     TermsT<S> t;
     t.relative_degree = M;
-    fill_levels<0, M>(t, x);
+    fill_levels<0, M>(t, x, time);
     const detail::Psi<Model, Barrier, M - 1> top{&model_, &barrier_, &class_k_};
-    const auto along_f = detail::seeded(top, x, model_.template drift<S>(x));
+    const auto along_f = detail::seeded(top, x, model_.template drift<S>(x), time, S(1.0));
     const auto g = model_.template input_matrix<S>(x);
     for (int k = 0; k < kU; ++k) {
       const StateT<S> dir = g.col(k);
-      t.lg_lf_m1_h(k) = detail::seeded(top, x, dir).d;
+      t.lg_lf_m1_h(k) = detail::seeded(top, x, dir, time, S(0.0)).d;
     }
     using H = detail::BarrierValue<Barrier>;
-    t.lf_m_h = detail::LieF<Model, M, H>{&model_, H{&barrier_}}(x);
+    t.lf_m_h = detail::LieF<Model, M, H>{&model_, H{&barrier_}}(x, time);
     t.o_h = along_f.d - t.lf_m_h;
     t.alpha_m_psi = class_k_.apply(M, along_f.v);
     t.F = along_f.d + t.alpha_m_psi;
@@ -356,7 +376,8 @@ class DerivativeChain {
   }
 
   template <int M>
-  Sensitivity sensitivity_at(const StateVec& x, const std::vector<int>& components) const {
+  Sensitivity sensitivity_at(const StateVec& x, const std::vector<int>& components,
+                             double time) const {
     using D = Dual<double>;
     const int nc = static_cast<int>(components.size());
     std::array<std::array<double, kN>, kMaxRelativeDegree + 1> sum_grad{};
@@ -365,7 +386,7 @@ class DerivativeChain {
     for (int c = 0; c < nc; ++c) {
       StateT<D> xd;
       for (int j = 0; j < kN; ++j) xd(j) = D(x(j), j == components[c] ? 1.0 : 0.0);
-      const TermsT<D> t = terms_at<M, D>(xd);
+      const TermsT<D> t = terms_at<M, D>(xd, D(time, 0.0));
       for (int i = 0; i < M; ++i) psi_grad[i][c] = t.psi[i].d;
       for (int i = 0; i <= M; ++i) sum_grad[i][c] = t.sum_terms[i].d;
       for (int k = 0; k < kU; ++k) jg(k, c) = t.lg_lf_m1_h(k).d;

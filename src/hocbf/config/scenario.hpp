@@ -42,10 +42,13 @@ using LipschitzConfig = robust::LipschitzSettings;
 using GridAxis = analysis::GridAxis;
 using BoundMapConfig = analysis::BoundMapSettings;
 
-/// obstacles: the circle shorthand of planar systems, {center, radius}.
+/// obstacles: the circle shorthand of planar systems, {center, radius, velocity}.
 struct Obstacle {
   Vec2 center{10.0, 12.0};  ///< m
   double radius = 2.0;      ///< m, D in eq. 18
+  /// m/s: the centre moves, c(t) = center + velocity t (a moving obstacle).
+  Vec2 velocity{0.0, 0.0};
+  bool moving() const { return velocity.x() != 0.0 || velocity.y() != 0.0; }
 };
 
 struct Scenario {
@@ -63,6 +66,12 @@ struct Scenario {
   std::vector<Obstacle> obstacles{Obstacle{}};
   /// barriers: every other barrier, any kind (barrier/barrier_kinds.hpp).
   std::vector<barrier::BarrierSpec> barriers;
+  /// The key of the first barrier whose h depends on time (a moving
+  /// obstacle: "obstacles.1.velocity"), and its FILE:LINE:COL; empty when
+  /// every barrier is static. What evaluates barriers without a time (the
+  /// bound map, the filter command) refuses it by this key (the reader sets it).
+  std::string moving_barrier_key;
+  std::string moving_barrier_location;
   SensingConfig sensing;
   /// estimator.*: none (the estimate is the measurement), ekf or ukf.
   sensing::EstimatorSettings estimator;

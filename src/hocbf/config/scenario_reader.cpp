@@ -385,7 +385,7 @@ void read_obstacles(MapReader& r, const model::System& sys, std::vector<Obstacle
   if (!r.get("obstacles", n)) return;
   if (!n.IsSequence()) {
     r.diag().error("obstacles", "expected a list, found " + describe(n),
-                   "a list of {center: [x, y], radius: D}");
+                   "a list of {center: [x, y], radius: D, velocity: [vx, vy]}");
     return;
   }
   if (!sys.planar() && n.size() > 0) {
@@ -406,6 +406,8 @@ void read_obstacles(MapReader& r, const model::System& sys, std::vector<Obstacle
       if (!o.has("center")) r.diag().error(p + ".center", "missing", "[xo, yo] in m");
       o.number("radius", obstacle.radius, kPositive);
       if (!o.has("radius")) r.diag().error(p + ".radius", "missing", "a radius > 0 in m");
+      double w[2] = {0.0, 0.0};  // optional: a static obstacle without it
+      if (o.numbers("velocity", w, 2, "[vx, vy] in m/s")) obstacle.velocity = Vec2(w[0], w[1]);
     }
     o.finish();
     obstacles.push_back(obstacle);
@@ -1210,9 +1212,27 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   if (!diagnostics.ok()) return s;  // the barriers below need every spec valid
   const auto barriers = systems::named_barriers(s);
   for (const auto& nb : barriers) {
-    const double h = nb.barrier.value_at(s.initial_state.data());
+    if (!nb.barrier.time_varying()) continue;
+    s.moving_barrier_key = nb.path + ".velocity";
+    s.moving_barrier_location = document.locate(s.moving_barrier_key);
+    break;
+  }
+  if (s.sensing.type == sensing::SensingErrorType::kWorstCase) {
+    // worst_case follows the nearest barrier's gradient at the state alone,
+    // with no time: it would aim at where a moving obstacle was at t = 0.
+    for (const auto& nb : barriers) {
+      if (!nb.barrier.time_varying()) continue;
+      diagnostics.error("sensing.error.type",
+                        "worst_case is defined for static barriers, and " + nb.path + " moves",
+                        "an obstacle without velocity, or another error type");
+      break;
+    }
+  }
+  for (const auto& nb : barriers) {
+    // the run starts at t = 0 (simulation.t0 is not a key): h at the start
+    const double h = nb.barrier.value_at(s.initial_state.data(), 0.0);
     if (nb.barrier.get_if<barrier::CircleBarrier>() != nullptr) {
-      const double distance = nb.barrier.distance(s.initial_state.data());
+      const double distance = nb.barrier.distance(s.initial_state.data(), 0.0);
       if (distance >= 0.0) continue;
       diagnostics.error("initial_state",
                         "the start lies inside " + nb.label + " (" + io::format_number(-distance) +

@@ -56,6 +56,7 @@ class BarrierSafetyFilterT final : public SafetyFilter {
   void set_epsilon(double eps) override {
     if (problem_.robust()) eps_ = eps;
   }
+  void set_time(double t) override { problem_.set_time(t); }
 
   const Problem& problem() const { return problem_; }
   double epsilon() const { return eps_; }

@@ -86,6 +86,16 @@ class FilterProblem {
   /// (constants for that eps)? Uses the problem's own solver scratch: one
   /// FilterProblem per thread.
   virtual Feasibility feasibility(const StateVector& x_hat, double eps) = 0;
+
+  /// The time every evaluation above is made at (s; 0 until set): a barrier
+  /// that depends on time (a moving obstacle) is evaluated at it, the others
+  /// do not read it. The closed loop sets the control instant before each
+  /// solve; the error-bound maps refuse moving obstacles.
+  void set_time(double t) { time_ = t; }
+  double time() const { return time_; }
+
+ protected:
+  double time_ = 0.0;
 };
 
 }  // namespace hocbf::filter

@@ -35,6 +35,10 @@ class SafetyFilter {
   /// The eps of the next solves (filter.epsilon from the estimator's
   /// covariance); a filter that assumes no error bound ignores it.
   virtual void set_epsilon(double eps) { (void)eps; }
+  /// The time of the next solves (s): a barrier that depends on time (a
+  /// moving obstacle) is evaluated at it. 0 until set; a filter without such
+  /// barriers ignores it.
+  virtual void set_time(double t) { (void)t; }
 };
 
 /// filter.type: none. The input is only clipped to the box, which keeps the

@@ -102,11 +102,11 @@ class SystemFilterProblem final : public FilterProblem {
 
   double barrier_value(int i, const StateVector& x) const override {
     const StateFixed xs = x;
-    return chain(i).barrier().template value<double>(xs);
+    return chain(i).barrier().template value<double>(xs, time_);
   }
 
   ConditionValue condition(int i, const StateVector& x) const override {
-    const auto c = chain(i).condition(StateFixed(x));
+    const auto c = chain(i).condition(StateFixed(x), time_);
     return {c.F, InputVector(c.G)};
   }
 
@@ -129,7 +129,7 @@ class SystemFilterProblem final : public FilterProblem {
     }
     if (!samples_) return {};
     return robust::sampled_lipschitz(c, x_hat, eps, error_components_, *samples_,
-                                     lipschitz_.safety_factor);
+                                     lipschitz_.safety_factor, time_);
   }
 
   std::optional<robust::LipschitzInEps> lipschitz_in_eps(int i,
@@ -164,12 +164,12 @@ class SystemFilterProblem final : public FilterProblem {
     }
     if (!samples_) return {};
     return robust::sampled_psi_lipschitz(c, xs, eps, error_components_, *samples_,
-                                         lipschitz_.safety_factor);
+                                         lipschitz_.safety_factor, time_);
   }
 
   BarrierTerms terms(int i, const StateVector& x_hat, double eps) const override {
     const StateFixed xs = x_hat;
-    const auto t = chain(i).terms(xs);
+    const auto t = chain(i).terms(xs, time_);
     BarrierTerms out;
     out.relative_degree = t.relative_degree;
     out.psi = t.psi;
@@ -188,7 +188,7 @@ class SystemFilterProblem final : public FilterProblem {
   /// eps = 0 the constants are not computed (they would be multiplied by 0).
   void conditions(const StateFixed& x_hat, double eps, Condition* out) const {
     for (int i = 0; i < barrier_count(); ++i) {
-      const auto c = chain(i).condition(x_hat);
+      const auto c = chain(i).condition(x_hat, time_);
       Condition& b = out[i];
       b.F = c.F - robustifying_(c.G.squaredNorm(), c.psi);  // 0 but for the baselines
       b.G = c.G;
@@ -210,14 +210,16 @@ class SystemFilterProblem final : public FilterProblem {
   /// what depends on eps is evaluated (sampled constants in full).
   Feasibility feasibility(const StateVector& x_hat, double eps) override {
     const StateFixed xs = x_hat;
-    if (!(feasibility_cached_ && (xs.array() == feasibility_x_.array()).all())) {
+    if (!(feasibility_cached_ && feasibility_t_ == time_ &&
+          (xs.array() == feasibility_x_.array()).all())) {
       for (int i = 0; i < barrier_count(); ++i) {
-        const auto c = chain(i).condition(xs);
+        const auto c = chain(i).condition(xs, time_);
         scratch_[static_cast<size_t>(i)].F = c.F - robustifying_(c.G.squaredNorm(), c.psi);
         scratch_[static_cast<size_t>(i)].G = c.G;
         scratch_in_eps_[static_cast<size_t>(i)] = lipschitz_in_eps_fixed(i, xs);
       }
       feasibility_x_ = xs;
+      feasibility_t_ = time_;
       feasibility_cached_ = xs.allFinite();
     }
     for (int i = 0; i < barrier_count(); ++i) {
@@ -256,6 +258,7 @@ class SystemFilterProblem final : public FilterProblem {
   /// per barrier: the constants of feasibility_x_ as functions of eps, where the mode gives them
   std::vector<std::optional<robust::LipschitzInEps>> scratch_in_eps_;
   StateFixed feasibility_x_ = StateFixed::Zero();  ///< the x_hat whose F, G scratch_ holds
+  double feasibility_t_ = 0.0;                     ///< and the time they were evaluated at
   bool feasibility_cached_ = false;
 };
 

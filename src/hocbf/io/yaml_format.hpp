@@ -16,12 +16,16 @@ inline std::string yaml_list(const std::vector<double>& values) {
   return out + "]";
 }
 
-/// [[xo, yo, D], ...]
+/// [[xo, yo, D], ...]; a moving obstacle [xo, yo, D, vx, vy] (its centre at
+/// t = 0 and its velocity), a static one as before.
 inline std::string yaml_obstacles(const std::vector<config::Obstacle>& obstacles) {
   std::string out = "[";
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const auto& o = obstacles[i];
-    out += std::string(i ? ", " : "") + yaml_list({o.center.x(), o.center.y(), o.radius});
+    out += std::string(i ? ", " : "") +
+           (o.moving()
+                ? yaml_list({o.center.x(), o.center.y(), o.radius, o.velocity.x(), o.velocity.y()})
+                : yaml_list({o.center.x(), o.center.y(), o.radius}));
   }
   return out + "]";
 }

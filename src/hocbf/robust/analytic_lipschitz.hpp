@@ -43,6 +43,12 @@ std::string analytic_unavailable(const barrier::AnyBarrier& b, barrier::ClassKTy
       return std::string("analytic Lipschitz constants are derived for circles only with ") +
              Sys::kType + ", and this barrier is a " + b.type();
     }
+    if (b.time_varying()) {
+      // The derivation (docs/math.md) is for a static centre: with a moving
+      // one the terms carry the relative velocity instead of the robot's.
+      return "analytic Lipschitz constants are derived for a static circle, and this obstacle "
+             "has a velocity";
+    }
     if (!detail::same_components(components, {Sys::kPositionX, Sys::kPositionY})) {
       return "analytic Lipschitz constants are derived for a position-only error, and "
              "filter.error_components is not the position";

@@ -83,15 +83,18 @@ StateVec ball_point(const StateVec& x_hat, double eps, const std::vector<int>& c
 
 /// An ESTIMATE, not a bound: the largest gradient norm of each term over the
 /// samples of the eps-ball, times safety_factor. Chain is a DerivativeChain.
+/// The ball is in x only (a time-varying barrier's t is known exactly), at
+/// time t.
 template <class Chain>
 LipschitzBounds sampled_lipschitz(const Chain& chain, const typename Chain::StateVec& x_hat,
                                   double eps, const std::vector<int>& components,
-                                  const BallSamples& samples, double safety_factor) {
+                                  const BallSamples& samples, double safety_factor,
+                                  double t = 0.0) {
   const int m = chain.relative_degree();
   std::array<double, barrier::kMaxRelativeDegree + 1> worst{};
   double worst_g = 0.0;
   for (const Eigen::Vector4d& e : samples.points()) {
-    const auto s = chain.sensitivity(ball_point(x_hat, eps, components, e), components);
+    const auto s = chain.sensitivity(ball_point(x_hat, eps, components, e), components, t);
     for (int i = 0; i <= m; ++i) worst[i] = std::max(worst[i], s.sum_term_gradient[i]);
     worst_g = std::max(worst_g, s.g_jacobian);
   }
@@ -107,10 +110,11 @@ LipschitzBounds sampled_lipschitz(const Chain& chain, const typename Chain::Stat
 template <class Chain>
 std::array<double, barrier::kMaxRelativeDegree> sampled_psi_lipschitz(
     const Chain& chain, const typename Chain::StateVec& x_hat, double eps,
-    const std::vector<int>& components, const BallSamples& samples, double safety_factor) {
+    const std::vector<int>& components, const BallSamples& samples, double safety_factor,
+    double t = 0.0) {
   std::array<double, barrier::kMaxRelativeDegree> worst{};
   for (const Eigen::Vector4d& e : samples.points()) {
-    const auto s = chain.sensitivity(ball_point(x_hat, eps, components, e), components);
+    const auto s = chain.sensitivity(ball_point(x_hat, eps, components, e), components, t);
     for (int i = 0; i < chain.relative_degree(); ++i) {
       worst[i] = std::max(worst[i], s.psi_gradient[i]);
     }

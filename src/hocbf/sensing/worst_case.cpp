@@ -40,7 +40,7 @@ double distance_of(const barrier::AnyBarrier& b, const StateVector& x) {
   if (const auto* c = b.get_if<barrier::CircleBarrier>()) {
     return (Vec2(x(c->ix), x(c->iy)) - c->center).norm() - c->radius;
   }
-  return b.distance(x.data());
+  return b.distance(x.data(), 0.0);  // static barriers only (the reader refuses moving ones)
 }
 
 }  // namespace

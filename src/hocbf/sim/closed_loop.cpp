@@ -31,17 +31,19 @@ void require_finite(const StateVector& x, const char* what, double t) {
   }
 }
 
-// Smallest h_i and smallest distance over the barriers at x (+inf without
+// Smallest h_i and smallest distance over the barriers at (x, t) (+inf without
 // barriers); each kind's accurate value and distance (a circle's without
-// cancellation, the distance with the sign of h).
-double min_barrier(const std::vector<barrier::AnyBarrier>& barriers, const StateVector& x) {
+// cancellation, the distance with the sign of h; a moving one's at time t).
+double min_barrier(const std::vector<barrier::AnyBarrier>& barriers, const StateVector& x,
+                   double t) {
   double h = std::numeric_limits<double>::infinity();
-  for (const auto& b : barriers) h = std::min(h, b.value_at(x.data()));
+  for (const auto& b : barriers) h = std::min(h, b.value_at(x.data(), t));
   return h;
 }
-double min_distance(const std::vector<barrier::AnyBarrier>& barriers, const StateVector& x) {
+double min_distance(const std::vector<barrier::AnyBarrier>& barriers, const StateVector& x,
+                    double t) {
   double d = std::numeric_limits<double>::infinity();
-  for (const auto& b : barriers) d = std::min(d, b.distance(x.data()));
+  for (const auto& b : barriers) d = std::min(d, b.distance(x.data(), t));
   return d;
 }
 
@@ -175,6 +177,7 @@ RunSummary ClosedLoop::run(StepSink& sink) {
     const auto t0 = Clock::now();
     const control::ControllerOutput perf = c.controller->compute(t, row.x_hat);
     const auto t1 = Clock::now();
+    c.safety_filter->set_time(t);  // a moving obstacle's barrier is h(x, t)
     const filter::FilterResult& filtered = c.safety_filter->filter(row.x_hat, perf.u);
     const auto t2 = Clock::now();
     mpc_us.add(microseconds(t0, t1));
@@ -187,11 +190,11 @@ RunSummary ClosedLoop::run(StepSink& sink) {
     if (!row.u.allFinite() || !row.u_perf.allFinite()) {
       throw RuntimeFailure("non-finite control input at t = " + std::to_string(t) + " s");
     }
-    row.h = min_barrier(barriers, x);
-    row.h_hat = min_barrier(barriers, row.x_hat);
+    row.h = min_barrier(barriers, x, t);
+    row.h_hat = min_barrier(barriers, row.x_hat, t);
 
     s.min_h_hat = std::min(s.min_h_hat, row.h_hat);
-    s.min_distance_hat = std::min(s.min_distance_hat, min_distance(barriers, row.x_hat));
+    s.min_distance_hat = std::min(s.min_distance_hat, min_distance(barriers, row.x_hat, t));
     if (filtered.status == filter::FilterStatus::kInfeasible) ++s.infeasible_steps;
     if (filtered.status == filter::FilterStatus::kFailed) ++s.filter_failed_steps;
     if (row.mpc_fallback) ++s.mpc_fallback_steps;

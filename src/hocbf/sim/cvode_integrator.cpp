@@ -121,13 +121,13 @@ struct CvodeIntegrator::Impl {
     }
   }
 
-  static int roots(realtype /*t*/, N_Vector y, realtype* g, void* user_data) noexcept {
+  static int roots(realtype t, N_Vector y, realtype* g, void* user_data) noexcept {
     auto* self = static_cast<Impl*>(user_data);
     try {
       const double* x = N_VGetArrayPointer(y);
       const bool at_muted = self->any_muted && self->is_muted_state(x);
       for (std::size_t i = 0; i < self->barriers.size(); ++i) {
-        const auto [h, dh] = self->value_and_rate(i, x);
+        const auto [h, dh] = self->value_and_rate(i, x, t);
         g[kRootsPerObstacle * i] = h;
         g[kRootsPerObstacle * i + 1] = dh;
         if (at_muted) {
@@ -154,30 +154,33 @@ struct CvodeIntegrator::Impl {
     return true;
   }
 
-  // h_i(x) and dh_i/dt = grad h_i . (f(x) + g(x) u) under the held input. h is
-  // the kind's accurate value (a circle's without cancellation: exactly 0 only
-  // on the boundary, which CVODE's root finding needs when a path grazes it);
-  // its rate is one evaluation of h on dual numbers seeded with the field.
-  std::pair<double, double> value_and_rate(std::size_t i, const double* x) const {
+  // h_i(x, t) and dh_i/dt = grad h_i . (f(x) + g(x) u) + dh_i/dt_partial under
+  // the held input. h is the kind's accurate value (a circle's without
+  // cancellation: exactly 0 only on the boundary, which CVODE's root finding
+  // needs when a path grazes it); its rate is one evaluation of h on dual
+  // numbers seeded with the field and t' = 1 (a static barrier does not read t).
+  std::pair<double, double> value_and_rate(std::size_t i, const double* x, double t) const {
     std::array<double, kMaxStateDim> x_dot{};
     system->dynamics(x, u.data(), x_dot.data());
     using D = math::Dual<double>;
     Eigen::Matrix<D, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStateDim, 1> xd(n);
     for (int k = 0; k < n; ++k) xd(k) = D(x[k], x_dot[static_cast<std::size_t>(k)]);
-    const D h = barriers[i].value<D>(xd);
-    return {barriers[i].value_at(x), h.d};
+    const D h = barriers[i].value<D>(xd, D(t, 1.0));
+    return {barriers[i].value_at(x, t), h.d};
   }
 
   // True when the state x goes strictly inside barrier i's unsafe set right
   // after this instant under the held input: h < 0, or h = 0 with the first
   // nonzero time derivative of h (up to the second) negative. A touch (h = 0,
   // dh/dt = 0, d2h/dt2 >= 0) is not an entry: the unsafe set is open, h < 0.
-  bool enters(std::size_t i, const double* x) const {
-    const auto [h, dh] = value_and_rate(i, x);
+  bool enters(std::size_t i, const double* x, double t) const {
+    const auto [h, dh] = value_and_rate(i, x, t);
     if (h != 0.0) return h < 0.0;
     if (dh != 0.0) return dh < 0.0;
     // d2h/dt2 = F' H F + grad h . (J_F F), F the held field: nested duals for
     // the first term, the system's exact directional derivative for the second.
+    // With time, (F, 1) is the direction of the first term (which then adds
+    // 2 h_xt F + h_tt), and t stays put in the second (J_F has no t row).
     std::array<double, kMaxStateDim> field{}, field_rate{};
     system->dynamics(x, u.data(), field.data());
     system->dynamics_jvp(x, u.data(), field.data(), field_rate.data());
@@ -190,13 +193,13 @@ struct CvodeIntegrator::Impl {
       xdd(k) = DD(D(x[k], fk), D(fk, 0.0));
       xd(k) = D(x[k], field_rate[static_cast<std::size_t>(k)]);
     }
-    const double curvature = barriers[i].value<DD>(xdd).d.d;
-    const double along_rate = barriers[i].value<D>(xd).d;
+    const double curvature = barriers[i].value<DD>(xdd, DD(D(t, 1.0), D(1.0, 0.0))).d.d;
+    const double along_rate = barriers[i].value<D>(xd, D(t, 0.0)).d;
     return curvature + along_rate < 0.0;
   }
-  bool enters_any(const double* x) const {
+  bool enters_any(const double* x, double t) const {
     for (std::size_t i = 0; i < barriers.size(); ++i)
-      if (enters(i, x)) return true;
+      if (enters(i, x, t)) return true;
     return false;
   }
 
@@ -243,11 +246,11 @@ struct CvodeIntegrator::Impl {
 
   // --- segment bookkeeping -----------------------------------------------
   // Folds the state at time t into min_distance / min_h; returns min_i h_i.
-  double record(const double* x) {
+  double record(const double* x, double t) {
     double h_min = std::numeric_limits<double>::infinity();
     for (const barrier::AnyBarrier& b : barriers) {
-      h_min = std::min(h_min, b.value_at(x));
-      result.min_distance = std::min(result.min_distance, b.distance(x));
+      h_min = std::min(h_min, b.value_at(x, t));
+      result.min_distance = std::min(result.min_distance, b.distance(x, t));
     }
     result.min_h = std::min(result.min_h, h_min);
     return h_min;
@@ -342,12 +345,12 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateV
 
   // Starting inside, or on the boundary heading in, is an entry at t0: CVODE
   // does not report a root at the initial time.
-  m.record(y);
+  m.record(y, t0);
   m.close_roots = false;
   m.any_muted = false;
   std::fill(m.muted.begin(), m.muted.end(), 0);
   m.started_at = x0;
-  if (m.enters_any(y)) m.mark_entry(t0);
+  if (m.enters_any(y, t0)) m.mark_entry(t0);
   if (t1 == t0) {
     m.result.x_end = x0;
     return m.result;
@@ -412,7 +415,7 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateV
       // A root of h reported as decreasing is an entry unless h only reached
       // 0 exactly and turns back (a touch): judge by h and its derivatives.
       for (std::size_t i = 0; i < m.barriers.size(); ++i) {
-        if (m.roots_found[kRootsPerObstacle * i] < 0 && m.enters(i, y)) m.mark_entry(t);
+        if (m.roots_found[kRootsPerObstacle * i] < 0 && m.enters(i, y, t)) m.mark_entry(t);
       }
       // A root at which the state is still, bit for bit, the state CVODE
       // started from: the root lies within a time the state's doubles cannot
@@ -435,7 +438,7 @@ const SegmentResult& CvodeIntegrator::advance(double t0, double t1, const StateV
     // deepest point; while CVODE narrows that root it samples h < 0 and then
     // reports h's crossing first. The check below is only a last guard for
     // round-off-level grazing, where t is within CVODE's root tolerance.
-    if (m.record(y) < 0.0) m.mark_entry(t);
+    if (m.record(y, t) < 0.0) m.mark_entry(t);
     if (flag == CV_SUCCESS || flag == CV_TSTOP_RETURN) break;
   }
   m.result.x_end = Eigen::Map<const Eigen::VectorXd>(y, m.n);

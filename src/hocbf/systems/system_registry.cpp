@@ -45,8 +45,9 @@ std::vector<filter::NamedBarrier> named_barriers(const config::Scenario& s) {
   const model::System& sys = s.system_model();
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const auto& o = s.obstacles[i];
-    out.push_back({barrier::CircleBarrier(o.center, o.radius, sys.position_x(), sys.position_y()),
-                   "obstacles." + std::to_string(i), "obstacle " + std::to_string(i)});
+    barrier::CircleBarrier circle(o.center, o.radius, sys.position_x(), sys.position_y());
+    circle.velocity = o.velocity;
+    out.push_back({circle, "obstacles." + std::to_string(i), "obstacle " + std::to_string(i)});
   }
   for (std::size_t i = 0; i < s.barriers.size(); ++i) {
     barrier::AnyBarrier b;

@@ -135,6 +135,17 @@ def unique_obstacles(runs):
 def draw_paths(ax, runs, labels, box_every, box_eps=None):
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for o in unique_obstacles(runs):
+        if len(o) == 5 and (o[3] != 0.0 or o[4] != 0.0):
+            # A moving obstacle [xo, yo, D, vx, vy]: its centre's path over
+            # the runs' time, the circle at t = 0 (faint) and at the end.
+            t_end = max(float(r.traj["t"][-1]) for r in runs)
+            end = (o[0] + o[3] * t_end, o[1] + o[4] * t_end)
+            ax.plot([o[0], end[0]], [o[1], end[1]], linestyle=":", color="0.3", zorder=1)
+            ax.add_patch(Circle((o[0], o[1]), o[2], facecolor="0.55", edgecolor="0.2",
+                                linewidth=1.0, alpha=0.3, zorder=1))
+            ax.add_patch(Circle(end, o[2], facecolor="0.55", edgecolor="0.2",
+                                linewidth=1.0, alpha=0.8, zorder=1))
+            continue
         ax.add_patch(Circle((o[0], o[1]), o[2], facecolor="0.55", edgecolor="0.2",
                             linewidth=1.0, alpha=0.8, zorder=1))
     goals = {tuple(r.goal) for r in runs if r.goal is not None}

@@ -7,7 +7,7 @@
 model: {type: unicycle}
 initial_state: {x: 0.0, y: 0.0, v: 2.0, theta: 0.0}
 input_bounds: {a: [-5.0, 5.0], omega: [-1.0, 1.0]}
-simulation: {duration: 10.0, control_period: 0.05}
+simulation: {duration: 12.0, control_period: 0.05}
 obstacles:
   - {center: [10.0, -6.0], radius: 1.5, velocity: [0.0, 1.5]}
 controller: {type: mpc, goal: [20.0, 0.0], speed_ref: 2.0}

@@ -7,3 +7,6 @@ hocbf_add_test(test_sim_no_allocation sim/test_no_allocation.cpp)
 hocbf_add_test(test_closed_loop_alloc sim/test_closed_loop_allocation.cpp)
 # Its own program too (operator new replaced): streaming rows allocates nothing per step.
 hocbf_add_test(test_streaming_alloc sim/test_streaming_allocation.cpp)
+# Its own program: moving obstacles end to end through hocbf-sim (issue 23).
+hocbf_add_test(test_moving_obstacle sim/test_moving_obstacle.cpp)
+add_dependencies(test_moving_obstacle hocbf-sim)

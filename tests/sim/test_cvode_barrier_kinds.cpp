@@ -332,15 +332,15 @@ TEST(CvodeBarrierKinds, AccurateValueHasNoCancellation) {
   const double dx = x[0] - 10.0;  // exact (Sterbenz), about 1e-9
   // h = (dx / 2)^2 in real numbers; in double q1^2 + 1 - 1 = 0.
   EXPECT_EQ(e.value<double>(barrier::RawState{x}), 0.0);
-  EXPECT_NEAR(e.value_at(x), dx * dx / 4.0, 1e-33);
-  EXPECT_GT(e.distance(x), 0.0);
+  EXPECT_NEAR(e.value_at(x, 0.0), dx * dx / 4.0, 1e-33);
+  EXPECT_GT(e.distance(x, 0.0), 0.0);
   const double at[4] = {10.0, 10.0, 0.0, 0.0};
-  EXPECT_EQ(e.value_at(at), 0.0);
-  EXPECT_EQ(e.distance(at), 0.0);
+  EXPECT_EQ(e.value_at(at, 0.0), 0.0);
+  EXPECT_EQ(e.distance(at, 0.0), 0.0);
   // Away from the boundary the two agree.
   const double far[4] = {13.0, 16.0, 0.0, 0.0};
-  EXPECT_DOUBLE_EQ(e.value_at(far), e.value<double>(barrier::RawState{far}));
-  EXPECT_DOUBLE_EQ(e.distance(far), 5.0 - 2.0);
+  EXPECT_DOUBLE_EQ(e.value_at(far, 0.0), e.value<double>(barrier::RawState{far}));
+  EXPECT_DOUBLE_EQ(e.distance(far, 0.0), 5.0 - 2.0);
 }
 
 }  // namespace

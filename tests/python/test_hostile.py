@@ -105,7 +105,7 @@ def test_a_key_whose_conversion_empties_its_dict_is_no_use_after_free():
          # A list freed twice is handed out twice: new lists and a collection
          # then meet the damage.
          "len([[i] for i in range(100000)])", "__import__('gc').collect() >= 0"], FIG2=FIG2)
-    assert "obstacles.0.1.0: unknown key (one of: center, radius)" in lines[0], lines[0]
+    assert "obstacles.0.1.0: unknown key (one of: center, radius, velocity)" in lines[0], lines[0]
     assert lines[1:] == ["ok: 0", "ok: 100000", "ok: True"]
 
 

@@ -153,11 +153,6 @@ TEST_F(MovingObstacle, WhatCannotEvaluateInTimeRefusesTheMovingObstacle) {
       {"filter '" + kExample + "' --states '" + states + "' -o f.csv",
        "moving_obstacle.yaml:12:51: obstacles.0.velocity: the filter command"},
       {"validate '" + kExample +
-           "' --set filter.type=ho-mr-cbf --set filter.epsilon=0.1 --set "
-           "filter.lipschitz.mode=analytic",
-       "--set:1:23: filter.lipschitz.mode: analytic Lipschitz constants are derived for a static "
-       "circle"},
-      {"validate '" + kExample +
            "' --set sensing.error.type=worst_case --set sensing.error.magnitude=0.1",
        "--set:1:20: sensing.error.type: worst_case is defined for static barriers"},
   };
@@ -169,14 +164,19 @@ TEST_F(MovingObstacle, WhatCannotEvaluateInTimeRefusesTheMovingObstacle) {
   }
   EXPECT_FALSE(std::filesystem::exists(dir_ / "map"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "f.csv"));
-  // The robust filter with sampled constants does run, and stays clear.
-  const CliResult mr = run_cli("run '" + kExample +
-                                   "' -o mr --set filter.type=ho-mr-cbf --set filter.epsilon=0.1 "
-                                   "--set filter.lipschitz.mode=sampled",
-                               dir_);
-  ASSERT_EQ(mr.exit_code, 0) << mr.err;
-  const std::string summary = read_text(dir_ / "mr/summary.yaml");
-  EXPECT_NE(summary.find("collided: false"), std::string::npos) << summary;
+  // The robust filter runs with sampled and with analytic constants (the
+  // moving circle's, docs/math.md), and stays clear.
+  for (const char* mode : {"sampled", "analytic"}) {
+    const std::string out = std::string("mr-") + mode;
+    const CliResult mr = run_cli("run '" + kExample + "' -o " + out +
+                                     " --set filter.type=ho-mr-cbf --set filter.epsilon=0.1 "
+                                     "--set filter.lipschitz.mode=" +
+                                     mode,
+                                 dir_);
+    ASSERT_EQ(mr.exit_code, 0) << mr.err;
+    const std::string summary = read_text(dir_ / out / "summary.yaml");
+    EXPECT_NE(summary.find("collided: false"), std::string::npos) << mode << ": " << summary;
+  }
 }
 
 }  // namespace

@@ -121,7 +121,7 @@ class SystemFilterProblem final : public FilterProblem {
         return {lipschitz_.l_sum, lipschitz_.l_g};
       case robust::LipschitzMode::kAnalytic:
         if (analytic_ok_[static_cast<size_t>(i)]) {
-          return robust::analytic_bounds<Sys>(c.barrier(), c.class_k(), x_hat, eps);
+          return robust::analytic_bounds<Sys>(c.barrier(), c.class_k(), x_hat, eps, time_);
         }
         [[fallthrough]];  // validate_filter refuses this; sampled is the safe default
       case robust::LipschitzMode::kSampled:
@@ -145,7 +145,7 @@ class SystemFilterProblem final : public FilterProblem {
         return robust::LipschitzInEps{lipschitz_.l_sum, 0.0, 0.0, lipschitz_.l_g};
       case robust::LipschitzMode::kAnalytic:
         if (analytic_ok_[static_cast<size_t>(i)]) {
-          return robust::analytic_bounds_in_eps<Sys>(c.barrier(), c.class_k(), x_hat);
+          return robust::analytic_bounds_in_eps<Sys>(c.barrier(), c.class_k(), x_hat, time_);
         }
         [[fallthrough]];  // as in lipschitz_fixed: sampled
       case robust::LipschitzMode::kSampled:
@@ -160,7 +160,7 @@ class SystemFilterProblem final : public FilterProblem {
     const StateFixed xs = x_hat;
     if (analytic_ok_[static_cast<size_t>(i)] &&
         lipschitz_.mode == robust::LipschitzMode::kAnalytic) {
-      return robust::analytic_psi_bounds<Sys>(c.barrier(), c.class_k(), xs, eps);
+      return robust::analytic_psi_bounds<Sys>(c.barrier(), c.class_k(), xs, eps, time_);
     }
     if (!samples_) return {};
     return robust::sampled_psi_lipschitz(c, xs, eps, error_components_, *samples_,

@@ -43,12 +43,6 @@ std::string analytic_unavailable(const barrier::AnyBarrier& b, barrier::ClassKTy
       return std::string("analytic Lipschitz constants are derived for circles only with ") +
              Sys::kType + ", and this barrier is a " + b.type();
     }
-    if (b.time_varying()) {
-      // The derivation (docs/math.md) is for a static centre: with a moving
-      // one the terms carry the relative velocity instead of the robot's.
-      return "analytic Lipschitz constants are derived for a static circle, and this obstacle "
-             "has a velocity";
-    }
     if (!detail::same_components(components, {Sys::kPositionX, Sys::kPositionY})) {
       return "analytic Lipschitz constants are derived for a position-only error, and "
              "filter.error_components is not the position";
@@ -73,20 +67,36 @@ std::string analytic_unavailable(const barrier::AnyBarrier& b, barrier::ClassKTy
 }
 
 /// L_sum and L_g over the eps-ball around x_hat as functions of eps (the pair
-/// must be available).
+/// must be available), at time t. A moving circle (docs/math.md,
+/// "Time-varying barriers"): its centre at t, and the velocity relative to
+/// it where the static formulas have the robot's; a static one takes the
+/// static formulas as they were (the same doubles).
 template <class Sys>
 LipschitzInEps analytic_bounds_in_eps(const barrier::AnyBarrier& b, const barrier::ClassK& k,
-                                      const typename Sys::template StateT<double>& x_hat) {
+                                      const typename Sys::template StateT<double>& x_hat,
+                                      double t = 0.0) {
   if constexpr (std::is_same_v<Sys, model::Unicycle>) {
     const auto* c = b.get_if<barrier::CircleBarrier>();
+    if (c->time_varying()) {
+      return analytic_unicycle_moving_circle_in_eps(x_hat, c->center_at(t), c->velocity,
+                                                    k.penalty(1), k.penalty(2));
+    }
     return analytic_unicycle_circle_in_eps(x_hat, c->center, k.penalty(1), k.penalty(2));
   } else if constexpr (std::is_same_v<Sys, model::DoubleIntegrator>) {
     const auto* c = b.get_if<barrier::CircleBarrier>();
+    if (c->time_varying()) {
+      // Galilean: the static circle at c(t) seen with the relative velocity
+      Eigen::Vector4d relative = x_hat;
+      relative.tail<2>() -= c->velocity;
+      return analytic_double_integrator_circle_in_eps(relative, c->center_at(t), k.penalty(1),
+                                                      k.penalty(2));
+    }
     return analytic_double_integrator_circle_in_eps(x_hat, c->center, k.penalty(1), k.penalty(2));
   } else if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
+    (void)t;
     return analytic_acc_headway_gap_in_eps(k.penalty(1));
   } else {
-    (void)b, (void)k, (void)x_hat;
+    (void)b, (void)k, (void)x_hat, (void)t;
     return {};
   }
 }
@@ -94,30 +104,38 @@ LipschitzInEps analytic_bounds_in_eps(const barrier::AnyBarrier& b, const barrie
 /// L_sum and L_g over the eps-ball around x_hat (the pair must be available).
 template <class Sys>
 LipschitzBounds analytic_bounds(const barrier::AnyBarrier& b, const barrier::ClassK& k,
-                                const typename Sys::template StateT<double>& x_hat, double eps) {
-  return analytic_bounds_in_eps<Sys>(b, k, x_hat).at(eps);
+                                const typename Sys::template StateT<double>& x_hat, double eps,
+                                double t = 0.0) {
+  return analytic_bounds_in_eps<Sys>(b, k, x_hat, t).at(eps);
 }
 
-/// Lipschitz constants of psi_0..psi_{m-1} over the eps-ball (same pairs).
+/// Lipschitz constants of psi_0..psi_{m-1} over the eps-ball (same pairs), at time t.
 template <class Sys>
 std::array<double, barrier::kMaxRelativeDegree> analytic_psi_bounds(
     const barrier::AnyBarrier& b, const barrier::ClassK& k,
-    const typename Sys::template StateT<double>& x_hat, double eps) {
+    const typename Sys::template StateT<double>& x_hat, double eps, double t = 0.0) {
   std::array<double, barrier::kMaxRelativeDegree> out{};
   if constexpr (std::is_same_v<Sys, model::Unicycle>) {
     const auto* c = b.get_if<barrier::CircleBarrier>();
-    const auto a = analytic_unicycle_circle_psi(x_hat, c->center, k.penalty(1), eps);
+    const auto a = c->time_varying()
+                       ? analytic_unicycle_moving_circle_psi(x_hat, c->center_at(t), c->velocity,
+                                                             k.penalty(1), eps)
+                       : analytic_unicycle_circle_psi(x_hat, c->center, k.penalty(1), eps);
     out[0] = a[0];
     out[1] = a[1];
   } else if constexpr (std::is_same_v<Sys, model::DoubleIntegrator>) {
     const auto* c = b.get_if<barrier::CircleBarrier>();
-    const auto a = analytic_double_integrator_circle_psi(x_hat, c->center, k.penalty(1), eps);
+    Eigen::Vector4d relative = x_hat;
+    if (c->time_varying()) relative.tail<2>() -= c->velocity;
+    const auto a =
+        analytic_double_integrator_circle_psi(relative, c->center_at(t), k.penalty(1), eps);
     out[0] = a[0];
     out[1] = a[1];
   } else if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
+    (void)t;
     out[0] = 1.0;  // dh/dz = 1
   } else {
-    (void)b, (void)k, (void)x_hat, (void)eps;
+    (void)b, (void)k, (void)x_hat, (void)eps, (void)t;
   }
   return out;
 }

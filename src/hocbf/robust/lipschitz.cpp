@@ -26,6 +26,33 @@ LipschitzInEps analytic_unicycle_circle_in_eps(const State& x_hat, const Vec2& c
   return out;
 }
 
+LipschitzInEps analytic_unicycle_moving_circle_in_eps(const State& x_hat, const Vec2& center,
+                                                      const Vec2& obstacle_velocity, double p1,
+                                                      double p2) {
+  const double v = x_hat(2);
+  const Vec2 n(std::cos(x_hat(3)), std::sin(x_hat(3)));
+  const Vec2 q = v * n - obstacle_velocity;  // the velocity relative to the obstacle
+  const Vec2 d_hat = x_hat.head<2>() - center;
+  LipschitzInEps out;
+  // Lf~^2 h = 2 |q|^2: no position. Lf~(alpha_1 o h) = 2 p1 d.q: gradient 2 p1 q.
+  out.fixed = 2.0 * p1 * q.norm();
+  // alpha_2 o psi_1 = p2 (2 d.q + p1 (|d|^2 - D^2)): gradient p2 (2 q + 2 p1 d).
+  out.grown = p2 * (2.0 * q + 2.0 * p1 * d_hat).norm();
+  out.slope = 2.0 * p1 * p2;
+  out.l_g = 2.0 * std::max(1.0, std::abs(v));  // Lg Lf~ h = Lg Lf h: w drops out
+  return out;
+}
+
+std::array<double, 2> analytic_unicycle_moving_circle_psi(const State& x_hat, const Vec2& center,
+                                                          const Vec2& obstacle_velocity, double p1,
+                                                          double eps) {
+  const double v = x_hat(2);
+  const Vec2 n(std::cos(x_hat(3)), std::sin(x_hat(3)));
+  const Vec2 q = v * n - obstacle_velocity;
+  const Vec2 d_hat = x_hat.head<2>() - center;
+  return {2.0 * (d_hat.norm() + eps), (2.0 * q + 2.0 * p1 * d_hat).norm() + 2.0 * p1 * eps};
+}
+
 LipschitzBounds analytic_unicycle_circle(const State& x_hat, const Vec2& center, double p1,
                                          double p2, double eps) {
   return analytic_unicycle_circle_in_eps(x_hat, center, p1, p2).at(eps);

@@ -46,6 +46,16 @@ LipschitzInEps analytic_unicycle_circle_in_eps(const State& x_hat, const Vec2& c
 
 /// Lipschitz constants of psi_0 = h and psi_1 over the same ball (for the
 /// start check): L[h] = 2 (||d_hat|| + eps), L[psi_1] = ||2 v n + 2 p1 d_hat|| + 2 p1 eps.
+/// The unicycle and a circle moving at OBSTACLE_VELOCITY, its centre CENTER
+/// at the time of the solve: the static formulas with the robot's velocity
+/// v n replaced by the relative velocity q = v n - w (docs/math.md,
+/// "Time-varying barriers"); L_g does not change (Lg Lf h has no w).
+LipschitzInEps analytic_unicycle_moving_circle_in_eps(const State& x_hat, const Vec2& center,
+                                                      const Vec2& obstacle_velocity, double p1,
+                                                      double p2);
+std::array<double, 2> analytic_unicycle_moving_circle_psi(const State& x_hat, const Vec2& center,
+                                                          const Vec2& obstacle_velocity, double p1,
+                                                          double eps);
 std::array<double, 2> analytic_unicycle_circle_psi(const State& x_hat, const Vec2& center,
                                                    double p1, double eps);
 

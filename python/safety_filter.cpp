@@ -13,6 +13,7 @@
 #include "array_arguments.hpp"
 #include "bindings.hpp"
 #include "constructed_only.hpp"
+#include "hocbf/errors.hpp"
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/systems/system_registry.hpp"
 #include "hocbf/worker_threads.hpp"
@@ -58,6 +59,13 @@ class PySafetyFilter {
  public:
   explicit PySafetyFilter(Scenario scenario) : scenario_(std::move(scenario)) {
     const config::Scenario& s = scenario_->loaded.scenario;
+    if (!s.moving_barrier_key.empty()) {
+      // x_hat has no time: a moving obstacle's h(x, t) cannot be evaluated
+      // (hocbf.run evaluates it at each step's time).
+      throw InputError(s.moving_barrier_location + ": " + s.moving_barrier_key +
+                       ": SafetyFilter filters states without a time, and this obstacle moves "
+                       "(obstacles without velocity for SafetyFilter)");
+    }
     n_ = s.system_model().state_dim();
     m_ = s.system_model().input_dim();
     barriers_ = s.filter.type == filter::FilterType::kNone

@@ -179,5 +179,36 @@ TEST_F(MovingObstacle, WhatCannotEvaluateInTimeRefusesTheMovingObstacle) {
   }
 }
 
+TEST_F(MovingObstacle, PythonRunsItAndRefusesTheTimelessSafetyFilter) {
+  // The module sits beside the binary's folder (build/bin -> build/python).
+  const auto module = std::filesystem::path(HOCBF_CLI).parent_path().parent_path() / "python";
+  if (!std::filesystem::exists(module) || std::system("/usr/bin/python3 -c 'import numpy' "
+                                                      ">/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "no Python module or numpy";
+  }
+  write_text(
+      dir_ / "p.py",
+      "import hocbf\n"
+      "s = hocbf.load_scenario('" +
+          kExample +
+          "')\n"
+          "r = hocbf.run(s)\n"
+          "print('collided', r['summary']['collided'] if 'summary' in r else r.get('collided'))\n"
+          "try:\n"
+          "    hocbf.SafetyFilter(s)\n"
+          "    print('built')\n"
+          "except hocbf.ScenarioError as e:\n"
+          "    print('refused', e)\n");
+  const std::string command = "cd '" + dir_.string() + "' && PYTHONPATH='" + module.string() +
+                              "' /usr/bin/python3 p.py > p.out 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(dir_ / "p.out");
+  const std::string out = read_text(dir_ / "p.out");
+  EXPECT_NE(out.find("collided False"), std::string::npos) << out;
+  EXPECT_NE(out.find("refused "), std::string::npos) << out;
+  EXPECT_NE(out.find("moving_obstacle.yaml:12:51: obstacles.0.velocity: SafetyFilter"),
+            std::string::npos)
+      << out;
+}
+
 }  // namespace
 }  // namespace hocbf::testing

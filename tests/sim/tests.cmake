@@ -10,3 +10,6 @@ hocbf_add_test(test_streaming_alloc sim/test_streaming_allocation.cpp)
 # Its own program: moving obstacles end to end through hocbf-sim (issue 23).
 hocbf_add_test(test_moving_obstacle sim/test_moving_obstacle.cpp)
 add_dependencies(test_moving_obstacle hocbf-sim)
+if(TARGET hocbf_python)
+  add_dependencies(test_moving_obstacle hocbf_python)
+endif()

@@ -180,6 +180,11 @@ TEST_F(MovingObstacle, WhatCannotEvaluateInTimeRefusesTheMovingObstacle) {
 }
 
 TEST_F(MovingObstacle, PythonRunsItAndRefusesTheTimelessSafetyFilter) {
+#ifdef HOCBF_UNDER_SANITIZER
+  // The instrumented module needs the sanitizer runtime preloaded into the
+  // interpreter, which the python.* tests arrange; this one is for the normal build.
+  GTEST_SKIP() << "the sanitized module runs in the python.* tests only";
+#endif
   // The module sits beside the binary's folder (build/bin -> build/python).
   const auto module = std::filesystem::path(HOCBF_CLI).parent_path().parent_path() / "python";
   if (!std::filesystem::exists(module) || std::system("/usr/bin/python3 -c 'import numpy' "

@@ -9,3 +9,9 @@ hocbf_add_test(test_closed_loop_alloc sim/test_closed_loop_allocation.cpp)
 hocbf_add_test(test_streaming_alloc sim/test_streaming_allocation.cpp)
 # Scenarios from text (sim::load_scenario_text).
 hocbf_add_test(test_scenario_loading sim/test_scenario_loading.cpp)
+# Its own program: moving obstacles end to end through hocbf-sim (issue 23).
+hocbf_add_test(test_moving_obstacle sim/test_moving_obstacle.cpp)
+add_dependencies(test_moving_obstacle hocbf-sim)
+if(TARGET hocbf_python)
+  add_dependencies(test_moving_obstacle hocbf_python)
+endif()

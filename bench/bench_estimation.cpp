@@ -11,9 +11,11 @@
 //   build/bin/bench_estimation --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
+#include "hocbf/sensing/chi_squared.hpp"
 #include "hocbf/sensing/estimation_pipeline.hpp"
 #include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
@@ -57,6 +59,52 @@ void estimator_step(benchmark::State& state, const char* file,
 }
 
 const char* kEstimation = "configs/examples/estimation_ekf.yaml";
+
+// The detector's threshold chi2_m(1 - rate) as the pipeline computes it
+// (chi_squared_quantile(1 - rate, m)), timed, and its relative error against
+// an independent reference: for an even m the upper tail has the closed form
+// Q(m/2, y) = e^-y sum_{k < m/2} y^k / k!, whose root y (x = 2y) Newton's
+// method finds in long double from the rate itself (not from 1 - rate, whose
+// rounding is part of what is measured). docs/estimation.md quotes the
+// counter rel_error.
+long double chi_squared_upper_quantile_even(int dof, long double rate) {
+  const int a = dof / 2;
+  long double y = static_cast<long double>(dof);
+  for (int i = 0; i < 200; ++i) {
+    long double term = 1.0L, sum = 1.0L, last = 1.0L;  // last: y^(a-1) / (a-1)!
+    for (int k = 1; k < a; ++k) {
+      term *= y / k;
+      sum += term;
+    }
+    last = term;
+    // f(y) = ln S(y) - y - ln rate, f'(y) = -last / S
+    const long double f = std::log(sum) - y - std::log(rate);
+    const long double step = f / (-last / sum);
+    y -= step;
+    if (std::fabs(step) <= 1e-18L * y) break;
+  }
+  return 2.0L * y;
+}
+
+void chi_squared_threshold(benchmark::State& state) {
+  const int dof = static_cast<int>(state.range(0));
+  const double rate = std::pow(10.0, -static_cast<double>(state.range(1)));
+  double threshold = 0.0;
+  for (auto _ : state) {
+    threshold = hocbf::sensing::chi_squared_quantile(1.0 - rate, dof);
+    benchmark::DoNotOptimize(threshold);
+  }
+  const long double reference =
+      chi_squared_upper_quantile_even(dof, static_cast<long double>(rate));
+  state.counters["threshold"] = threshold;
+  state.counters["rel_error"] =
+      static_cast<double>(std::fabs(static_cast<long double>(threshold) - reference) / reference);
+}
+// dof 2 and 4 (the shipped measurements' sizes), rates 1e-2, 1e-3, 1e-6, 1e-9
+BENCHMARK(chi_squared_threshold)
+    ->ArgsProduct({{2, 4}, {2, 3, 6, 9}})
+    ->ArgNames({"dof", "rate_exp"})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -19,6 +19,7 @@
 #include "hocbf/config/scenario.hpp"
 #include "hocbf/control/goal_approach.hpp"
 #include "hocbf/control/mpc_controller.hpp"
+#include "hocbf/control/mpc_problem.hpp"
 #include "hocbf/control/rk4.hpp"
 #include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
@@ -169,6 +170,35 @@ BENCHMARK_CAPTURE(BM_MpcWarmSolve, lbfgs, "LD_LBFGS")
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond)
     ->Iterations(4 * kRunSteps);
+
+// One evaluation of the MPC's cost, with its adjoint gradient (the call an
+// NLopt algorithm makes per iteration) or without it, on the unicycle of
+// Fig. 2 at horizon N (the default step 0.1 s): from the paper's start, along
+// a plan that turns and slows, so that every cost term is active. docs/mpc.md
+// ("Gradient") quotes it.
+void BM_MpcEvaluate(benchmark::State& state, bool with_gradient) {
+  const hocbf::config::Scenario scenario = paper_scenario();
+  const hocbf::control::MpcCostParameters parameters = hocbf::control::detail::cost_parameters(
+      scenario.controller, hocbf::control::kDefaultApproachDistance);
+  const int horizon = static_cast<int>(state.range(0));
+  hocbf::control::MpcProblem problem(horizon, scenario.controller.step, parameters);
+  const State x0 = scenario.initial_state;
+  problem.set_initial_state(x0);
+  problem.set_previous_input(Input(0.1, -0.05));
+  std::vector<double> plan(static_cast<std::size_t>(problem.num_variables()));
+  for (int k = 0; k < horizon; ++k) {
+    plan[2 * static_cast<std::size_t>(k)] = 0.5 - 0.05 * k;               // a
+    plan[2 * static_cast<std::size_t>(k) + 1] = 0.3 * std::sin(0.3 * k);  // omega
+  }
+  std::vector<double> gradient(plan.size());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        problem.evaluate(plan.data(), with_gradient ? gradient.data() : nullptr));
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK_CAPTURE(BM_MpcEvaluate, cost_and_gradient, true)->Arg(20)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_MpcEvaluate, cost_only, false)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 // Every shipped system: the MPC solves of a whole run of scenario FILE
 // (relative to the source tree) with ALGORITHM, the MPC as its controller.

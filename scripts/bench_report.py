@@ -1,0 +1,640 @@
+#!/usr/bin/env python3
+"""The performance report of docs/performance.md, docs/mpc.md and
+docs/estimation.md: runs the Google Benchmark programs and a few commands,
+and prints every table the docs quote, each with a header that says when,
+at which commit, on which machine and at which load it was measured.
+
+  bench_report.py run BUILD_DIR [-o OUT.md] [--raw DIR] [--update-docs]
+      run the benchmarks of BUILD_DIR/bin (configured with
+      -DHOCBF_BUILD_BENCH=ON) and print the report (to OUT.md with -o);
+      --update-docs also rewrites the marked blocks of the docs in place.
+      scripts/bench.sh --report is the way to call it (it builds first).
+  bench_report.py render RAW [-o OUT.md] [--update-docs]
+      print the report again from the --raw folder of an earlier run.
+  bench_report.py update REPORT.md
+      rewrite the docs' marked blocks from a report printed earlier.
+  bench_report.py check
+      run nothing: check that every marked block of the docs is one this
+      script prints, that it carries the header, and that no table of
+      timings is left outside a marked block (ctest bench_report.docs).
+
+A marked block in a doc is
+
+  <!-- bench-report: NAME -->
+  ...what the report printed for NAME...
+  <!-- /bench-report -->
+
+Times are absolute: they are this machine's at the load of the header, and
+move with it. A ratio is computed from two benchmarks of the same run (with
+repetitions: the median of the per-repetition ratios), and moves much less.
+Needs only the Python standard library.
+"""
+import argparse
+import datetime
+import json
+import math
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DOCS = ["README.md"] + sorted(
+    os.path.join("docs", f) for f in os.listdir(os.path.join(ROOT, "docs")) if f.endswith(".md"))
+BEGIN = re.compile(r"^<!-- bench-report: ([a-z0-9-]+) -->$")
+END = "<!-- /bench-report -->"
+HEADER_PREFIX = "Measured by `scripts/bench.sh --report`"
+HEADER = re.compile(
+    r"^_Measured by `scripts/bench\.sh --report` on \d{4}-\d\d-\d\d \d\d:\d\d UTC "
+    r"\(commit `[0-9a-f]{7,}`(, modified tree)?\), \d+ cores? \([^)]*\), "
+    r"load average [0-9.]+ before, [0-9.]+ after[^_]*_$")
+
+# What each benchmark program runs. Repetitions are interleaved at random
+# (--benchmark_enable_random_interleaving), so that a change in the load
+# falls on both sides of a ratio; --benchmark_min_time keeps the run short.
+RUNS = [
+    ("bench_loop", ["--benchmark_repetitions=3", "--benchmark_enable_random_interleaving=true",
+                    "--benchmark_min_time=0.3"]),
+    ("bench_mpc", ["--benchmark_filter=BM_MpcWarmSolve"]),
+    ("bench_mpc", ["--benchmark_filter=in_the_loop|BM_MpcEvaluate", "--benchmark_repetitions=3",
+                   "--benchmark_enable_random_interleaving=true"]),
+    ("bench_filter", ["--benchmark_repetitions=3", "--benchmark_enable_random_interleaving=true",
+                      "--benchmark_min_time=0.3"]),
+    ("bench_bound_map", ["--benchmark_repetitions=3",
+                         "--benchmark_enable_random_interleaving=true",
+                         "--benchmark_min_time=0.3"]),
+    ("bench_estimation", ["--benchmark_repetitions=3",
+                          "--benchmark_enable_random_interleaving=true",
+                          "--benchmark_min_time=0.3"]),
+]
+
+
+def loadavg():
+    with open("/proc/loadavg") as f:
+        return float(f.read().split()[0])
+
+
+def git(*args):
+    return subprocess.run(["git", "-C", ROOT, *args], capture_output=True, text=True,
+                          check=False).stdout.strip()
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return "unknown CPU"
+
+
+# ---------------------------------------------------------------- results
+
+
+class Results:
+    """Google Benchmark JSON of every program, looked up by run name."""
+
+    def __init__(self):
+        self.runs = {}  # run_name -> list of iteration entries (one per repetition)
+
+    def add(self, data):
+        for b in data.get("benchmarks", []):
+            if b.get("run_type", "iteration") != "iteration" or b.get("error_occurred"):
+                continue
+            self.runs.setdefault(b["run_name"], []).append(b)
+
+    def find(self, pattern):
+        """The repetitions of the one run whose name matches pattern (re.fullmatch)."""
+        names = [n for n in self.runs if re.fullmatch(pattern, n)]
+        if len(names) != 1:
+            raise KeyError(f"bench_report: {len(names)} benchmarks match '{pattern}': {names}")
+        return self.runs[names[0]]
+
+    def has(self, pattern):
+        return any(re.fullmatch(pattern, n) for n in self.runs)
+
+    def value(self, pattern, key):
+        """The median over the repetitions of key (real_time, cpu_time in us, or a counter)."""
+        return statistics.median(_get(b, key) for b in self.find(pattern))
+
+    def ratio(self, num, den, key="real_time", key_den=None):
+        """The median over repetitions of num's key / den's key, repetition by repetition."""
+        a = sorted(self.find(num), key=lambda b: b.get("repetition_index", 0))
+        b = sorted(self.find(den), key=lambda b: b.get("repetition_index", 0))
+        return statistics.median(_get(x, key) / _get(y, key_den or key) for x, y in zip(a, b))
+
+    def repetitions(self, pattern):
+        return len(self.find(pattern))
+
+
+def _get(b, key):
+    if key in ("real_time", "cpu_time"):
+        scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}[b.get("time_unit", "ns")]
+        return b[key] * scale
+    return b[key]
+
+
+def fmt(v, digits=3):
+    """A time or a count to `digits` significant digits, without an exponent."""
+    if v == 0:
+        return "0"
+    decimals = max(0, digits - 1 - math.floor(math.log10(abs(v))))
+    return f"{v:.{decimals}f}"
+
+
+def x(v):
+    return f"{v:.1f}x" if v >= 10 else f"{v:.2f}x"
+
+
+def pct(v):
+    return f"{100 * v:.0f} %" if v >= 0.1 else f"{100 * v:.1f} %" if v >= 0.001 else f"{100 * v:.3f} %"
+
+
+def table(head, rows):
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+# ---------------------------------------------------------------- blocks
+
+
+def block_loop_step(r):
+    fig2, slsqp = "BM_ClosedLoopStepFig2", "BM_ClosedLoopStepFig2Slsqp"
+    rows = []
+    for name, label in [(fig2, "box_ddp (the default)"), (slsqp, "LD_SLSQP")]:
+        t = r.value(name, "real_time")
+        parts = [r.value(name, k) for k in ("mpc_us", "cvode_us", "filter_us", "sensing_us")]
+        rows.append([f"`{name}`, {label}", fmt(t), fmt(r.value(name, "cpu_time"))] +
+                    [f"{fmt(p)} ({pct(p / t)})" for p in parts])
+    text = table(["benchmark (one warm closed-loop step of Fig. 2)", "wall (us)", "CPU (us)",
+                  "MPC (us, share)", "CVODE", "filter", "sensing + estimate"], rows)
+    text += (f"\n\nRatio LD_SLSQP / box_ddp, one step: **{x(r.ratio(slsqp, fig2))}** wall, "
+             f"{x(r.ratio(slsqp, fig2, 'cpu_time'))} CPU. "
+             f"A Fig. 2 run (240 steps) is about {fmt(240 * r.value(fig2, 'real_time') / 1e3)} ms "
+             "of steps with box_ddp.\n\n")
+    rows = []
+    for name, what in [("BM_AdvanceOnePeriod", "CVODE `advance()` over one 0.05 s period"),
+                       ("BM_AdvanceOnePeriodWithRoot",
+                        "the same, through the obstacle's closest point (a root return)")]:
+        extra = f"{r.value(name, 'cvode_steps'):.0f} CVODE steps" if name == "BM_AdvanceOnePeriod" else ""
+        rows.append([f"`{name}`", what, fmt(r.value(name, "real_time")), extra])
+    text += table(["benchmark", "one iteration", "wall (us)", ""], rows)
+    return text, "bench_loop"
+
+
+DDP20 = r"BM_MpcWarmSolve/box_ddp/20/iterations:\d+/manual_time"
+
+
+def block_mpc_horizon(r):
+    rows = []
+    algos = [("box_ddp", "box_ddp"), ("slsqp", "LD_SLSQP"), ("lbfgs", "LD_LBFGS")]
+    for key, label in algos:
+        for n in (10, 20, 40, 80):
+            name = f"BM_MpcWarmSolve/{key}/{n}/iterations:\\d+/manual_time"
+            sweeps = f"{r.value(name, 'ddp_iterations_per_solve'):.2f}" if key == "box_ddp" else ""
+            rows.append([f"**{label}**" if key == "box_ddp" else label, n,
+                         fmt(r.value(name, "median_us")), fmt(r.value(name, "p99_us")),
+                         fmt(r.value(name, "median_cpu_us")), fmt(r.value(name, "p99_cpu_us")),
+                         sweeps,
+                         f"{r.value(name, 'evals_per_solve'):.2f} ({r.value(name, 'max_evals'):.0f})",
+                         f"{r.value(name, 'fallback_fraction'):.3f}"])
+    text = table(["algorithm", "N", "median wall (us)", "p99 wall (us)", "median CPU (us)",
+                  "p99 CPU (us)", "sweeps / solve", "evals / solve (max)", "fallback share"], rows)
+    rows = []
+    for n in (10, 20, 40, 80):
+        d = f"BM_MpcWarmSolve/box_ddp/{n}/iterations:\\d+/manual_time"
+        s = f"BM_MpcWarmSolve/slsqp/{n}/iterations:\\d+/manual_time"
+        l = f"BM_MpcWarmSolve/lbfgs/{n}/iterations:\\d+/manual_time"
+        rows.append([n, x(r.ratio(s, d, "median_us")), x(r.ratio(s, d, "p99_us")),
+                     x(r.ratio(l, d, "median_us")), x(r.ratio(l, d, "p99_us"))])
+    text += "\n\nRatios to box_ddp, same run:\n\n" + table(
+        ["N", "LD_SLSQP / box_ddp median", "p99", "LD_LBFGS / box_ddp median", "p99"], rows)
+    overhead = r.value(DDP20, "cpu_clock_overhead_us")
+    text += ("\n\n(CPU times net of the thread-CPU clock's own cost, `cpu_clock_overhead_us` "
+             f"{overhead:.2f} us.)")
+    return text, "bench_mpc --benchmark_filter=BM_MpcWarmSolve"
+
+
+SYSTEMS = [("fig2_unicycle", "Fig. 2 (unicycle)"), ("double_integrator", "double integrator"),
+           ("double_integrator_bias", "double integrator, bias"), ("dubins_car", "Dubins car"),
+           ("dubins_car_bias", "Dubins car, bias"), ("acc", "ACC"), ("acc_gap_bias", "ACC, gap bias")]
+
+
+def block_mpc_systems(r):
+    rows = []
+    for key, label in SYSTEMS:
+        d = f"in_the_loop/{key}_box_ddp/iterations:\\d+/manual_time"
+        s = f"in_the_loop/{key}_slsqp/iterations:\\d+/manual_time"
+        rows.append([label,
+                     f"{fmt(r.value(d, 'median_us'))} / {fmt(r.value(d, 'p99_us'))}",
+                     f"{fmt(r.value(s, 'median_us'))} / {fmt(r.value(s, 'p99_us'))}",
+                     f"**{x(r.ratio(s, d, 'median_us'))}** / {x(r.ratio(s, d, 'p99_us'))}",
+                     f"{x(r.ratio(s, d, 'median_cpu_us'))} / {x(r.ratio(s, d, 'p99_cpu_us'))}",
+                     f"{r.value(d, 'evals_per_solve'):.2f}"])
+    reps = r.repetitions(f"in_the_loop/{SYSTEMS[0][0]}_box_ddp/iterations:\\d+/manual_time")
+    text = table(["scenario", "box_ddp median / p99 (us, wall)", "LD_SLSQP median / p99 (us, wall)",
+                  "ratio median / p99 (wall)", "ratio median / p99 (thread CPU)",
+                  "box_ddp rollouts / solve"], rows)
+    text += f"\n\n({reps} repetitions of 2000 solves each; a time is the median over the " \
+            "repetitions, a ratio the median of the per-repetition ratios.)"
+    return text, "bench_mpc --benchmark_filter=in_the_loop"
+
+
+def block_mpc_evaluate(r):
+    g = "BM_MpcEvaluate/cost_and_gradient/20"
+    c = "BM_MpcEvaluate/cost_only/20"
+    text = table(["benchmark (unicycle, N = 20)", "wall (us)", "CPU (us)"],
+                 [["`BM_MpcEvaluate/cost_and_gradient` (cost and adjoint gradient)",
+                   fmt(r.value(g, "real_time")), fmt(r.value(g, "cpu_time"))],
+                  ["`BM_MpcEvaluate/cost_only`", fmt(r.value(c, "real_time")),
+                   fmt(r.value(c, "cpu_time"))]])
+    text += f"\n\nRatio cost and gradient / cost only: {x(r.ratio(g, c))}."
+    return text, "bench_mpc --benchmark_filter=BM_MpcEvaluate"
+
+
+FILTERS = [("BM_FilterHocbf", "HOCBF, 4096 estimates near the obstacle"),
+           ("BM_FilterHocbfActive", "HOCBF, only where SLSQP runs and a solution exists"),
+           ("BM_FilterHoMrCbf", "HO-MR-CBF (eps = 1), 4096 estimates"),
+           ("BM_FilterHoMrCbfActive", "HO-MR-CBF, active and feasible only"),
+           ("BM_FilterHoMrCbfSmallEps", "HO-MR-CBF, small eps"),
+           ("BM_CascadeOneInput", "the one-input cascade (ACC's force), closed forms")]
+
+
+def block_filter(r):
+    rows = []
+    for name, what in FILTERS:
+        cells = [f"`{name}`", what, fmt(r.value(name, "real_time")),
+                 f"{fmt(r.value(name, 'median_us'))} / {fmt(r.value(name, 'p99_us'))}"]
+        exact = name + "Exact"
+        if r.has(exact):
+            cells += [f"{fmt(r.value(exact, 'median_us'))} / {fmt(r.value(exact, 'p99_us'))}",
+                      f"**{x(r.ratio(name, exact, 'median_us'))}** / {x(r.ratio(name, exact, 'p99_us'))}"]
+        else:
+            cells += ["", ""]
+        if "slsqp_frac" in r.find(name)[0]:
+            cells.append(f"{pct(r.value(name, 'slsqp_frac'))}")
+        else:
+            cells.append("")
+        rows.append(cells)
+    return table(["benchmark", "estimates", "SLSQP mean (us)", "SLSQP median / p99 (us)",
+                  "`solver: exact` median / p99 (us)", "ratio SLSQP / exact, median / p99",
+                  "solves needing SLSQP"], rows), "bench_filter"
+
+
+def block_bound_map(r):
+    rows = []
+    for name, what in [("BM_BoundMapCell", "one cell: `eps_prop2` + `eps_feasible` (Brent, terms cached)"),
+                       ("BM_BoundMapCellBisection", "the same by bisection"),
+                       ("BM_EpsFeasible", "`eps_feasible` alone"),
+                       ("BM_EpsFeasibleBisection", "`eps_feasible` by bisection"),
+                       ("BM_EpsProp2", "`eps_prop2` alone")]:
+        rows.append([f"`{name}`", what, fmt(r.value(name, "real_time")),
+                     f"{fmt(r.value(name, 'median_us'))} / {fmt(r.value(name, 'p99_us'))}"])
+    text = table(["benchmark", "one iteration", "mean (us)", "median / p99 (us)"], rows)
+    text += ("\n\nRatio bisection / Brent, median: cell "
+             f"{x(r.ratio('BM_BoundMapCellBisection', 'BM_BoundMapCell', 'median_us'))}, `eps_feasible` "
+             f"{x(r.ratio('BM_EpsFeasibleBisection', 'BM_EpsFeasible', 'median_us'))}.")
+    return text, "bench_bound_map"
+
+
+PER_SYSTEM = [("unicycle", "mpc, ho-mr-cbf"), ("double_integrator", "mpc, hocbf"),
+              ("double_integrator_bias", "mpc, ho-mr-cbf"), ("dubins_car", "go_to_goal, hocbf"),
+              ("dubins_car_bias", "go_to_goal, ho-mr-cbf (sampled constants)"),
+              ("acc", "clf_qp, cbf"), ("acc_gap_bias", "clf_qp, mr-cbf")]
+
+
+def block_per_system(r):
+    rows = []
+    for key, what in PER_SYSTEM:
+        n = f"closed_loop_step/{key}"
+        rows.append([key, what, fmt(r.value(n, "real_time")), fmt(r.value(n, "cpu_time")),
+                     fmt(r.value(n, "mpc_us")), fmt(r.value(n, "filter_us")),
+                     fmt(r.value(n, "cvode_us"))])
+    text = table(["scenario", "controller, filter", "step wall (us)", "step CPU (us)",
+                  "controller (`mpc_us`)", "filter_us", "cvode_us"], rows)
+    rows = []
+    for key, what in PER_SYSTEM:
+        n = f"filter_solve/{key}"
+        rows.append([key, fmt(r.value(n, "real_time")), fmt(r.value(n, "median_us")),
+                     fmt(r.value(n, "p99_us")), f"{r.value(n, 'binding_frac'):.2f}"])
+    text += "\n\n`filter_solve/<scenario>`, one filter solve on the states of the scenario's own run:\n\n"
+    text += table(["scenario", "mean (us)", "median (us)", "p99 (us)", "binding share"], rows)
+    return text, "bench_loop --benchmark_filter='closed_loop_step|filter_solve'"
+
+
+ESTIMATORS = [("unicycle_position", "`estimation_ekf.yaml`, position (2)"),
+              ("unicycle_range_bearing", "`estimation_landmarks.yaml`, 2 landmarks (4), heading every 2nd step"),
+              ("double_integrator", "`estimation_double_integrator.yaml`, position (2)"),
+              ("dubins_car", "`estimation_dubins_car.yaml`, position, heading every 2nd step"),
+              ("acc", "`estimation_acc.yaml`, gap and speed (2)")]
+
+
+def block_estimation(r):
+    rows = [["`none_fig2`", "Fig. 2, `estimator.type: none`",
+             fmt(r.value("estimator_step/none_fig2", "real_time")), "", ""]]
+    for key, what in ESTIMATORS:
+        e, u = f"estimator_step/ekf_{key}", f"estimator_step/ukf_{key}"
+        rows.append([f"`ekf_{key}` / `ukf_{key}`", what, fmt(r.value(e, "real_time")),
+                     fmt(r.value(u, "real_time")), x(r.ratio(u, e))])
+    text = table(["benchmark (`estimator_step/...`)", "scenario, measured", "EKF (us)", "UKF (us)",
+                  "ratio UKF / EKF"], rows)
+    rows = []
+    base = "closed_loop_step/unicycle"
+    for name, what in [("BM_ClosedLoopStepFig2", "estimator none"),
+                       ("closed_loop_step/estimation_ekf", "EKF, eps from the covariance"),
+                       ("closed_loop_step/estimation_ukf", "UKF")]:
+        t = r.value(name, "real_time")
+        s = r.value(name, "sensing_us")
+        rows.append([f"`{name}`", what, fmt(t), fmt(r.value(name, "mpc_us")),
+                     fmt(r.value(name, "cvode_us")), fmt(r.value(name, "filter_us")),
+                     f"{fmt(s)} ({pct(s / t)})"])
+    text += "\n\nSide by side with the closed-loop step (`bench_loop`, `sensing_us` is the estimate's share):\n\n"
+    text += table(["benchmark", "estimator", "step (us)", "mpc_us", "cvode_us", "filter_us",
+                   "sensing_us (share)"], rows)
+    del base
+    return text, "bench_estimation, bench_loop"
+
+
+def block_chi_squared(r):
+    rows = []
+    for dof in (2, 4):
+        for e in (2, 3, 6, 9):
+            n = f"chi_squared_threshold/dof:{dof}/rate_exp:{e}"
+            rows.append([dof, f"1e-{e}", f"{r.value(n, 'threshold'):.12g}",
+                         f"{r.value(n, 'rel_error'):.2g}", fmt(r.value(n, "real_time"))])
+    return table(["dof", "false-alarm rate", "threshold chi2(1 - rate)",
+                  "relative error", "time (us)"], rows), "bench_estimation --benchmark_filter=chi_squared"
+
+
+def block_commands(c):
+    rows = [["`hocbf-sim run configs/paper/fig2_homrcbf.yaml -q` (240 steps), `wall_s` of summary.yaml",
+             ", ".join(f"{v * 1e3:.1f} ms" for v in c["run_wall_s"])],
+            ["the same, whole process (`/usr/bin/time`)",
+             ", ".join(f"{v * 1e3:.0f} ms" for v in c["run_process_s"])],
+            ["`hocbf-sim bound-map configs/paper/fig4a_bound_map.yaml -j 1` (201 x 201), the map's own time",
+             ", ".join(f"{v:.3f} s" for v in c["bound_map_s"])]]
+    for d, kb in c["rss_kb"]:
+        rows.append([f"peak resident memory of `run` Fig. 2, `simulation.duration={d}` "
+                     f"({int(round(d / 0.05))} steps)", f"{kb} kB"])
+    j1, j2 = c["sweep_j1_s"], c["sweep_j2_s"]
+    rows.append(["`hocbf-sim sweep configs/studies/throughput/fig2_40runs.yaml -q` (40 runs), -j 1",
+                 ", ".join(f"{v:.2f} s" for v in j1)])
+    rows.append(["the same, -j 2", ", ".join(f"{v:.2f} s" for v in j2)])
+    rows.append(["speed-up -j 2 against -j 1 (alternated, median of the pairs)",
+                 x(statistics.median(a / b for a, b in zip(j1, j2)))])
+    return table(["command", "measured"], rows), "hocbf-sim run, bound-map, sweep"
+
+
+BLOCKS = {
+    "loop-step": block_loop_step,
+    "mpc-horizon": block_mpc_horizon,
+    "mpc-systems": block_mpc_systems,
+    "mpc-evaluate": block_mpc_evaluate,
+    "filter": block_filter,
+    "bound-map": block_bound_map,
+    "per-system": block_per_system,
+    "estimation": block_estimation,
+    "chi-squared": block_chi_squared,
+    "commands": None,  # from the commands, not the benchmarks
+}
+
+
+# ---------------------------------------------------------------- running
+
+
+def run_program(build, program, extra, raw):
+    path = os.path.join(build, "bin", program)
+    out = os.path.join(raw, f"{program}.{len(os.listdir(raw))}.json")
+    cmd = [path, f"--benchmark_out={out}", "--benchmark_out_format=json", *extra]
+    print("bench_report: " + " ".join([program, *extra]), file=sys.stderr, flush=True)
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, cwd=ROOT)
+    with open(out) as f:
+        return json.load(f)
+
+
+def run_commands(build, tmp):
+    b = os.path.join(build, "bin", "hocbf-sim")
+    fig2 = os.path.join(ROOT, "configs", "paper", "fig2_homrcbf.yaml")
+    print("bench_report: hocbf-sim run / bound-map / sweep", file=sys.stderr, flush=True)
+    c = {"run_wall_s": [], "run_process_s": [], "bound_map_s": [], "rss_kb": [],
+         "sweep_j1_s": [], "sweep_j2_s": []}
+    for i in range(3):
+        o = os.path.join(tmp, f"run{i}")
+        t0 = time.perf_counter()
+        subprocess.run([b, "run", fig2, "-o", o, "-q"], check=True)
+        c["run_process_s"].append(time.perf_counter() - t0)
+        with open(os.path.join(o, "summary.yaml")) as f:
+            m = re.search(r"wall_s:\s*([0-9.eE+-]+)", f.read())
+        c["run_wall_s"].append(float(m.group(1)))
+    for i in range(3):
+        p = subprocess.run([b, "bound-map", os.path.join(ROOT, "configs/paper/fig4a_bound_map.yaml"),
+                            "-j", "1", "-o", os.path.join(tmp, f"map{i}")],
+                           check=True, capture_output=True, text=True)
+        m = re.search(r"cells in ([0-9.eE+-]+) s", p.stdout + p.stderr)
+        c["bound_map_s"].append(float(m.group(1)))
+    for d in (20, 2000):
+        p = subprocess.run(["/usr/bin/time", "-f", "%M", b, "run", fig2, "-q", "-o",
+                            os.path.join(tmp, f"mem{d}"), "--set", f"simulation.duration={d}"],
+                           check=True, capture_output=True, text=True)
+        c["rss_kb"].append((d, int(p.stderr.strip().splitlines()[-1])))
+    sweep = os.path.join(ROOT, "configs/studies/throughput/fig2_40runs.yaml")
+    for i in range(3):
+        for j in (1, 2):
+            t0 = time.perf_counter()
+            subprocess.run([b, "sweep", sweep, "-j", str(j), "-q", "-o",
+                            os.path.join(tmp, f"sweep{i}_{j}")], check=True)
+            c[f"sweep_j{j}_s"].append(time.perf_counter() - t0)
+    return c
+
+
+def header(meta, source):
+    dirty = ", modified tree" if meta["dirty"] else ""
+    return (f"_Measured by `scripts/bench.sh --report` on {meta['date']} UTC (commit "
+            f"`{meta['commit']}`{dirty}), {meta['nproc']} cores ({meta['cpu']}), load average "
+            f"{meta['load_before']:.2f} before, {meta['load_after']:.2f} after; "
+            f"`{source}`. Times are absolute (this machine at this load); ratios are "
+            "side by side in the same run._")
+
+
+def render(meta, results, commands):
+    parts = [f"# Performance report\n\n{meta['date']} UTC to {meta['date_end']} UTC "
+             f"({meta['duration_s']:.0f} s), commit `{meta['commit']}`"
+             f"{' (modified tree)' if meta['dirty'] else ''}, {meta['nproc']} cores, "
+             f"{meta['cpu']}, load average {meta['load_before']:.2f} before and "
+             f"{meta['load_after']:.2f} after (`/proc/loadavg`, 1 minute), {meta['build']}.\n"]
+    for name, fn in BLOCKS.items():
+        text, source = block_commands(commands) if fn is None else fn(results)
+        parts.append(f"## {name}\n\n<!-- bench-report: {name} -->\n{header(meta, source)}\n\n"
+                     f"{text}\n{END}\n")
+    return "\n".join(parts)
+
+
+def report_blocks(report_text):
+    blocks, name, lines = {}, None, []
+    for line in report_text.splitlines():
+        m = BEGIN.match(line)
+        if m:
+            name, lines = m.group(1), []
+        elif line == END and name:
+            blocks[name] = "\n".join(lines)
+            name = None
+        elif name:
+            lines.append(line)
+    return blocks
+
+
+def update_docs(report_text):
+    blocks = report_blocks(report_text)
+    for doc in DOCS:
+        path = os.path.join(ROOT, doc)
+        with open(path) as f:
+            lines = f.read().split("\n")
+        out, i, changed = [], 0, False
+        while i < len(lines):
+            m = BEGIN.match(lines[i])
+            out.append(lines[i])
+            i += 1
+            if not m:
+                continue
+            if m.group(1) not in blocks:
+                sys.exit(f"{doc}:{i}: bench-report block '{m.group(1)}' is not in the report")
+            while i < len(lines) and lines[i] != END:
+                i += 1
+            if i == len(lines):
+                sys.exit(f"{doc}: bench-report block '{m.group(1)}' has no {END}")
+            out.extend(blocks[m.group(1)].split("\n"))
+            changed = True
+        if changed:
+            with open(path, "w") as f:
+                f.write("\n".join(out))
+            print(f"bench_report: updated {doc}", file=sys.stderr)
+
+
+# A table whose header names a time or a speed: it must come from the report.
+TIMING_HEADER = re.compile(r"\(us\b|\bus\)|\(ms\b|\bms\)|\bwall\b|\bCPU\b|runs/s|speed-up|"
+                           r"median / p99|\bus / step\b|\bratio\b", re.IGNORECASE)
+
+
+def check_docs():
+    problems = []
+    seen = set()
+    for doc in DOCS:
+        with open(os.path.join(ROOT, doc)) as f:
+            lines = f.read().split("\n")
+        inside, start, fence = None, 0, False
+        for n, line in enumerate(lines, 1):
+            if line.startswith("```"):
+                fence = not fence
+            m = BEGIN.match(line)
+            if m:
+                if inside:
+                    problems.append(f"{doc}:{n}: block '{m.group(1)}' opens inside '{inside}'")
+                inside, start = m.group(1), n
+                if inside not in BLOCKS:
+                    problems.append(f"{doc}:{n}: unknown bench-report block '{inside}' "
+                                    f"(known: {', '.join(BLOCKS)})")
+                if n >= len(lines) or not HEADER.match(lines[n]):
+                    problems.append(f"{doc}:{n + 1}: block '{inside}' does not start with the "
+                                    f"report's header line ({HEADER_PREFIX} on DATE UTC ...)")
+                seen.add(inside)
+                continue
+            if line == END:
+                if not inside:
+                    problems.append(f"{doc}:{n}: {END} without an opening marker")
+                inside = None
+                continue
+            if (not inside and not fence and line.startswith("|") and n < len(lines)
+                    and re.match(r"^\|[-:| ]+\|$", lines[n]) and TIMING_HEADER.search(line)):
+                problems.append(f"{doc}:{n}: a table of timings outside a bench-report block: "
+                                f"{line[:80]}")
+        if inside:
+            problems.append(f"{doc}:{start}: block '{inside}' is never closed")
+    return problems, seen
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("build")
+    r.add_argument("-o", "--out")
+    r.add_argument("--raw", help="keep the programs' JSON here")
+    r.add_argument("--update-docs", action="store_true")
+    r.add_argument("--build-info", default="Release build")
+    rr = sub.add_parser("render")
+    rr.add_argument("raw", help="the --raw folder of an earlier run")
+    rr.add_argument("-o", "--out")
+    rr.add_argument("--update-docs", action="store_true")
+    u = sub.add_parser("update")
+    u.add_argument("report")
+    sub.add_parser("check")
+    args = ap.parse_args()
+
+    if args.cmd == "check":
+        problems, seen = check_docs()
+        for p in problems:
+            print(p, file=sys.stderr)
+        if problems:
+            return 1
+        print(f"bench_report: {len(seen)} kinds of marked blocks, every one with its header; "
+              "no timing table outside them")
+        return 0
+    if args.cmd == "render":
+        results = Results()
+        for name in sorted(os.listdir(args.raw)):
+            if name.startswith("bench_"):
+                with open(os.path.join(args.raw, name)) as f:
+                    results.add(json.load(f))
+        with open(os.path.join(args.raw, "meta.json")) as f:
+            saved = json.load(f)
+        emit(args, render(saved["meta"], results, saved["commands"]))
+        return 0
+    if args.cmd == "update":
+        with open(args.report) as f:
+            update_docs(f.read())
+        return 0
+
+    with tempfile.TemporaryDirectory(prefix="bench_report.") as tmp:
+        raw = args.raw or os.path.join(tmp, "raw")
+        os.makedirs(raw, exist_ok=True)
+        start = time.time()
+        meta = {
+            "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M"),
+            "commit": git("rev-parse", "--short", "HEAD") or "unknown",
+            "dirty": bool(git("status", "--porcelain", "--untracked-files=no")),
+            "nproc": os.cpu_count(), "cpu": cpu_model(), "load_before": loadavg(),
+            "build": args.build_info,
+        }
+        results = Results()
+        for program, extra in RUNS:
+            results.add(run_program(args.build, program, extra, raw))
+        commands = run_commands(args.build, tmp)
+        meta["load_after"] = loadavg()
+        meta["date_end"] = datetime.datetime.now(datetime.timezone.utc).strftime("%H:%M")
+        meta["duration_s"] = time.time() - start
+        with open(os.path.join(raw, "meta.json"), "w") as f:
+            json.dump({"meta": meta, "commands": commands}, f)
+        text = render(meta, results, commands)
+    emit(args, text)
+    return 0
+
+
+def emit(args, text):
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write(text)
+        print(f"bench_report: wrote {args.out}", file=sys.stderr)
+    else:
+        sys.stdout.write(text)
+    if args.update_docs:
+        update_docs(text)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

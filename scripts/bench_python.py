@@ -78,7 +78,10 @@ def main():
     parser = argparse.ArgumentParser(description="hocbf.SafetyFilter's cost from Python")
     parser.add_argument("--rows", type=int, default=4096)
     parser.add_argument("--repeat", type=int, default=5, help="best of this many passes")
+    parser.add_argument("--json", help="also write the figures to this file "
+                        "(scripts/bench_report.py's table)")
     args = parser.parse_args()
+    figures = {"rows": args.rows, "repeat": args.repeat, "filters": {}}
     x, u = cases(args.rows)
     n = args.rows
     print(f"hocbf {hocbf.__version__}, numpy {np.__version__}, {n} rows, best of {args.repeat}, "
@@ -99,9 +102,12 @@ def main():
         print(f"  {name:20s} f(x_hat, u_perf) {calls:7.2f}   batch warm {batch:6.2f}   "
               f"batch cold {cold:6.2f}   batch cold threads=2 {cold2:6.2f}   "
               f"call overhead {calls - batch:5.2f}")
-    print("batched throughput, rows/s: " + ", ".join(
-        f"{name} {n / best_of(args.repeat, lambda: f.batch(x, u, threads=t)):,.0f} (threads={t})"
-        for name, f in [("hocbf", hocbf_fig1), ("ho-mr-cbf", homr)] for t in (1, 2)))
+        figures["filters"][name] = {"call_us": calls, "batch_warm_us": batch,
+                                    "batch_cold_us": cold, "batch_cold_threads2_us": cold2}
+    throughput = {f"{name}, threads={t}": n / best_of(args.repeat, lambda: f.batch(x, u, threads=t))
+                  for name, f in [("hocbf", hocbf_fig1), ("ho-mr-cbf", homr)] for t in (1, 2)}
+    figures["throughput_rows_per_s"] = throughput
+    print("batched throughput, rows/s: " + ", ".join(f"{k} {v:,.0f}" for k, v in throughput.items()))
 
     # scipy SLSQP on the same HOCBF problem, after checking it agrees.
     u_hocbf, info = hocbf.SafetyFilter(hocbf.load_scenario(FIG1)).batch(x, u)
@@ -117,6 +123,12 @@ def main():
     print(f"scipy SLSQP filter: {scipy_us:.1f} us/row ({n / scipy_us * 1e6 / n:,.0f} rows/s); "
           f"hocbf f(x_hat, u_perf) {call_us:.2f} us/row ({scipy_us / call_us:.0f}x faster), "
           f"hocbf batch {hocbf_us:.2f} us/row ({scipy_us / hocbf_us:.0f}x faster)")
+    figures.update(feasible_rows=int(feasible.sum()), largest_gap=float(gap), scipy_us=scipy_us,
+                   hocbf_call_us=call_us, hocbf_batch_us=hocbf_us)
+    if args.json:
+        import json
+        with open(args.json, "w") as out:
+            json.dump(figures, out)
 
 
 if __name__ == "__main__":

@@ -388,7 +388,32 @@ def block_commands(c):
     rows.append(["the same, -j 2", ", ".join(f"{v:.2f} s" for v in j2)])
     rows.append(["speed-up -j 2 against -j 1 (alternated, median of the pairs)",
                  x(statistics.median(a / b for a, b in zip(j1, j2)))])
+    big = c["sweep_1e5"]
+    rows.append(["a sweep of 10^5 one-step runs of one point (Fig. 2, `go_to_goal`, "
+                 "`simulation.duration: 0.05`), -j 1: whole command, peak resident memory",
+                 f"{big['s']:.2f} s, {big['kb']} kB"])
     return table(["command", "measured"], rows), "hocbf-sim run, bound-map, sweep"
+
+
+def block_python(p):
+    if p is None:
+        return "(not measured: the Python module was not built)", "scripts/bench_python.py"
+    rows = []
+    for name, f in p["filters"].items():
+        rows.append([name, fmt(f["call_us"]), fmt(f["batch_warm_us"]), fmt(f["batch_cold_us"]),
+                     fmt(f["batch_cold_threads2_us"]), fmt(f["call_us"] - f["batch_warm_us"])])
+    text = table(["filter", "`f(x_hat, u_perf)`, one call a row (us)", "`f.batch` warm (us/row)",
+                  "`f.batch` cold", "cold, `threads=2`", "what a call adds (us)"], rows)
+    text += "\n\nBatched throughput, rows/s: " + ", ".join(
+        f"{k} {v:,.0f}" for k, v in p["throughput_rows_per_s"].items()) + "."
+    text += (f"\n\nAgainst `scipy.optimize.minimize(method=\"SLSQP\")` on the HOCBF of Fig. 1: "
+             f"largest `|u_scipy - u_hocbf|` over the {p['feasible_rows']} feasible rows "
+             f"{p['largest_gap']:.2e}; scipy {fmt(p['scipy_us'])} us a row, `hocbf` one call a row "
+             f"{fmt(p['hocbf_call_us'])} us (**{x(p['scipy_us'] / p['hocbf_call_us'])}** faster), "
+             f"`hocbf` batch {fmt(p['hocbf_batch_us'])} us "
+             f"(**{x(p['scipy_us'] / p['hocbf_batch_us'])}** faster). {p['rows']} rows, best of "
+             f"{p['repeat']} passes.")
+    return text, "scripts/bench_python.py"
 
 
 BLOCKS = {
@@ -402,6 +427,7 @@ BLOCKS = {
     "estimation": block_estimation,
     "chi-squared": block_chi_squared,
     "commands": None,  # from the commands, not the benchmarks
+    "python": None,  # from scripts/bench_python.py
 }
 
 
@@ -450,6 +476,24 @@ def run_commands(build, tmp):
             subprocess.run([b, "sweep", sweep, "-j", str(j), "-q", "-o",
                             os.path.join(tmp, f"sweep{i}_{j}")], check=True)
             c[f"sweep_j{j}_s"].append(time.perf_counter() - t0)
+    big = os.path.join(tmp, "seeds_1e5.yaml")
+    with open(big, "w") as f:
+        f.write(f"base: {fig2}\nset: {{simulation.duration: 0.05, controller.type: go_to_goal}}\n"
+                "seeds: 100000\n")
+    p = subprocess.run(["/usr/bin/time", "-f", "%M %e", b, "sweep", big, "-j", "1", "-q", "-o",
+                        os.path.join(tmp, "seeds_1e5")], check=True, capture_output=True, text=True)
+    kb, seconds = p.stderr.strip().splitlines()[-1].split()
+    c["sweep_1e5"] = {"kb": int(kb), "s": float(seconds)}
+    module = os.path.join(build, "python")
+    if os.path.isdir(module):
+        print("bench_report: scripts/bench_python.py", file=sys.stderr, flush=True)
+        out = os.path.join(tmp, "python.json")
+        env = dict(os.environ, PYTHONPATH=module)
+        subprocess.run([sys.executable, "-W", "ignore", os.path.join(ROOT, "scripts/bench_python.py"),
+                        "--repeat", "3", "--json", out], check=True, env=env,
+                       stdout=subprocess.DEVNULL)
+        with open(out) as f:
+            c["python"] = json.load(f)
     return c
 
 
@@ -469,7 +513,12 @@ def render(meta, results, commands):
              f"{meta['cpu']}, load average {meta['load_before']:.2f} before and "
              f"{meta['load_after']:.2f} after (`/proc/loadavg`, 1 minute), {meta['build']}.\n"]
     for name, fn in BLOCKS.items():
-        text, source = block_commands(commands) if fn is None else fn(results)
+        if name == "commands":
+            text, source = block_commands(commands)
+        elif name == "python":
+            text, source = block_python(commands.get("python"))
+        else:
+            text, source = fn(results)
         parts.append(f"## {name}\n\n<!-- bench-report: {name} -->\n{header(meta, source)}\n\n"
                      f"{text}\n{END}\n")
     return "\n".join(parts)

@@ -41,3 +41,10 @@ endforeach()
 
 # The closed loop as a whole: safety with perfect sensing, MPC behaviour, input box.
 hocbf_add_test(test_closed_loop regression/test_closed_loop.cpp)
+
+# The docs' performance tables are the blocks `scripts/bench.sh --report`
+# prints (docs/performance.md): every marked block is one the report prints
+# and carries its header (date, commit, machine, load), and no table of
+# timings is left outside one. Runs no benchmark; the standard library only.
+add_test(NAME docs.bench_report
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/bench_report.py check)

@@ -35,7 +35,10 @@ if [ "${1:-}" = "--report" ]; then
   generator=()
   if [ ! -f "$build/CMakeCache.txt" ] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
   cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DHOCBF_BUILD_BENCH=ON >/dev/null
-  cmake --build "$build" -j "$(nproc)" --target "${programs[@]}" hocbf-sim >/dev/null
+  targets=("${programs[@]}" hocbf-sim)
+  # the Python module, for scripts/bench_python.py's block (when pybind11 was found)
+  if cmake --build "$build" --target help | grep -q '^hocbf_python\b'; then targets+=(hocbf_python); fi
+  cmake --build "$build" -j "$(nproc)" --target "${targets[@]}" >/dev/null
   build_type="$(sed -n 's/^CMAKE_BUILD_TYPE:STRING=//p' "$build/CMakeCache.txt")"
   compiler="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")"
   info="${build_type:-default} build, $("$compiler" --version | head -1)"

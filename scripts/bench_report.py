@@ -50,7 +50,7 @@ HEADER_PREFIX = "Measured by `scripts/bench.sh --report`"
 HEADER = re.compile(
     r"^_Measured by `scripts/bench\.sh --report` on \d{4}-\d\d-\d\d \d\d:\d\d UTC "
     r"\(commit `[0-9a-f]{7,}`(, modified tree)?\), \d+ cores? \([^)]*\), "
-    r"load average [0-9.]+ before, [0-9.]+ after[^_]*_$")
+    r"load average [0-9.]+ before, [0-9.]+ after; .*_$")
 
 # What each benchmark program runs. Repetitions are interleaved at random
 # (--benchmark_enable_random_interleaving), so that a change in the load
@@ -211,10 +211,13 @@ def block_mpc_horizon(r):
         d = f"BM_MpcWarmSolve/box_ddp/{n}/iterations:\\d+/manual_time"
         s = f"BM_MpcWarmSolve/slsqp/{n}/iterations:\\d+/manual_time"
         l = f"BM_MpcWarmSolve/lbfgs/{n}/iterations:\\d+/manual_time"
-        rows.append([n, x(r.ratio(s, d, "median_us")), x(r.ratio(s, d, "p99_us")),
-                     x(r.ratio(l, d, "median_us")), x(r.ratio(l, d, "p99_us"))])
-    text += "\n\nRatios to box_ddp, same run:\n\n" + table(
-        ["N", "LD_SLSQP / box_ddp median", "p99", "LD_LBFGS / box_ddp median", "p99"], rows)
+        rows.append([n, f"**{x(r.ratio(s, d, 'median_cpu_us'))}**", x(r.ratio(s, d, "p99_cpu_us")),
+                     x(r.ratio(s, d, "median_us")), f"**{x(r.ratio(l, d, 'median_cpu_us'))}**",
+                     x(r.ratio(l, d, "p99_cpu_us")), x(r.ratio(l, d, "median_us"))])
+    text += ("\n\nRatios to box_ddp, same run (thread CPU, which preemption does not inflate; "
+             "wall for comparison):\n\n") + table(
+        ["N", "LD_SLSQP / box_ddp, median CPU", "p99 CPU", "median wall",
+         "LD_LBFGS / box_ddp, median CPU", "p99 CPU", "median wall"], rows)
     overhead = r.value(DDP20, "cpu_clock_overhead_us")
     text += ("\n\n(CPU times net of the thread-CPU clock's own cost, `cpu_clock_overhead_us` "
              f"{overhead:.2f} us.)")
@@ -232,14 +235,16 @@ def block_mpc_systems(r):
         d = f"in_the_loop/{key}_box_ddp/iterations:\\d+/manual_time"
         s = f"in_the_loop/{key}_slsqp/iterations:\\d+/manual_time"
         rows.append([label,
-                     f"{fmt(r.value(d, 'median_us'))} / {fmt(r.value(d, 'p99_us'))}",
-                     f"{fmt(r.value(s, 'median_us'))} / {fmt(r.value(s, 'p99_us'))}",
-                     f"**{x(r.ratio(s, d, 'median_us'))}** / {x(r.ratio(s, d, 'p99_us'))}",
-                     f"{x(r.ratio(s, d, 'median_cpu_us'))} / {x(r.ratio(s, d, 'p99_cpu_us'))}",
+                     f"{fmt(r.value(d, 'median_cpu_us'))} / {fmt(r.value(d, 'p99_cpu_us'))}",
+                     f"{fmt(r.value(s, 'median_cpu_us'))} / {fmt(r.value(s, 'p99_cpu_us'))}",
+                     f"**{x(r.ratio(s, d, 'median_cpu_us'))}** / **{x(r.ratio(s, d, 'p99_cpu_us'))}**",
+                     f"{fmt(r.value(d, 'median_us'))} / {fmt(r.value(s, 'median_us'))}",
+                     f"{x(r.ratio(s, d, 'median_us'))}",
                      f"{r.value(d, 'evals_per_solve'):.2f}"])
     reps = r.repetitions(f"in_the_loop/{SYSTEMS[0][0]}_box_ddp/iterations:\\d+/manual_time")
-    text = table(["scenario", "box_ddp median / p99 (us, wall)", "LD_SLSQP median / p99 (us, wall)",
-                  "ratio median / p99 (wall)", "ratio median / p99 (thread CPU)",
+    text = table(["scenario", "box_ddp median / p99 (us, thread CPU)",
+                  "LD_SLSQP median / p99 (us, thread CPU)", "ratio median / p99 (CPU)",
+                  "wall median, box_ddp / LD_SLSQP (us)", "ratio median (wall)",
                   "box_ddp rollouts / solve"], rows)
     text += f"\n\n({reps} repetitions of 2000 solves each; a time is the median over the " \
             "repetitions, a ratio the median of the per-repetition ratios.)"
@@ -274,7 +279,8 @@ def block_filter(r):
         exact = name + "Exact"
         if r.has(exact):
             cells += [f"{fmt(r.value(exact, 'median_us'))} / {fmt(r.value(exact, 'p99_us'))}",
-                      f"**{x(r.ratio(name, exact, 'median_us'))}** / {x(r.ratio(name, exact, 'p99_us'))}"]
+                      ("**{}**" if "Active" in name else "{}").format(x(r.ratio(name, exact, "median_us")))
+                      + f" / {x(r.ratio(name, exact, 'p99_us'))}"]
         else:
             cells += ["", ""]
         if "slsqp_frac" in r.find(name)[0]:
@@ -282,7 +288,7 @@ def block_filter(r):
         else:
             cells.append("")
         rows.append(cells)
-    return table(["benchmark", "estimates", "SLSQP mean (us)", "SLSQP median / p99 (us)",
+    return table(["benchmark", "estimates", "SLSQP mean wall (us)", "SLSQP median / p99 (us)",
                   "`solver: exact` median / p99 (us)", "ratio SLSQP / exact, median / p99",
                   "solves needing SLSQP"], rows), "bench_filter"
 
@@ -375,7 +381,7 @@ def block_chi_squared(r):
 def block_commands(c):
     rows = [["`hocbf-sim run configs/paper/fig2_homrcbf.yaml -q` (240 steps), `wall_s` of summary.yaml",
              ", ".join(f"{v * 1e3:.1f} ms" for v in c["run_wall_s"])],
-            ["the same, whole process (`/usr/bin/time`)",
+            ["the same, the whole process (wall, start to exit)",
              ", ".join(f"{v * 1e3:.0f} ms" for v in c["run_process_s"])],
             ["`hocbf-sim bound-map configs/paper/fig4a_bound_map.yaml -j 1` (201 x 201), the map's own time",
              ", ".join(f"{v:.3f} s" for v in c["bound_map_s"])]]
@@ -388,7 +394,7 @@ def block_commands(c):
     rows.append(["the same, -j 2", ", ".join(f"{v:.2f} s" for v in j2)])
     rows.append(["speed-up -j 2 against -j 1 (alternated, median of the pairs)",
                  x(statistics.median(a / b for a, b in zip(j1, j2)))])
-    big = c["sweep_1e5"]
+    big = c.get("sweep_1e5", {"s": float("nan"), "kb": 0})
     rows.append(["a sweep of 10^5 one-step runs of one point (Fig. 2, `go_to_goal`, "
                  "`simulation.duration: 0.05`), -j 1: whole command, peak resident memory",
                  f"{big['s']:.2f} s, {big['kb']} kB"])
@@ -565,9 +571,13 @@ def update_docs(report_text):
             print(f"bench_report: updated {doc}", file=sys.stderr)
 
 
-# A table whose header names a time or a speed: it must come from the report.
+# The docs whose timings are the report's (docs/testing.md's suite times are
+# .ci/run's, not a benchmark's). In these, a table whose header names a time
+# or a speed must come from the report.
+TIMING_DOCS = ["README.md", "docs/performance.md", "docs/mpc.md", "docs/filters.md",
+               "docs/estimation.md", "docs/benchmarks.md"]
 TIMING_HEADER = re.compile(r"\(us\b|\bus\)|\(ms\b|\bms\)|\bwall\b|\bCPU\b|runs/s|speed-up|"
-                           r"median / p99|\bus / step\b|\bratio\b", re.IGNORECASE)
+                           r"\bp99\b|\bus / step\b|\bratio\b|(?<![-\w])time(?![-\w])", re.IGNORECASE)
 
 
 def check_docs():
@@ -598,7 +608,7 @@ def check_docs():
                     problems.append(f"{doc}:{n}: {END} without an opening marker")
                 inside = None
                 continue
-            if (not inside and not fence and line.startswith("|") and n < len(lines)
+            if (doc in TIMING_DOCS and not inside and not fence and line.startswith("|") and n < len(lines)
                     and re.match(r"^\|[-:| ]+\|$", lines[n]) and TIMING_HEADER.search(line)):
                 problems.append(f"{doc}:{n}: a table of timings outside a bench-report block: "
                                 f"{line[:80]}")

@@ -13,6 +13,8 @@ at which commit, on which machine and at which load it was measured.
       print the report again from the --raw folder of an earlier run.
   bench_report.py update REPORT.md
       rewrite the docs' marked blocks from a report printed earlier.
+  bench_report.py selftest
+      check's checks on planted documents (ctest docs.bench_report_selftest).
   bench_report.py check
       run nothing: check that every marked block of the docs is one this
       script prints, that it carries the header, and that no table of
@@ -351,7 +353,6 @@ def block_estimation(r):
     text = table(["benchmark (`estimator_step/...`)", "scenario, measured", "EKF (us)", "UKF (us)",
                   "ratio UKF / EKF"], rows)
     rows = []
-    base = "closed_loop_step/unicycle"
     for name, what in [("BM_ClosedLoopStepFig2", "estimator none"),
                        ("closed_loop_step/estimation_ekf", "EKF, eps from the covariance"),
                        ("closed_loop_step/estimation_ukf", "UKF")]:
@@ -363,7 +364,6 @@ def block_estimation(r):
     text += "\n\nSide by side with the closed-loop step (`bench_loop`, `sensing_us` is the estimate's share):\n\n"
     text += table(["benchmark", "estimator", "step (us)", "mpc_us", "cvode_us", "filter_us",
                    "sensing_us (share)"], rows)
-    del base
     return text, "bench_estimation, bench_loop"
 
 
@@ -580,11 +580,13 @@ TIMING_HEADER = re.compile(r"\(us\b|\bus\)|\(ms\b|\bms\)|\bwall\b|\bCPU\b|runs/s
                            r"\bp99\b|\bus / step\b|\bratio\b|(?<![-\w])time(?![-\w])", re.IGNORECASE)
 
 
-def check_docs():
+def check_docs(root=ROOT, docs=None, timing_docs=None):
+    timing_docs = TIMING_DOCS if timing_docs is None else timing_docs
     problems = []
     seen = set()
-    for doc in DOCS:
-        with open(os.path.join(ROOT, doc)) as f:
+    runs = {}  # (date, commit) of each block's header -> first place seen
+    for doc in docs if docs is not None else DOCS:
+        with open(os.path.join(root, doc)) as f:
             lines = f.read().split("\n")
         inside, start, fence = None, 0, False
         for n, line in enumerate(lines, 1):
@@ -601,6 +603,9 @@ def check_docs():
                 if n >= len(lines) or not HEADER.match(lines[n]):
                     problems.append(f"{doc}:{n + 1}: block '{inside}' does not start with the "
                                     f"report's header line ({HEADER_PREFIX} on DATE UTC ...)")
+                else:
+                    run = re.search(r"on (.* UTC) \(commit `([0-9a-f]+)`", lines[n]).groups()
+                    runs.setdefault(run, f"{doc}:{n + 1}")
                 seen.add(inside)
                 continue
             if line == END:
@@ -608,13 +613,48 @@ def check_docs():
                     problems.append(f"{doc}:{n}: {END} without an opening marker")
                 inside = None
                 continue
-            if (doc in TIMING_DOCS and not inside and not fence and line.startswith("|") and n < len(lines)
+            if (doc in timing_docs and not inside and not fence and line.startswith("|") and n < len(lines)
                     and re.match(r"^\|[-:| ]+\|$", lines[n]) and TIMING_HEADER.search(line)):
                 problems.append(f"{doc}:{n}: a table of timings outside a bench-report block: "
                                 f"{line[:80]}")
         if inside:
             problems.append(f"{doc}:{start}: block '{inside}' is never closed")
+    if len(runs) > 1:
+        # --update-docs rewrites every block from one run: blocks of different
+        # runs mean one was edited by hand or left behind
+        problems.append("the marked blocks come from different report runs: " + "; ".join(
+            f"{where}: {date}, commit {commit}" for (date, commit), where in sorted(runs.items())))
     return problems, seen
+
+
+def self_test():
+    """check_docs on planted documents: each defect is caught, a good one passes."""
+    good_header = ("_Measured by `scripts/bench.sh --report` on 2026-01-02 03:04 UTC (commit "
+                   "`abcdef1`), 2 cores (CPU), load average 0.10 before, 0.20 after; `bench_x`. "
+                   "Times are absolute._")
+    block = f"<!-- bench-report: filter -->\n{good_header}\n\n| a | b |\n|---|---|\n{END}\n"
+    cases = {
+        "good": (block + "\n| filter | min_h (m) |\n|---|---|\n| x | 1 |\n", False),
+        "timing table outside a block": (block + "\n| benchmark | time (us) |\n|---|---|\n", True),
+        "ratio table outside a block": ("| scenario | ratio |\n|---|---|\n| a | 2x |\n", True),
+        "no header": ("<!-- bench-report: filter -->\n| a |\n|---|\n" + END + "\n", True),
+        "unknown block": (block.replace("bench-report: filter", "bench-report: nonesuch"), True),
+        "never closed": ("<!-- bench-report: filter -->\n" + good_header + "\n", True),
+        "two runs": (block + block.replace("03:04 UTC", "05:06 UTC"), True),
+    }
+    failures = []
+    with tempfile.TemporaryDirectory(prefix="bench_report_selftest.") as tmp:
+        for name, (text, should_fail) in cases.items():
+            with open(os.path.join(tmp, "docs.md"), "w") as f:
+                f.write(text)
+            problems, _ = check_docs(tmp, ["docs.md"], ["docs.md"])
+            if bool(problems) != should_fail:
+                failures.append(f"{name}: expected {'a problem' if should_fail else 'none'}, "
+                                f"got {problems}")
+    for f in failures:
+        print("bench_report selftest: " + f, file=sys.stderr)
+    print(f"bench_report selftest: {len(cases) - len(failures)} of {len(cases)} cases as expected")
+    return 1 if failures else 0
 
 
 def main():
@@ -633,7 +673,11 @@ def main():
     u = sub.add_parser("update")
     u.add_argument("report")
     sub.add_parser("check")
+    sub.add_parser("selftest")
     args = ap.parse_args()
+
+    if args.cmd == "selftest":
+        return self_test()
 
     if args.cmd == "check":
         problems, seen = check_docs()

@@ -48,3 +48,5 @@ hocbf_add_test(test_closed_loop regression/test_closed_loop.cpp)
 # timings is left outside one. Runs no benchmark; the standard library only.
 add_test(NAME docs.bench_report
   COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/bench_report.py check)
+add_test(NAME docs.bench_report_selftest
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/bench_report.py selftest)

@@ -177,9 +177,8 @@ def block_loop_step(r):
     text = table(["benchmark (one warm closed-loop step of Fig. 2)", "wall (us)", "CPU (us)",
                   "MPC (us, share)", "CVODE", "filter", "sensing + estimate"], rows)
     text += (f"\n\nRatio LD_SLSQP / box_ddp, one step: **{x(r.ratio(slsqp, fig2))}** wall, "
-             f"{x(r.ratio(slsqp, fig2, 'cpu_time'))} CPU. "
-             f"A Fig. 2 run (240 steps) is about {fmt(240 * r.value(fig2, 'real_time') / 1e3)} ms "
-             "of steps with box_ddp.\n\n")
+             f"{x(r.ratio(slsqp, fig2, 'cpu_time'))} CPU. The parts are wall-clock "
+             "averages per step (`steady_clock`).\n\n")
     rows = []
     for name, what in [("BM_AdvanceOnePeriod", "CVODE `advance()` over one 0.05 s period"),
                        ("BM_AdvanceOnePeriodWithRoot",

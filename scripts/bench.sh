@@ -37,7 +37,11 @@ if [ "${1:-}" = "--report" ]; then
   cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DHOCBF_BUILD_BENCH=ON >/dev/null
   targets=("${programs[@]}" hocbf-sim)
   # the Python module, for scripts/bench_python.py's block (when pybind11 was found)
-  if cmake --build "$build" --target help | grep -q '^hocbf_python\b'; then targets+=(hocbf_python); fi
+  # (grep reads the whole list: with -q it would stop early, and cmake's
+  # SIGPIPE would fail the pipeline under pipefail)
+  if cmake --build "$build" --target help | grep '^hocbf_python:' >/dev/null; then
+    targets+=(hocbf_python)
+  fi
   cmake --build "$build" -j "$(nproc)" --target "${targets[@]}" >/dev/null
   build_type="$(sed -n 's/^CMAKE_BUILD_TYPE:STRING=//p' "$build/CMakeCache.txt")"
   compiler="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")"

@@ -544,7 +544,9 @@ def report_blocks(report_text):
 
 
 def update_docs(report_text):
+    """Rewrites every marked block of the docs; writes nothing when one cannot be."""
     blocks = report_blocks(report_text)
+    rewritten = {}
     for doc in DOCS:
         path = os.path.join(ROOT, doc)
         with open(path) as f:
@@ -565,9 +567,11 @@ def update_docs(report_text):
             out.extend(blocks[m.group(1)].split("\n"))
             changed = True
         if changed:
-            with open(path, "w") as f:
-                f.write("\n".join(out))
-            print(f"bench_report: updated {doc}", file=sys.stderr)
+            rewritten[path] = "\n".join(out)
+    for path, text in rewritten.items():
+        with open(path, "w") as f:
+            f.write(text)
+        print(f"bench_report: updated {os.path.relpath(path, ROOT)}", file=sys.stderr)
 
 
 # The docs whose timings are the report's (docs/testing.md's suite times are

@@ -542,6 +542,8 @@ py::dict summary_dict(const sim::RunSummary& s, const config::Scenario& scenario
       py::dict d;
       d["center"] = py::make_tuple(o.center.x(), o.center.y());
       d["radius"] = o.radius;
+      // summary.yaml writes a moving one as [xo, yo, D, vx, vy].
+      if (o.moving()) d["velocity"] = py::make_tuple(o.velocity.x(), o.velocity.y());
       obstacles.append(d);
     }
     block["obstacles"] = obstacles;
@@ -656,6 +658,8 @@ py::list barrier_list(const config::Scenario& s) {
     circle.type = "circle";
     circle.values.numbers["center"] = {s.obstacles[i].center.x(), s.obstacles[i].center.y()};
     circle.values.numbers["radius"] = {s.obstacles[i].radius};
+    // As the circle kind's own field: [0, 0] for a static obstacle.
+    circle.values.numbers["velocity"] = {s.obstacles[i].velocity.x(), s.obstacles[i].velocity.y()};
     out.append(barrier_dict(circle, "obstacles." + std::to_string(i)));
   }
   for (std::size_t i = 0; i < s.barriers.size(); ++i) {

@@ -260,7 +260,8 @@ def test_the_properties_are_the_files_values():
     assert s.states == ["x", "y", "v", "theta"] and s.inputs == ["a", "omega"]
     # README's table of the unicycle's states and inputs
     assert s.state_units == ["m", "m", "m/s", "rad"] and s.input_units == ["m/s^2", "rad/s"]
-    assert s.barriers == [dict(type="circle", **d["obstacles"][0], key="obstacles.0")]
+    assert s.barriers == [dict(type="circle", **d["obstacles"][0], velocity=[0.0, 0.0],
+                               key="obstacles.0")]
     assert s.goal_tolerance == 0.5  # the default (the file does not set it)
 
 
@@ -279,8 +280,10 @@ def test_every_barrier_kind_is_described_with_its_defaults():
     del d["filter"]["epsilon"]
     s = hocbf.Scenario.from_dict(d)
     assert s.barriers == [
-        {"type": "circle", "center": [10.0, 12.0], "radius": 2.0, "key": "obstacles.0"},
-        {"type": "circle", "center": [15.0, 8.0], "radius": 1.0, "key": "obstacles.1"},
+        {"type": "circle", "center": [10.0, 12.0], "radius": 2.0, "velocity": [0.0, 0.0],
+         "key": "obstacles.0"},
+        {"type": "circle", "center": [15.0, 8.0], "radius": 1.0, "velocity": [0.0, 0.0],
+         "key": "obstacles.1"},
         {"type": "ellipse", "center": [10.0, 14.0], "semi_axes": [3.0, 1.5], "angle": 0.4,
          "key": "barriers.0"},
         {"type": "ellipse", "center": [30.0, 30.0], "semi_axes": [1.0, 1.0], "angle": 0.0,
@@ -291,6 +294,19 @@ def test_every_barrier_kind_is_described_with_its_defaults():
     ]
     # in the filter's order: one margin each
     assert hocbf.SafetyFilter(s).barrier_count == len(s.barriers)
+
+
+def test_a_moving_obstacle_is_described_with_its_velocity():
+    # A user's own loop must see that the obstacle moves (c(t) = center + velocity t).
+    d = file_dict(FIG2)
+    d["obstacles"][0]["velocity"] = [0.5, -0.25]
+    s = hocbf.Scenario.from_dict(d)
+    assert s.barriers == [{"type": "circle", "center": [10.0, 12.0], "radius": 2.0,
+                           "velocity": [0.5, -0.25], "key": "obstacles.0"}]
+    d["simulation"]["duration"] = 0.5
+    summary = hocbf.run(hocbf.Scenario.from_dict(d))["summary"]
+    assert summary["scenario"]["obstacles"] == [
+        {"center": (10.0, 12.0), "radius": 2.0, "velocity": (0.5, -0.25)}]
 
 
 def test_a_system_without_a_position_and_an_eps_from_the_covariance():

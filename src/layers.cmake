@@ -72,8 +72,9 @@ hocbf_layer(base DIRS . math)
 hocbf_layer(expression DIRS expression DEPS base)
 # The systems: f and g templated on the scalar, names, units, input bounds.
 hocbf_layer(model DIRS model DEPS base)
-# Barrier kinds, class-K functions, the derivative chain.
-hocbf_layer(barrier DIRS barrier DEPS model)
+# Barrier kinds, class-K functions, the derivative chain (the expression
+# barrier compiles its h with the expression engine).
+hocbf_layer(barrier DIRS barrier DEPS model expression)
 # Lipschitz constants.
 hocbf_layer(robust DIRS robust DEPS barrier)
 # The safety filters and their solver layer.

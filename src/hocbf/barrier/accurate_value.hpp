@@ -104,6 +104,53 @@ inline DoubleDouble sqrt(const DoubleDouble& a) {
 }
 inline DoubleDouble abs(const DoubleDouble& a) { return a.hi < 0.0 ? -a : a; }
 
+/// a^k for a k that does not vary (the expression engine's fixed exponent):
+/// a small integer k by repeated multiplication in double-double (x^2 of an
+/// expression barrier stays as accurate as the circle's dx * dx), any other
+/// k in double.
+inline DoubleDouble pow(const DoubleDouble& a, double k) {
+  if (k == std::floor(k) && std::fabs(k) <= 64.0) {
+    DoubleDouble out(1.0), base = a;
+    for (long n = static_cast<long>(std::fabs(k)); n > 0; n >>= 1) {
+      if (n & 1) out = out * base;
+      if (n > 1) base = base * base;
+    }
+    return k < 0.0 ? DoubleDouble(1.0) / out : out;
+  }
+  return DoubleDouble(std::pow(a.value(), k));
+}
+/// hypot as the double-double root of a^2 + b^2 (no cancellation to guard
+/// against: the terms are non-negative).
+inline DoubleDouble hypot(const DoubleDouble& a, const DoubleDouble& b) {
+  return sqrt(a * a + b * b);
+}
+inline double value_of(const DoubleDouble& a) { return a.value(); }
+
+// The transcendental functions in double, on the rounded value: what lets
+// the expression barrier (expression_barrier.hpp) evaluate any expression in
+// double-double. Only +, -, *, /, sqrt, abs, hypot and integer powers keep
+// the double-double accuracy; an h through these is as accurate as double.
+#define HOCBF_DD_UNARY(fn) \
+  inline DoubleDouble fn(const DoubleDouble& a) { return DoubleDouble(std::fn(a.value())); }
+HOCBF_DD_UNARY(sin)
+HOCBF_DD_UNARY(cos)
+HOCBF_DD_UNARY(tan)
+HOCBF_DD_UNARY(asin)
+HOCBF_DD_UNARY(acos)
+HOCBF_DD_UNARY(atan)
+HOCBF_DD_UNARY(sinh)
+HOCBF_DD_UNARY(cosh)
+HOCBF_DD_UNARY(tanh)
+HOCBF_DD_UNARY(exp)
+HOCBF_DD_UNARY(log)
+#undef HOCBF_DD_UNARY
+inline DoubleDouble pow(const DoubleDouble& a, const DoubleDouble& b) {
+  return DoubleDouble(std::pow(a.value(), b.value()));
+}
+inline DoubleDouble atan2(const DoubleDouble& a, const DoubleDouble& b) {
+  return DoubleDouble(std::atan2(a.value(), b.value()));
+}
+
 /// A state held as a plain array, read as exact double-double values.
 struct DoubleDoubleState {
   const double* p;

@@ -4,7 +4,8 @@
 // time value<S>(x, t), time_varying(), value_at(x, t), distance(x, t); see
 // circle_barrier.hpp) and add
 // it to BarrierKinds below. value<S>() is also evaluated with S =
-// DoubleDouble (accurate_value.hpp: +, -, *, /, sqrt, abs), which gives the
+// DoubleDouble (accurate_value.hpp: +, -, *, /, sqrt, abs exactly; the other
+// functions of the expression engine in double), which gives the
 // accurate h that tells a touch from a collision; a kind that needs other
 // functions writes its own value_at(const double*). The reader, the validation, the filter, the
 // integrator's collision events and the outputs then know it.
@@ -20,6 +21,7 @@
 #include "hocbf/barrier/barrier_fields.hpp"
 #include "hocbf/barrier/circle_barrier.hpp"
 #include "hocbf/barrier/ellipse_barrier.hpp"
+#include "hocbf/barrier/expression_barrier.hpp"
 #include "hocbf/barrier/half_plane_barrier.hpp"
 #include "hocbf/barrier/raw_state.hpp"
 #include "hocbf/barrier/state_bound_barrier.hpp"
@@ -34,8 +36,8 @@ struct KindList {
 };
 
 /// The registered kinds (the registration line).
-using BarrierKinds =
-    KindList<CircleBarrier, EllipseBarrier, HalfPlaneBarrier, StateBoundBarrier, AccHeadwayBarrier>;
+using BarrierKinds = KindList<CircleBarrier, EllipseBarrier, HalfPlaneBarrier, StateBoundBarrier,
+                              AccHeadwayBarrier, ExpressionBarrier>;
 
 namespace detail {
 template <class K, class = void>

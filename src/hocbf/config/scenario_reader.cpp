@@ -417,7 +417,37 @@ void read_obstacles(MapReader& r, const model::System& sys, std::vector<Obstacle
 // barriers: [{type: KIND, <its fields>}], read as each kind's fields() say
 // and built once here so that a kind's own refusal (a state it needs, a zero
 // normal) is reported at its key.
-void read_barriers(MapReader& r, const model::System& sys,
+// An expression barrier at the initial state x0 (t = 0): h finite there, and
+// no kink of abs, min, max or hypot hit exactly (the chain's derivative there
+// would be one-sided), reported at the column of the function in h.
+void check_expression_barrier(MapReader& r, const barrier::ExpressionBarrier& e,
+                              const std::string& p, const StateVector& x0) {
+  if (x0.size() != e.state_dim) return;  // initial_state's own error
+  const std::string hp = p + ".h";
+  const double value = e.value_at(x0.data(), 0.0);
+  if (!std::isfinite(value)) {
+    r.diag().error(
+        hp,
+        "h is " + std::string(std::isnan(value) ? "NaN" : "not finite") + " at the initial state",
+        "an h that is a finite number at initial_state");
+    return;
+  }
+  if (const auto site = e.non_smooth_point(x0.data(), 0.0)) {
+    if (const YAML::Node node = r.doc().root()["barriers"]; node.IsSequence()) {
+      const std::size_t i = static_cast<std::size_t>(std::stoul(p.substr(p.rfind('.') + 1)));
+      if (i < node.size() && node[i].IsMap() && node[i]["h"].IsDefined()) {
+        r.doc().record_inside(hp, node[i]["h"], site->column);
+      }
+    }
+    r.diag().error(hp,
+                   site->function +
+                       " is at its kink at the initial state: the chain's "
+                       "derivative there is one-sided",
+                   "an initial_state where every abs, min, max and hypot of h is smooth");
+  }
+}
+
+void read_barriers(MapReader& r, const model::System& sys, const StateVector& x0,
                    std::vector<barrier::BarrierSpec>& barriers) {
   YAML::Node n;
   if (!r.get("barriers", n)) return;
@@ -491,13 +521,37 @@ void read_barriers(MapReader& r, const model::System& sys,
             }
             break;
           }
-          case barrier::FieldType::kStateName: {
+          case barrier::FieldType::kStateName:
+          case barrier::FieldType::kExpression: {
             std::string name;
             b.text(f.name, name);
             if (name.empty()) {
               ok = false;
             } else {
               spec.values.names[f.name] = name;
+            }
+            break;
+          }
+          case barrier::FieldType::kNamedNumbers: {
+            YAML::Node node;
+            b.get(f.name, node);
+            if (!node.IsMap()) {
+              r.diag().error(fp, "expected a map, found " + describe(node),
+                             "{name: number, ...}: " + what);
+              ok = false;
+              break;
+            }
+            auto& table = spec.values.tables[f.name];
+            for (const auto& entry : node) {
+              const std::string key = entry.first.Scalar();
+              const std::string ep = fp + "." + key;
+              r.doc().record(ep, entry.first);
+              double v = 0.0;
+              if (b.read_number(entry.second, ep, v, rule)) {
+                table.emplace_back(key, v);
+              } else {
+                ok = false;
+              }
             }
             break;
           }
@@ -508,8 +562,24 @@ void read_barriers(MapReader& r, const model::System& sys,
     if (ok && kind != nullptr) {
       barrier::AnyBarrier built;
       if (auto error = barrier::make_barrier(spec, sys, built)) {
-        r.diag().error(error->field.empty() ? p : p + "." + error->field, error->what,
-                       error->expected);
+        std::string ep = error->field.empty() ? p : p + "." + error->field;
+        const barrier::FieldInfo* field = nullptr;
+        for (const auto& f : kind->fields)
+          if (f.name == error->field) field = &f;
+        YAML::Node node;
+        if (field != nullptr && error->column >= 0 && b.get(error->field, node)) {
+          if (field->type == barrier::FieldType::kExpression) {
+            // The column inside the expression's text.
+            r.doc().record_inside(ep, node, error->column);
+          } else if (field->type == barrier::FieldType::kNamedNumbers &&
+                     error->column < static_cast<int>(spec.values.table(error->field).size())) {
+            ep += "." +
+                  spec.values.table(error->field)[static_cast<std::size_t>(error->column)].first;
+          }
+        }
+        r.diag().error(ep, error->what, error->expected);
+      } else if (const auto* e = built.get_if<barrier::ExpressionBarrier>()) {
+        check_expression_barrier(r, *e, p, x0);
       }
     }
     barriers.push_back(spec);
@@ -1186,7 +1256,7 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   sub_map(root, "input_bounds", [&](MapReader& m) { read_input_bounds(m, sys, s.input_bounds); });
   sub_map(root, "simulation", [&](MapReader& m) { read_simulation(m, s.simulation); });
   read_obstacles(root, sys, s.obstacles);
-  read_barriers(root, sys, s.barriers);
+  read_barriers(root, sys, s.initial_state, s.barriers);
   sub_map(root, "sensing", [&](MapReader& m) { read_sensing(m, sys, s.sensing); });
   sub_map(root, "estimator", [&](MapReader& m) { read_estimator(m, sys, s.estimator); });
   sub_map(root, "controller", [&](MapReader& m) { read_controller(m, sys, s.controller); });

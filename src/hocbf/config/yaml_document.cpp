@@ -164,7 +164,7 @@ std::string read_text_file(const std::string& file, const std::string& what) {
 }
 
 YamlDocument YamlDocument::from_string(const std::string& text, const std::string& name) {
-  return YamlDocument(load_yaml(text, name), name);
+  return YamlDocument(load_yaml(text, name), name, text);
 }
 
 YamlDocument YamlDocument::from_file(const std::string& file) {
@@ -264,6 +264,34 @@ void YamlDocument::record(const std::string& path, const YAML::Node& node) {
   if (mark.is_null()) return;
   locations_[path] =
       file_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+void YamlDocument::record_inside(const std::string& path, const YAML::Node& node, int offset) {
+  record(path, node);
+  for (const auto& o : overridden_) {
+    if (is_prefix_path(o.path, path)) return;  // an override: its own location
+  }
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null() || mark.pos < 0 || offset < 0) return;
+  const std::size_t start = static_cast<std::size_t>(mark.pos);
+  if (start >= text_.size()) return;
+  const char quote = text_[start];
+  std::size_t i = (quote == '\'' || quote == '"') ? start + 1 : start;
+  for (int k = 0; k < offset; ++k) {
+    if (i >= text_.size() || text_[i] == '\n' || text_[i] == '\r') return;
+    if (quote == '\'' && text_[i] == '\'' && i + 1 < text_.size() && text_[i + 1] == '\'') {
+      i += 2;
+    } else if (quote == '"' && text_[i] == '\\') {
+      if (i + 1 >= text_.size()) return;
+      const char e = text_[i + 1];
+      if (e == 'x' || e == 'u' || e == 'U' || e == '\n' || e == '\r') return;
+      i += 2;
+    } else {
+      ++i;
+    }
+  }
+  locations_[path] = file_ + ":" + std::to_string(mark.line + 1) + ":" +
+                     std::to_string(mark.column + 1 + static_cast<int>(i - start));
 }
 
 std::string YamlDocument::locate(const std::string& path) const {

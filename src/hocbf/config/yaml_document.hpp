@@ -33,17 +33,25 @@ class YamlDocument {
 
   /// Remembers where the node for PATH sits (called by the reader).
   void record(const std::string& path, const YAML::Node& node);
+  /// Remembers PATH at the character OFFSET (0-based) inside the string of
+  /// the scalar NODE (an expression's error column). Exact for a scalar on
+  /// one line: plain, single-quoted (a '' counts as the one ' it stands
+  /// for), double-quoted with one-character escapes (\" \\ \n ...); for a
+  /// \x, \u or \U escape before OFFSET or a scalar folded over lines, the
+  /// scalar's own column (the mapping is not exact there).
+  void record_inside(const std::string& path, const YAML::Node& node, int offset);
   /// "FILE:LINE:COL" of PATH, or of its nearest recorded ancestor, or "FILE:1:1".
   std::string locate(const std::string& path) const;
   /// One line a problem: "LOCATION: PATH: what (expected)".
   std::string format(const Diagnostic& diagnostic) const;
 
  private:
-  YamlDocument(YAML::Node root, std::string file)
-      : root_(std::move(root)), file_(std::move(file)) {}
+  YamlDocument(YAML::Node root, std::string file, std::string text)
+      : root_(std::move(root)), file_(std::move(file)), text_(std::move(text)) {}
 
   YAML::Node root_;
   std::string file_;
+  std::string text_;  ///< the parsed text (for record_inside)
   std::map<std::string, std::string> locations_;
   struct OverrideSource {
     std::string path;      // dotted key path the override set

@@ -9,6 +9,7 @@
 //
 // Library functions (sin, cos, exp, sqrt, pow) are taken to be within one ulp.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -107,6 +108,57 @@ inline Uncertain abs_power(const Uncertain& s, double k) {
   if (k == 0.0) return Uncertain(1.0);
   return detail::over_interval(s, [k](double x) { return std::pow(std::abs(x), k); });
 }
+
+// The rest of the expression engine's functions (expression/evaluator.hpp:
+// an expression barrier's relative degree is judged on Uncertain like every
+// kind's). Each is monotone on either side of 0 (cosh, x^2: a minimum at 0),
+// so over_interval bounds it; the two-argument ones by the corners of the box
+// and its crossings of the axes. A pole or a domain edge inside the interval
+// gives an infinite or NaN bound, i.e. "cannot be judged".
+#define HOCBF_UNCERTAIN_UNARY(fn)                                         \
+  inline Uncertain fn(const Uncertain& a) {                               \
+    return detail::over_interval(a, [](double x) { return std::fn(x); }); \
+  }
+HOCBF_UNCERTAIN_UNARY(tan)
+HOCBF_UNCERTAIN_UNARY(asin)
+HOCBF_UNCERTAIN_UNARY(acos)
+HOCBF_UNCERTAIN_UNARY(atan)
+HOCBF_UNCERTAIN_UNARY(sinh)
+HOCBF_UNCERTAIN_UNARY(cosh)
+HOCBF_UNCERTAIN_UNARY(tanh)
+HOCBF_UNCERTAIN_UNARY(log)
+#undef HOCBF_UNCERTAIN_UNARY
+inline Uncertain pow(const Uncertain& a, double k) {
+  if (k == 0.0) return Uncertain(1.0);
+  return detail::over_interval(a, [k](double x) { return std::pow(x, k); });
+}
+namespace detail {
+template <class F>
+Uncertain over_box(const Uncertain& a, const Uncertain& b, F f) {
+  const double r = f(a.v, b.v);
+  double e = 0.0;
+  const double as[3] = {a.v - a.e, a.v + a.e, 0.0};
+  const double bs[3] = {b.v - b.e, b.v + b.e, 0.0};
+  const int na = (a.v - a.e < 0.0 && a.v + a.e > 0.0) ? 3 : 2;
+  const int nb = (b.v - b.e < 0.0 && b.v + b.e > 0.0) ? 3 : 2;
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < nb; ++j) {
+      const double d = std::abs(f(as[i], bs[j]) - r);
+      e = std::isnan(d) ? d : std::max(e, d);
+    }
+  return {r, e + 2.0 * Uncertain::kU * std::abs(r)};
+}
+}  // namespace detail
+inline Uncertain pow(const Uncertain& a, const Uncertain& b) {
+  return detail::over_box(a, b, [](double x, double y) { return std::pow(x, y); });
+}
+inline Uncertain atan2(const Uncertain& a, const Uncertain& b) {
+  return detail::over_box(a, b, [](double y, double x) { return std::atan2(y, x); });
+}
+inline Uncertain hypot(const Uncertain& a, const Uncertain& b) {
+  return detail::over_box(a, b, [](double x, double y) { return std::hypot(x, y); });
+}
+inline double value_of(const Uncertain& a) { return a.v; }
 
 }  // namespace hocbf::math
 

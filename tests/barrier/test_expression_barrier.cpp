@@ -4,8 +4,8 @@
 // for random expressions, against nested central finite differences.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -163,8 +163,8 @@ TEST(ExpressionBarrier, RandomExpressionsMatchNestedFiniteDifferences) {
         const Eigen::Vector4d gj = Unicycle::input_matrix<double>(x).col(j);
         // Lg Lf h: the input directions of Lf h (= psi_1 - alpha_1(h); g
         // moves v and theta, on which h does not depend).
-        G_fd(j) = (psi1(Eigen::Vector4d(x + s * gj), t) - psi1(Eigen::Vector4d(x - s * gj), t)) /
-                  (2 * s);
+        G_fd(j) =
+            (psi1(Eigen::Vector4d(x + s * gj), t) - psi1(Eigen::Vector4d(x - s * gj), t)) / (2 * s);
       }
       const auto terms = chain.terms(x, t);
       const double scale = 1 + std::abs(lf2h_fd) + std::abs(terms.psi[1]);
@@ -213,10 +213,10 @@ TEST(ExpressionBarrier, RelativeDegreeOnEveryCompiledSystem) {
     EXPECT_EQ(ExprChain::find_relative_degree(
                   hb::AnyBarrier(expression_barrier("4 - v", unicycle_system())), k, probes),
               1);
-    EXPECT_EQ(ExprChain::find_relative_degree(
-                  hb::AnyBarrier(expression_barrier("10 - x - sin(y)", unicycle_system())), k,
-                  probes),
-              2);
+    EXPECT_EQ(
+        ExprChain::find_relative_degree(
+            hb::AnyBarrier(expression_barrier("10 - x - sin(y)", unicycle_system())), k, probes),
+        2);
   }
   {
     static const hm::SystemModel<hm::DoubleIntegrator> di(std::vector<double>{});
@@ -230,10 +230,10 @@ TEST(ExpressionBarrier, RelativeDegreeOnEveryCompiledSystem) {
     static const hm::SystemModel<hm::DubinsCar> dubins(std::vector<double>{1.0});
     using Chain = hb::DerivativeChain<hm::DubinsCar, hb::AnyBarrier>;
     const auto probes = Chain::default_probes(Eigen::Vector3d(0, 0, 0.3));
-    EXPECT_EQ(Chain::find_relative_degree(
-                  hb::AnyBarrier(expression_barrier("(x - 3)^2 + (y - 3)^2 - 1", dubins)), k,
-                  probes),
-              2);
+    EXPECT_EQ(
+        Chain::find_relative_degree(
+            hb::AnyBarrier(expression_barrier("(x - 3)^2 + (y - 3)^2 - 1", dubins)), k, probes),
+        2);
   }
 }
 

@@ -16,3 +16,9 @@ add_dependencies(test_cli hocbf_fail_thread_start)
 target_compile_definitions(test_cli PRIVATE
   HOCBF_KILL_AT_RENAME="$<TARGET_FILE:hocbf_kill_at_rename>"
   HOCBF_FAIL_THREAD_START="$<TARGET_FILE:hocbf_fail_thread_start>")
+
+# The expression barrier end to end (issue 23, item 2): its own program.
+hocbf_add_test(test_cli_expression_barrier cli/test_cli_expression_barrier.cpp)
+add_dependencies(test_cli_expression_barrier hocbf-sim hocbf-csv-compare)
+target_compile_definitions(test_cli_expression_barrier PRIVATE
+  HOCBF_CSV_COMPARE="$<TARGET_FILE:hocbf-csv-compare>")

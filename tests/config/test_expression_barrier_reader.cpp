@@ -55,16 +55,17 @@ TEST(ExpressionBarrierReader, ASyntaxErrorPointsInsideAPlainScalar) {
   // 14th character.
   const Outcome r =
       read_text("obstacles: []\nbarriers:\n  - type: expression\n    h: (x - 10)^2 + * 3");
-  EXPECT_EQ(r.errors, "x.yaml:4:21: barriers.0.h: expected a number, a name, '(' or a sign, "
-                      "found '*'" + kExpected);
+  EXPECT_EQ(r.errors,
+            "x.yaml:4:21: barriers.0.h: expected a number, a name, '(' or a sign, "
+            "found '*'" +
+                kExpected);
 }
 
 TEST(ExpressionBarrierReader, AnUnknownNameListsTheKnownOnes) {
   // The double quote is column 34, the text starts at 35.
   const Outcome r = read_text(
       "obstacles: []\nbarriers: [{type: expression, h: \"x + zeta\", parameters: {k: 1}}]");
-  EXPECT_EQ(r.errors, "x.yaml:2:39: barriers.0.h: unknown name 'zeta' " + kKnown + kExpected +
-                          "");
+  EXPECT_EQ(r.errors, "x.yaml:2:39: barriers.0.h: unknown name 'zeta' " + kKnown + kExpected + "");
 }
 
 TEST(ExpressionBarrierReader, SingleQuotedEscapesMapExactly) {
@@ -80,16 +81,17 @@ TEST(ExpressionBarrierReader, SingleQuotedEscapesMapExactly) {
 
 TEST(ExpressionBarrierReader, DoubleQuotedOneCharacterEscapesMapExactly) {
   // "x + \t* 2": the escape \t is two source characters for one of the text.
-  const Outcome r =
-      read_text("obstacles: []\nbarriers: [{type: expression, h: \"x + \\t* 2\"}]");
-  EXPECT_EQ(r.errors, "x.yaml:2:41: barriers.0.h: expected a number, a name, '(' or a sign, "
-                      "found '*'" + kExpected);
+  const Outcome r = read_text("obstacles: []\nbarriers: [{type: expression, h: \"x + \\t* 2\"}]");
+  EXPECT_EQ(r.errors,
+            "x.yaml:2:41: barriers.0.h: expected a number, a name, '(' or a sign, "
+            "found '*'" +
+                kExpected);
 }
 
 TEST(ExpressionBarrierReader, ANameClashingWithAFunction) {
   const Outcome r = read_text("obstacles: []\nbarriers: [{type: expression, h: \"sin + x\"}]");
-  EXPECT_EQ(r.errors, "x.yaml:2:35: barriers.0.h: 'sin' is a function: call it as sin(...)" +
-                          kExpected);
+  EXPECT_EQ(r.errors,
+            "x.yaml:2:35: barriers.0.h: 'sin' is a function: call it as sin(...)" + kExpected);
   const Outcome p = read_text(
       "obstacles: []\nbarriers: [{type: expression, h: \"x + 1\", parameters: {k: 1, sin: 2}}]");
   EXPECT_EQ(p.errors,
@@ -99,8 +101,7 @@ TEST(ExpressionBarrierReader, ANameClashingWithAFunction) {
 
 TEST(ExpressionBarrierReader, ANonFiniteHAtTheInitialState) {
   // The default start has x = 0: log(0) = -inf.
-  const Outcome r =
-      read_text("obstacles: []\nbarriers: [{type: expression, h: \"log(x) + 5\"}]");
+  const Outcome r = read_text("obstacles: []\nbarriers: [{type: expression, h: \"log(x) + 5\"}]");
   EXPECT_EQ(r.errors,
             "x.yaml:2:34: barriers.0.h: h is not finite at the initial state (an h that is a "
             "finite number at initial_state)");

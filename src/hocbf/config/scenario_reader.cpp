@@ -1283,7 +1283,9 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   const auto barriers = systems::named_barriers(s);
   for (const auto& nb : barriers) {
     if (!nb.barrier.time_varying()) continue;
-    s.moving_barrier_key = nb.path + ".velocity";
+    // An obstacle moves by its velocity, an expression barrier by its h's t.
+    s.moving_barrier_key =
+        nb.path + (nb.barrier.get_if<barrier::ExpressionBarrier>() != nullptr ? ".h" : ".velocity");
     s.moving_barrier_location = document.locate(s.moving_barrier_key);
     break;
   }

@@ -30,10 +30,49 @@ inline std::string yaml_obstacles(const std::vector<config::Obstacle>& obstacles
   return out + "]";
 }
 
-/// [kind, ...]: the kinds of a scenario's `barriers:` list, in order.
+/// TEXT as a double-quoted YAML scalar (\\, \" and control characters escaped).
+inline std::string yaml_quoted(const std::string& text) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string out = "\"";
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+/// [kind, ...]: the kinds of a scenario's `barriers:` list, in order; an
+/// expression barrier as {type: expression, h: "TEXT"} (its h as written,
+/// parameters under parameters: {name: value}).
 inline std::string yaml_barrier_kinds(const std::vector<barrier::BarrierSpec>& barriers) {
   std::string out = "[";
-  for (std::size_t i = 0; i < barriers.size(); ++i) out += (i ? ", " : "") + barriers[i].type;
+  for (std::size_t i = 0; i < barriers.size(); ++i) {
+    const auto& b = barriers[i];
+    out += i ? ", " : "";
+    if (b.type != "expression" || b.values.names.count("h") == 0) {
+      out += b.type;
+      continue;
+    }
+    out += "{type: expression, h: " + yaml_quoted(b.values.name("h"));
+    const auto parameters = b.values.table("parameters");
+    if (!parameters.empty()) {
+      out += ", parameters: {";
+      for (std::size_t k = 0; k < parameters.size(); ++k)
+        out +=
+            (k ? ", " : "") + parameters[k].first + ": " + format_yaml_number(parameters[k].second);
+      out += "}";
+    }
+    out += "}";
+  }
   return out + "]";
 }
 

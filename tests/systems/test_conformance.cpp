@@ -51,26 +51,33 @@ std::vector<SystemCase> cases() {
         {"{type: ellipse, center: [10, 14], semi_axes: [3, 1.5], angle: 0.4}", 2},
         {"{type: half_plane, normal: [0, 1], offset: 2}", 2},
         {"{type: state_bound, state: v, max: 6}", 1},
-        {"{type: state_bound, state: theta, min: -1.2}", 1}},
+        {"{type: state_bound, state: theta, min: -1.2}", 1},
+        {"{type: expression, h: \"(x - 10)^2/9 + sin(y/3) + (y - 14)^2/2.25 - 1\"}", 2},
+        // (a time-varying h is checked against differences in t and x in
+        // tests/barrier/test_expression_barrier.cpp; these checks hold t)
+        {"{type: expression, h: \"vmax - v - 0.1*tanh(x)\", parameters: {vmax: 6}}", 1}},
        "[x, y]"},
       {"double_integrator",
        "model: {type: double_integrator}\ninitial_state: {x: 0, y: 10, vx: 2, vy: 0.3}\n",
        {{"{type: circle, center: [10, 12], radius: 2}", 2},
         {"{type: ellipse, center: [10, 14], semi_axes: [3, 1.5], angle: -0.3}", 2},
         {"{type: half_plane, normal: [1, -1], offset: -25}", 2},
-        {"{type: state_bound, state: vx, max: 5}", 1}},
+        {"{type: state_bound, state: vx, max: 5}", 1},
+        {"{type: expression, h: \"hypot(x - 10, y - 12) - 2\"}", 2}},
        "[x, y]"},
       {"dubins_car",
        "model: {type: dubins_car, speed: 1.2}\ninitial_state: {x: 0, y: 5, theta: 0.2}\n",
        {{"{type: circle, center: [5, 4], radius: 2}", 2},
         {"{type: half_plane, normal: [0, -1], offset: -9}", 2},
-        {"{type: state_bound, state: theta, max: 2}", 1}},
+        {"{type: state_bound, state: theta, max: 2}", 1},
+        {"{type: expression, h: \"(x - 5)^2 + (y - 4)^2 - 4\"}", 2}},
        "[x, y]"},
       {"acc",
        "model: {type: acc}\ninitial_state: {p: 0, v: 20, z: 100}\n",
        {{"{type: acc_headway, time_headway: 1.8, cd: 0.3}", 1},
         {"{type: state_bound, state: v, max: 30}", 1},
-        {"{type: state_bound, state: z, min: 5}", 2}},
+        {"{type: state_bound, state: z, min: 5}", 2},
+        {"{type: expression, h: \"z - 1.8*v - 5\"}", 1}},
        "[z]"},
   };
 }
@@ -311,7 +318,7 @@ TEST(Conformance, ConditionInOnePassIsBitForBitOneDualPerDirection) {
       }
     }
   }
-  EXPECT_EQ(compared, 2 * 200 * 15);
+  EXPECT_EQ(compared, 2 * 200 * 20);
 }
 
 TEST(Conformance, SensingModelsAreReproducibleAndBounded) {

@@ -77,7 +77,7 @@ expect_pass("includes down the layers, and a commented-out one")
 fresh_copy()
 plant_line("${h}/filter/filter_settings.hpp" 3 "#include \"hocbf/config/scenario.hpp\"")
 expect_offence("filter/ includes the scenario"
-  "${h}/filter/filter_settings.hpp:4: error: #include \"hocbf/config/scenario.hpp\": layer 'filter' may not include layer 'scenario' (it may include: base, model, barrier, robust, filter;")
+  "${h}/filter/filter_settings.hpp:4: error: #include \"hocbf/config/scenario.hpp\": layer 'filter' may not include layer 'scenario' (it may include: base, expression, model, barrier, robust, filter;")
 
 # ... and the reader.
 fresh_copy()

@@ -214,7 +214,7 @@ TEST_F(ExpressionBarrierCli, RefusalsAreOneLineWithExitTwo) {
       // analytic Lipschitz constants exist for the compiled circle only
       {"validate fig2_expression.yaml --set filter.lipschitz.mode=analytic",
        "filter.lipschitz.mode: analytic Lipschitz constants are derived for circles "
-       "only with unicycle, and this barrier is a expression (barriers.0)"},
+       "only with unicycle, and this barrier is an expression (barriers.0)"},
       // `inflated` needs an exact shift, which an expression has no rule for
       {"validate fig2_expression.yaml --set filter.type=inflated",
        "filter.type: `inflated` has no inflation rule for the expression barrier "

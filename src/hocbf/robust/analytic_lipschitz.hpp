@@ -24,6 +24,11 @@ inline bool same_components(std::vector<int> a, std::vector<int> b) {
   std::sort(b.begin(), b.end());
   return a == b;
 }
+/// "a circle", "an ellipse", "an expression" (a kind's name in a message).
+inline std::string with_article(const std::string& kind) {
+  const bool vowel = !kind.empty() && std::string("aeiou").find(kind[0]) != std::string::npos;
+  return (vowel ? "an " : "a ") + kind;
+}
 }  // namespace detail
 
 /// Empty when analytic constants exist for barrier B of system Sys with
@@ -41,7 +46,7 @@ std::string analytic_unavailable(const barrier::AnyBarrier& b, barrier::ClassKTy
                 std::is_same_v<Sys, model::DoubleIntegrator>) {
     if (!circle) {
       return std::string("analytic Lipschitz constants are derived for circles only with ") +
-             Sys::kType + ", and this barrier is a " + b.type();
+             Sys::kType + ", and this barrier is " + detail::with_article(b.type());
     }
     if (!detail::same_components(components, {Sys::kPositionX, Sys::kPositionY})) {
       return "analytic Lipschitz constants are derived for a position-only error, and "
@@ -53,8 +58,8 @@ std::string analytic_unavailable(const barrier::AnyBarrier& b, barrier::ClassKTy
     if (b.get_if<barrier::AccHeadwayBarrier>() == nullptr) {
       return std::string(
                  "analytic Lipschitz constants of acc are derived for the acc_headway "
-                 "barrier only, and this barrier is a ") +
-             b.type();
+                 "barrier only, and this barrier is ") +
+             detail::with_article(b.type());
     }
     if (components != std::vector<int>{2}) {
       return "analytic Lipschitz constants of acc are derived for an error on the gap z only";

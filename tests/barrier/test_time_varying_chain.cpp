@@ -71,7 +71,9 @@ TEST(TimeVaryingChain, MovingCircleMatchesClosedForms) {
     EXPECT_NEAR(cond.F, F, tol);
     EXPECT_NEAR((cond.G - G).norm(), 0.0, tol);
     // The time terms matter: at t = 0 the same state gives other numbers.
-    if (std::abs(t) > 0.5) EXPECT_GT(std::abs(chain.terms(x, 0.0).psi[1] - psi1), 1e-6);
+    if (std::abs(t) > 0.5) {
+      EXPECT_GT(std::abs(chain.terms(x, 0.0).psi[1] - psi1), 1e-6);
+    }
   }
 }
 

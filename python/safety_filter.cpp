@@ -63,8 +63,8 @@ class PySafetyFilter {
       // x_hat has no time: a moving obstacle's h(x, t) cannot be evaluated
       // (hocbf.run evaluates it at each step's time).
       throw InputError(s.moving_barrier_location + ": " + s.moving_barrier_key +
-                       ": SafetyFilter filters states without a time, and this obstacle moves "
-                       "(obstacles without velocity for SafetyFilter)");
+                       ": SafetyFilter filters states without a time, and this barrier depends on "
+                       "time (for SafetyFilter: obstacles without velocity, h without t)");
     }
     n_ = s.system_model().state_dim();
     m_ = s.system_model().input_dim();

@@ -622,14 +622,24 @@ Scenario from_dict(const py::object& scenario, const py::object& overrides) {
 }
 
 // A barrier's values as {field: value} in the kind's field order: a number
-// as a float, a pair as a list, a state's name as a str.
+// as a float, a pair as a list, a state's name or an expression's text as a
+// str, named numbers as a dict (in file order).
 py::dict barrier_dict(const barrier::BarrierSpec& spec, const std::string& key) {
   py::dict out;
   out["type"] = spec.type;
   const barrier::KindInfo* kind = barrier::find_barrier_kind(spec.type);
   if (kind != nullptr) {
     for (const auto& field : kind->fields) {
-      if (field.type == barrier::FieldType::kStateName) {
+      if (field.type == barrier::FieldType::kNamedNumbers) {
+        const auto found = spec.values.tables.find(field.name);
+        if (found == spec.values.tables.end()) continue;
+        py::dict table;
+        for (const auto& [name, value] : found->second) table[py::str(name)] = value;
+        out[py::str(field.name)] = table;
+        continue;
+      }
+      if (field.type == barrier::FieldType::kStateName ||
+          field.type == barrier::FieldType::kExpression) {
         const auto found = spec.values.names.find(field.name);
         if (found != spec.values.names.end()) out[py::str(field.name)] = found->second;
         continue;

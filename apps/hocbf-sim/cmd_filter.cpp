@@ -51,8 +51,8 @@ void register_filter(CLI::App& app, Action& action) {
         // cannot be evaluated from it.
         throw InputError(loaded.scenario.moving_barrier_location + ": " +
                          loaded.scenario.moving_barrier_key +
-                         ": the filter command reads states without a time, and this obstacle "
-                         "moves (obstacles without velocity for filter)");
+                         ": the filter command reads states without a time, and this barrier "
+                         "depends on time (for filter: obstacles without velocity, h without t)");
       }
       const model::System& sys = loaded.scenario.system_model();
       io::FilterStateNames names;

@@ -296,6 +296,14 @@ def test_every_barrier_kind_is_described_with_its_defaults():
     assert hocbf.SafetyFilter(s).barrier_count == len(s.barriers)
 
 
+def test_an_expression_barrier_is_described_with_its_text_and_parameters():
+    s = hocbf.load_scenario(os.path.join(SOURCE_DIR, "configs", "examples",
+                                         "expression_barrier.yaml"))
+    assert s.barriers == [{"type": "expression", "h": "((x - cx)/a)^2 + ((y - cy)/b)^2 - 1",
+                           "parameters": {"cx": 10.0, "cy": 12.5, "a": 3.0, "b": 1.5},
+                           "key": "barriers.0"}]
+
+
 def test_a_moving_obstacle_is_described_with_its_velocity():
     # A user's own loop must see that the obstacle moves (c(t) = center + velocity t).
     d = file_dict(FIG2)

@@ -47,8 +47,8 @@ BoundMap compute_bound_map(const config::Scenario& scenario, int threads) {
     // A map cell is a state alone; a moving obstacle's barrier also needs a
     // time, and a map at t = 0 would pass for a statement about every time.
     throw InputError(scenario.moving_barrier_location + ": " + scenario.moving_barrier_key +
-                     ": the bound map evaluates each state without a time, and this obstacle "
-                     "moves (obstacles without velocity for bound-map)");
+                     ": the bound map evaluates each state without a time, and this barrier "
+                     "depends on time (for bound-map: obstacles without velocity, h without t)");
   }
   const auto start = std::chrono::steady_clock::now();
   const config::BoundMapConfig& g = scenario.bound_map;

@@ -62,18 +62,18 @@ struct DoubleDouble {
     double e3 = 0.0;
     const double s2 = detail::dd_quick_two_sum(s, e1, e3);
     e3 += e2;
-    double lo = 0.0;
-    const double hi = detail::dd_quick_two_sum(s2, e3, lo);
-    return {hi, lo};
+    double tail = 0.0;  // not lo/hi: those are the members' names (-Wshadow)
+    const double head = detail::dd_quick_two_sum(s2, e3, tail);
+    return {head, tail};
   }
   friend DoubleDouble operator-(const DoubleDouble& a, const DoubleDouble& b) { return a + (-b); }
   friend DoubleDouble operator*(const DoubleDouble& a, const DoubleDouble& b) {
     const double p = a.hi * b.hi;
     double e = std::fma(a.hi, b.hi, -p);  // p + e = a.hi b.hi exactly
     e += a.hi * b.lo + a.lo * b.hi;
-    double lo = 0.0;
-    const double hi = detail::dd_quick_two_sum(p, e, lo);
-    return {hi, lo};
+    double tail = 0.0;
+    const double head = detail::dd_quick_two_sum(p, e, tail);
+    return {head, tail};
   }
   friend DoubleDouble operator/(const DoubleDouble& a, const DoubleDouble& b) {
     const double q1 = a.hi / b.hi;
@@ -81,9 +81,9 @@ struct DoubleDouble {
     const double q2 = r.hi / b.hi;
     const DoubleDouble r2 = r - DoubleDouble(q2) * b;
     const double q3 = r2.hi / b.hi;
-    double lo = 0.0;
-    const double hi = detail::dd_quick_two_sum(q1, q2, lo);
-    return DoubleDouble(hi, lo) + DoubleDouble(q3);
+    double tail = 0.0;
+    const double head = detail::dd_quick_two_sum(q1, q2, tail);
+    return DoubleDouble(head, tail) + DoubleDouble(q3);
   }
   DoubleDouble& operator+=(const DoubleDouble& b) { return *this = *this + b; }
   DoubleDouble& operator-=(const DoubleDouble& b) { return *this = *this - b; }

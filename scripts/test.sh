@@ -28,7 +28,9 @@ if [ "${1:-}" = "--sanitize" ]; then
   echo "sanitize: skipped by design, since they replace operator new or malloc, which ASan owns:" \
     "test_control_alloc, test_closed_loop_alloc, test_sim_no_allocation," \
     "SafetyFilter.NoHeapAllocationInOurSolvePath, StreamingAllocation.*, ExpressionAllocation.*;" \
-    "since ASan's shadow memory is the resident memory they measure: CliMemory.*"
+    "since ASan's shadow memory is the resident memory they measure: CliMemory.*;" \
+    "since the instrumented module runs in the python.* tests only:" \
+    "MovingObstacle.PythonRunsItAndRefusesTheTimelessSafetyFilter"
   exit "$status"
 fi
 build_log="$(mktemp)"

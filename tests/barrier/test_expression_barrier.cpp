@@ -15,6 +15,7 @@
 #include "hocbf/model/double_integrator.hpp"
 #include "hocbf/model/dubins_car.hpp"
 #include "hocbf/model/unicycle.hpp"
+#include "unicycle_differences.hpp"
 
 namespace hb = hocbf::barrier;
 namespace hm = hocbf::model;
@@ -145,9 +146,7 @@ TEST(ExpressionBarrier, RandomExpressionsMatchNestedFiniteDifferences) {
     const ExprChain chain(any, k, 2);
     auto h = [&](const Eigen::Vector4d& x, double t) { return e.value<double>(x, t); };
     auto along_f = [&](auto fn, const Eigen::Vector4d& x, double t) {
-      const Eigen::Vector4d f = Unicycle::drift<double>(x);
-      return (fn(Eigen::Vector4d(x + s * f), t + s) - fn(Eigen::Vector4d(x - s * f), t - s)) /
-             (2 * s);
+      return hocbf::testing::along_unicycle_drift(fn, x, t, s);
     };
     auto psi1 = [&](const Eigen::Vector4d& x, double t) {
       return along_f(h, x, t) + k.apply(1, h(x, t));
@@ -158,14 +157,9 @@ TEST(ExpressionBarrier, RandomExpressionsMatchNestedFiniteDifferences) {
       const double t = with_time ? time(rng) : 0.0;
       const double lf2h_fd =
           along_f([&](const Eigen::Vector4d& y, double ty) { return along_f(h, y, ty); }, x, t);
-      Eigen::Vector2d G_fd;
-      for (int j = 0; j < 2; ++j) {
-        const Eigen::Vector4d gj = Unicycle::input_matrix<double>(x).col(j);
-        // Lg Lf h: the input directions of Lf h (= psi_1 - alpha_1(h); g
-        // moves v and theta, on which h does not depend).
-        G_fd(j) =
-            (psi1(Eigen::Vector4d(x + s * gj), t) - psi1(Eigen::Vector4d(x - s * gj), t)) / (2 * s);
-      }
+      // Lg Lf h: the input directions of Lf h (= psi_1 - alpha_1(h); g
+      // moves v and theta, on which h does not depend).
+      const Eigen::Vector2d G_fd = hocbf::testing::along_unicycle_inputs(psi1, x, t, s);
       const auto terms = chain.terms(x, t);
       const double scale = 1 + std::abs(lf2h_fd) + std::abs(terms.psi[1]);
       EXPECT_NEAR(terms.psi[0], h(x, t), 1e-12 * scale);

@@ -13,6 +13,7 @@
 #include "hocbf/barrier/derivative_chain.hpp"
 #include "hocbf/model/double_integrator.hpp"
 #include "hocbf/model/unicycle.hpp"
+#include "unicycle_differences.hpp"
 
 namespace hb = hocbf::barrier;
 using hocbf::model::Unicycle;
@@ -90,9 +91,7 @@ TEST(TimeVaryingChain, MatchesNestedFiniteDifferencesInTimeAndState) {
   const double s = 1e-4;
   auto h = [&](const Eigen::Vector4d& x, double t) { return circle.value<double>(x, t); };
   auto along_f = [&](auto fn, const Eigen::Vector4d& x, double t) {
-    const Eigen::Vector4d f = Unicycle::drift<double>(x);
-    return (fn(Eigen::Vector4d(x + s * f), t + s) - fn(Eigen::Vector4d(x - s * f), t - s)) /
-           (2 * s);
+    return hocbf::testing::along_unicycle_drift(fn, x, t, s);
   };
   auto psi1 = [&](const Eigen::Vector4d& x, double t) {
     return along_f(h, x, t) + k.apply(1, h(x, t));
@@ -103,12 +102,7 @@ TEST(TimeVaryingChain, MatchesNestedFiniteDifferencesInTimeAndState) {
     const double F_fd = along_f(psi1, x, t) + k.apply(2, psi1(x, t));
     const double lf2h_fd =
         along_f([&](const Eigen::Vector4d& y, double ty) { return along_f(h, y, ty); }, x, t);
-    Eigen::Vector2d G_fd;
-    for (int j = 0; j < 2; ++j) {
-      const Eigen::Vector4d gj = Unicycle::input_matrix<double>(x).col(j);
-      G_fd(j) =
-          (psi1(Eigen::Vector4d(x + s * gj), t) - psi1(Eigen::Vector4d(x - s * gj), t)) / (2 * s);
-    }
+    const Eigen::Vector2d G_fd = hocbf::testing::along_unicycle_inputs(psi1, x, t, s);
     const auto c = chain.condition(x, t);
     const auto terms = chain.terms(x, t);
     const double scale = 1 + std::abs(F_fd) + std::abs(h(x, t));

@@ -12,21 +12,12 @@
 #include <optional>
 #include <vector>
 
+#include "hocbf/barrier/accurate_value.hpp"  // detail::dd_two_sum
 #include "hocbf/barrier/barrier_fields.hpp"
 #include "hocbf/model/system.hpp"
 #include "hocbf/types.hpp"
 
 namespace hocbf::barrier {
-
-namespace detail {
-/// a + b = s + err exactly (Knuth's TwoSum); returns s.
-inline double two_sum(double a, double b, double& err) {
-  const double s = a + b;
-  const double b_virtual = s - a;
-  err = (a - (s - b_virtual)) + (b - b_virtual);
-  return s;
-}
-}  // namespace detail
 
 /// h = dx^2 + dy^2 - radius^2 for the offset (dx, dy) from the centre,
 /// accurate to about one rounding of the result (no cancellation): near the
@@ -44,8 +35,8 @@ inline double circle_barrier_value(double dx, double dy, double radius) {
   const double yy_err = std::fma(dy, dy, -yy);
   const double rr_err = std::fma(radius, radius, -rr);
   double sum_err = 0.0, diff_err = 0.0;
-  const double sum = detail::two_sum(xx, yy, sum_err);
-  const double diff = detail::two_sum(sum, -rr, diff_err);
+  const double sum = detail::dd_two_sum(xx, yy, sum_err);
+  const double diff = detail::dd_two_sum(sum, -rr, diff_err);
   return diff + (((sum_err + diff_err) + (xx_err + yy_err)) - rr_err);
 }
 

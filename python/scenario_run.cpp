@@ -13,6 +13,7 @@
 #include "hocbf/config/scenario_reader.hpp"
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/io/run_output.hpp"
+#include "hocbf/io/yaml_format.hpp"
 #include "hocbf/sim/closed_loop.hpp"
 #include "scenario_handle.hpp"
 
@@ -37,30 +38,6 @@ std::string text_without_nul(const py::handle& text, const std::string& what) {
   return out;
 }
 
-// A str as a YAML double-quoted scalar: always a string, whatever its
-// characters ("1", "true" and "~" stay strings, as `"1"` in a file is).
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (byte < 0x20 || byte == 0x7f) {
-      static const char* const kHex = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[byte >> 4];
-      out += kHex[byte & 0xf];
-    } else {
-      out += c;  // UTF-8 (and surrogate-escaped bytes) as they are
-    }
-  }
-  return out + "\"";
-}
 
 // How a Python value becomes YAML text: the rules an override value and a
 // scenario dict share (numpy, bytes, numbers, depth, cycles), and the one
@@ -100,7 +77,7 @@ std::optional<std::string> scalar_text(const py::object& value, const std::strin
   if (PyBool_Check(value.ptr())) return std::string(value.ptr() == Py_True ? "true" : "false");
   if (py::isinstance<py::str>(value)) {
     std::string text = text_without_nul(value, where);
-    return rules.str_is_yaml ? text : quoted(text);
+    return rules.str_is_yaml ? text : io::yaml_quoted(text);
   }
   // bytes are no text and no list of numbers: say so rather than write their
   // bytes as a list of ints.
@@ -229,7 +206,7 @@ class DocumentWriter {
     for (const char c : key)
       lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     for (const char* word : kWords) plain = plain && lower != word;
-    return plain ? key : quoted(key);
+    return plain ? key : io::yaml_quoted(key);
   }
 
   void mapping(const py::dict& dict, int indent, const std::string& path) {

@@ -30,7 +30,10 @@ inline std::string yaml_obstacles(const std::vector<config::Obstacle>& obstacles
   return out + "]";
 }
 
-/// TEXT as a double-quoted YAML scalar (\\, \" and control characters escaped).
+/// TEXT as a double-quoted YAML scalar: always a string, whatever its
+/// characters ("1", "true" and "~" stay strings); \\ and \" escaped, a
+/// newline and a tab as \n and \t, other control characters as \xNN, UTF-8
+/// as it is. summary.yaml and the Python module's YAML writer use it.
 inline std::string yaml_quoted(const std::string& text) {
   static const char* const kHex = "0123456789abcdef";
   std::string out = "\"";
@@ -39,6 +42,10 @@ inline std::string yaml_quoted(const std::string& text) {
     if (ch == '"' || ch == '\\') {
       out += '\\';
       out += ch;
+    } else if (ch == '\n') {
+      out += "\\n";
+    } else if (ch == '\t') {
+      out += "\\t";
     } else if (c < 0x20 || c == 0x7f) {
       out += "\\x";
       out += kHex[c >> 4];

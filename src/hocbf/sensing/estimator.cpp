@@ -51,12 +51,15 @@ void Estimator::residual(const MeasurementVector& z, MeasurementVector& residual
   }
 }
 
+MeasurementVector Estimator::without_skipped(const MeasurementVector& residual) const {
+  MeasurementVector kept = residual;
+  for (Eigen::Index r = 0; r < kept.size(); ++r)
+    if (skip_(r) != 0.0) kept(r) = 0.0;
+  return kept;
+}
+
 double Estimator::normalised_innovation_squared(const MeasurementVector& residual) const {
-  if (skipped_ > 0) {
-    const MeasurementVector kept =
-        residual.cwiseProduct((MeasurementVector::Ones(residual.size()) - skip_).eval());
-    return s_factor_.matrixL().solve(kept).squaredNorm();
-  }
+  if (skipped_ > 0) return s_factor_.matrixL().solve(without_skipped(residual)).squaredNorm();
   return s_factor_.matrixL().solve(residual).squaredNorm();
 }
 
@@ -70,13 +73,10 @@ void Estimator::update(const MeasurementVector& residual, double t) {
   const StateVector mean = x_;
   const StateMatrix covariance = p_;
   try {
+    // A skipped component's residual (e.g. an attack's bias added to it)
+    // is not used: its column of K is 0 only in exact arithmetic.
     if (skipped_ > 0) {
-      // A skipped component's residual (e.g. an attack's bias added to it)
-      // is not used: its column of K is 0 only in exact arithmetic.
-      MeasurementVector kept = residual;
-      for (Eigen::Index r = 0; r < kept.size(); ++r)
-        if (skip_(r) != 0.0) kept(r) = 0.0;
-      correct(kept, t);
+      correct(without_skipped(residual), t);
     } else {
       correct(residual, t);
     }

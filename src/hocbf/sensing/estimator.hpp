@@ -106,9 +106,14 @@ class Estimator {
   /// change below what double precision resolves. RuntimeFailure when none
   /// does. A covariance that has a factor is left as it is, bit for bit.
   void keep_positive_definite(const char* stage, double t);
+  /// RESIDUAL with the skipped components (skip_) set to 0: what the
+  /// detector and the correction use of a residual that may have been
+  /// changed after residual() (an attack's bias).
+  MeasurementVector without_skipped(const MeasurementVector& residual) const;
   [[noreturn]] void fail(const std::string& what, double t) const;
 
   const model::System& system_;
+
   const MeasurementModel& measurements_;
   const char* name_;
   int n_;

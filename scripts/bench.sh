@@ -19,7 +19,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
-programs=(bench_loop bench_mpc bench_filter bench_bound_map bench_estimation)
+programs=(bench_loop bench_mpc bench_filter bench_bound_map bench_estimation bench_expression)
 
 if [ "${1:-}" = "--report" ]; then
   shift

@@ -71,6 +71,9 @@ RUNS = [
     ("bench_estimation", ["--benchmark_repetitions=3",
                           "--benchmark_enable_random_interleaving=true",
                           "--benchmark_min_time=0.3"]),
+    ("bench_expression", ["--benchmark_repetitions=3",
+                          "--benchmark_enable_random_interleaving=true",
+                          "--benchmark_min_time=0.3"]),
 ]
 
 
@@ -421,6 +424,31 @@ def block_python(p):
     return text, "scripts/bench_python.py"
 
 
+EXPRESSIONS = [
+    ("BM_UnicycleCompiledDouble", "unicycle f + g, compiled, double"),
+    ("BM_UnicycleExpressionDouble", "unicycle f + g, expressions, double"),
+    ("BM_UnicycleCompiledDual", "unicycle f + g, compiled, `Dual<double>`"),
+    ("BM_UnicycleExpressionDual", "unicycle f + g, expressions, `Dual<double>`"),
+    ("BM_SevenStateParse", "7-state, 2-input system (362 instructions): parse of f and g"),
+    ("BM_SevenStateEvaluateDouble", "the same: one f + g evaluation, double"),
+    ("BM_SevenStateEvaluateDual", "the same, `Dual<double>`"),
+    ("BM_SevenStateEvaluateDual2", "the same, `Dual<Dual<double>>`"),
+    ("BM_SevenStateEvaluateTreeDouble", "the same in double through a compact tree"),
+]
+
+
+def block_expression(r):
+    rows = [[f"`{name}`", what, fmt(r.value(name, "real_time")), fmt(r.value(name, "cpu_time"))]
+            for name, what in EXPRESSIONS]
+    text = table(["benchmark", "case", "wall (us)", "CPU (us)"], rows)
+    text += ("\n\nRatios expressions / compiled, unicycle f + g: "
+             f"{x(r.ratio('BM_UnicycleExpressionDouble', 'BM_UnicycleCompiledDouble'))} in double, "
+             f"{x(r.ratio('BM_UnicycleExpressionDual', 'BM_UnicycleCompiledDual'))} in `Dual`; "
+             "flat program / tree, 7-state system: "
+             f"{x(r.ratio('BM_SevenStateEvaluateDouble', 'BM_SevenStateEvaluateTreeDouble'))}.")
+    return text, "bench_expression"
+
+
 BLOCKS = {
     "loop-step": block_loop_step,
     "mpc-horizon": block_mpc_horizon,
@@ -431,6 +459,7 @@ BLOCKS = {
     "per-system": block_per_system,
     "estimation": block_estimation,
     "chi-squared": block_chi_squared,
+    "expression": block_expression,
     "commands": None,  # from the commands, not the benchmarks
     "python": None,  # from scripts/bench_python.py
 }
@@ -578,7 +607,7 @@ def update_docs(report_text):
 # .ci/run's, not a benchmark's). In these, a table whose header names a time
 # or a speed must come from the report.
 TIMING_DOCS = ["README.md", "docs/performance.md", "docs/mpc.md", "docs/filters.md",
-               "docs/estimation.md", "docs/benchmarks.md"]
+               "docs/estimation.md", "docs/benchmarks.md", "docs/extending.md"]
 TIMING_HEADER = re.compile(r"\(us\b|\bus\)|\(ms\b|\bms\)|\bwall\b|\bCPU\b|runs/s|speed-up|"
                            r"\bp99\b|\bus / step\b|\bratio\b|(?<![-\w])time(?![-\w])", re.IGNORECASE)
 

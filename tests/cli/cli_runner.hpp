@@ -15,6 +15,12 @@ namespace hocbf::testing {
 /// The paper's Fig. 2 scenario (configs/paper/fig2_homrcbf.yaml).
 inline const std::string kFig2 = std::string(HOCBF_SOURCE_DIR) + "/configs/paper/fig2_homrcbf.yaml";
 
+/// `--set` values that make kFig2 a run far longer than any test waits for (10^6 MPC steps).
+/// The estimate is redrawn at every step (uniform_ball), so the robot never settles at the
+/// goal, where a step costs almost nothing: a settled 40 000-step run ends within a second.
+inline const std::string kBusyDuration = "simulation.duration=50000";
+inline const std::string kBusyError = "sensing.error={type: uniform_ball, magnitude: 1}";
+
 /// The names in DIR (none when it cannot be read).
 inline std::set<std::string> folder_entries(const std::filesystem::path& dir) {
   std::set<std::string> names;

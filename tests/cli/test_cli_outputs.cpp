@@ -75,7 +75,8 @@ TEST_F(CliOutputs, SecondWriterToTheSameFolderIsRefused) {
   ChildOptions options;
   options.workdir = dir_;
   ChildProcess first(
-      {HOCBF_CLI, "run", kFig2, "-o", "out", "-q", "--set", "simulation.duration=2000"}, options);
+      {HOCBF_CLI, "run", kFig2, "-o", "out", "-q", "--set", kBusyDuration, "--set", kBusyError},
+      options);
   // Once the lock holds the first writer's pid.
   ASSERT_TRUE(wait_until([&] { return !read_text(dir_ / ".out.hocbf-lock").empty(); }, 60));
   const CliResult second = run_cli("run s.yaml -o out", dir_);

@@ -15,12 +15,15 @@ namespace hocbf::testing {
 namespace {
 namespace fs = std::filesystem;
 
-// Short MPC runs (40 steps), so that a sweep of them is interrupted mid-way.
+// MPC runs of 800 steps, so that a sweep of them is interrupted mid-way: the signal follows
+// the journal's first rows within tens of milliseconds, and a sweep of 24 or 32 of them lasts
+// hundreds. The estimate is redrawn at every step (uniform_ball), so a run never settles at the
+// goal, where steps cost almost nothing (a sweep of 32 settled 40-step runs lasted 27 ms).
 const char* kSignalsBase = R"(initial_state: {x: 0, y: 10, v: 2, theta: 0}
-simulation: {duration: 2, control_period: 0.05}
+simulation: {duration: 40, control_period: 0.05}
 obstacles:
   - {center: [10, 12], radius: 2}
-sensing: {error: {type: random_bias, magnitude: 1}}
+sensing: {error: {type: uniform_ball, magnitude: 1}}
 controller: {type: mpc, goal: [20, 10]}
 filter: {type: hocbf, class_k: {penalty: 1.5}}
 )";
@@ -60,9 +63,9 @@ std::string single_line(const std::string& err) {
 
 TEST_P(CliSignals, RunIsAbandonedWithNothingWritten) {
   const int signal = GetParam();
-  // 40 000 MPC steps: far longer than the test waits.
+  // Far longer than the test waits (kBusyDuration).
   ChildProcess child =
-      start({"run", kFig2, "-o", "out/fig2", "-q", "--set", "simulation.duration=2000"});
+      start({"run", kFig2, "-o", "out/fig2", "-q", "--set", kBusyDuration, "--set", kBusyError});
   // Stopped once rows are being written into the staging folder.
   ASSERT_TRUE(wait_until(
       [&] {
@@ -82,7 +85,7 @@ TEST_P(CliSignals, RunIsAbandonedWithNothingWritten) {
   EXPECT_EQ(
       err.rfind("hocbf-sim: interrupted (" + name_of(signal) + "): run abandoned at step ", 0), 0u)
       << err;
-  EXPECT_NE(err.find(" of 40000; nothing written\n"), std::string::npos) << err;
+  EXPECT_NE(err.find(" of 1000000; nothing written\n"), std::string::npos) << err;
   // Nothing at all: no staging folder, no lock, not even the out/ it created.
   EXPECT_EQ(folder_entries(dir_), (std::set<std::string>{"base.yaml"}));
 }
@@ -195,9 +198,11 @@ TEST_P(CliSignals, SweepKeepingTrajectoriesResumesToTheSameFiles) {
 
 TEST_P(CliSignals, LongRunsInsideASweepStopPromptly) {
   const int signal = GetParam();
-  // Two runs of 40 000 MPC steps, one a thread: each takes far longer than the wait below.
+  // Two runs of 10^6 MPC steps (kBusyDuration), one a thread: each takes far longer than the
+  // wait below.
   write_text(dir_ / "long.yaml", "base: " + kFig2 +
-                                     "\nset: {simulation.duration: 2000}\n"
+                                     "\nset: {simulation.duration: 50000, sensing.error: "
+                                     "{type: uniform_ball, magnitude: 1}}\n"
                                      "grid: {filter.type: [hocbf, ho-mr-cbf]}\n");
   ChildProcess child = start({"sweep", "long.yaml", "-o", "out", "-q", "-j", "2"});
   ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "out/sweep.partial/journal.csv"); }, 60));

@@ -71,7 +71,7 @@ hocbf_layer(base DIRS . math)
 # scalar (double, Dual, MultiDual).
 hocbf_layer(expression DIRS expression DEPS base)
 # The systems: f and g templated on the scalar, names, units, input bounds.
-hocbf_layer(model DIRS model DEPS base)
+hocbf_layer(model DIRS model DEPS base expression)
 # Barrier kinds, class-K functions, the derivative chain (the expression
 # barrier compiles its h with the expression engine).
 hocbf_layer(barrier DIRS barrier DEPS model expression)

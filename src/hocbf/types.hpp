@@ -12,7 +12,7 @@ namespace hocbf {
 
 /// The largest state and input dimensions a registered system may have
 /// (filter::ConditionSolverT<NU> is instantiated for NU = 1..kMaxInputDim).
-inline constexpr int kMaxStateDim = 8;
+inline constexpr int kMaxStateDim = 12;
 inline constexpr int kMaxInputDim = 4;
 
 using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStateDim, 1>;

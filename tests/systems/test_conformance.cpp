@@ -371,7 +371,9 @@ TEST(Conformance, ControllersAndFiltersKeepInputsInTheBoxAndReportNaN) {
     ASSERT_NE(e, nullptr);
     std::vector<std::string> controllers{"mpc"};
     if (e->has_go_to_goal) controllers.push_back("go_to_goal");
-    if (e->has_speed) controllers.push_back("clf_qp");
+    std::vector<double> defaults;
+    for (const auto& p : e->parameters) defaults.push_back(p.default_value);
+    if (e->make_model(defaults)->has_speed()) controllers.push_back("clf_qp");
     const int m = static_cast<int>(e->inputs.size());
     // the first barrier decides which filter types apply
     const int degree = c.barriers.front().second;

@@ -11,6 +11,7 @@
 #include "hocbf/control/controller_types.hpp"
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/io/number_format.hpp"
+#include "hocbf/model/expression_system_builder.hpp"
 #include "hocbf/printable_text.hpp"
 #include "hocbf/sensing/measurement_model.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
@@ -316,11 +317,161 @@ std::string names_of(const std::vector<model::VariableInfo>& vars) {
   return all;
 }
 
+// model: {type: expression, states, inputs, parameters, f, g, position,
+// speed} (docs/extending.md, "Your own system"): the definition, built once
+// here, or null after reporting the first fault at its key (and at the column
+// inside an expression's text).
+std::shared_ptr<const model::System> read_expression_model(MapReader& m) {
+  YamlDocument& doc = m.doc();
+  Diagnostics& diag = m.diag();
+  const std::string p = m.path();
+  model::ExpressionSystemSpec spec;
+  // Where each element was written, for the builder's error keys.
+  std::vector<std::pair<std::string, YAML::Node>> texts;
+  bool ok = true;
+  const auto read_names = [&](const std::string& key, std::vector<model::VariableInfo>& out,
+                              const std::string& what) {
+    YAML::Node n;
+    const std::string expected =
+        "a non-empty list of " + what + ": names, or {name: N, unit: U, description: D} maps";
+    if (!m.get(key, n)) {
+      diag.error(join(p, key), "missing", expected);
+      ok = false;
+      return;
+    }
+    if (!n.IsSequence() || n.size() == 0) {
+      diag.error(join(p, key), "expected a list, found " + describe(n), expected);
+      ok = false;
+      return;
+    }
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string ip = join(p, key) + "." + std::to_string(i);
+      doc.record(ip, n[i]);
+      model::VariableInfo v;
+      if (n[i].IsScalar() && !n[i].Scalar().empty()) {
+        v.name = n[i].Scalar();
+      } else if (n[i].IsMap()) {
+        MapReader e(doc, diag, n[i], ip);
+        e.text("name", v.name);
+        if (!e.has("name")) diag.error(ip + ".name", "missing", "the name");
+        e.text("unit", v.unit);
+        e.text("description", v.meaning);
+        e.finish();
+        if (v.name.empty()) ok = false;
+      } else {
+        diag.error(ip, "expected a name or a map, found " + describe(n[i]), expected);
+        ok = false;
+        continue;
+      }
+      out.push_back(v);
+    }
+  };
+  read_names("states", spec.states, "state names");
+  read_names("inputs", spec.inputs, "input names");
+  YAML::Node n;
+  if (m.get("parameters", n)) {
+    if (!n.IsMap()) {
+      diag.error(join(p, "parameters"), "expected a map, found " + describe(n),
+                 "{name: number, ...}, usable in f, g and the speed");
+      ok = false;
+    } else {
+      for (const auto& kv : n) {
+        const std::string key = kv.first.Scalar();
+        const std::string kp = join(p, "parameters") + "." + key;
+        doc.record(kp, kv.first);
+        double v = 0.0;
+        if (m.read_number(kv.second, kp, v, kAny)) {
+          spec.parameters.emplace_back(key, v);
+        } else {
+          ok = false;
+        }
+      }
+    }
+  }
+  const auto text_of = [&](const YAML::Node& node, const std::string& path, std::string& out) {
+    doc.record(path, node);
+    if (!node.IsScalar() || node.Scalar().empty()) {
+      diag.error(path, "expected an expression, found " + describe(node),
+                 "an expression of the states and parameters, as a string");
+      ok = false;
+      return;
+    }
+    out = node.Scalar();
+    texts.emplace_back(path, node);
+  };
+  if (!m.get("f", n)) {
+    diag.error(join(p, "f"), "missing", "the drift: a list of one expression a state");
+    ok = false;
+  } else if (!n.IsSequence()) {
+    diag.error(join(p, "f"), "expected a list, found " + describe(n),
+               "the drift: a list of one expression a state");
+    ok = false;
+  } else {
+    spec.f.resize(n.size());
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      text_of(n[i], join(p, "f") + "." + std::to_string(i), spec.f[i]);
+    }
+  }
+  if (!m.get("g", n)) {
+    diag.error(join(p, "g"), "missing",
+               "the input matrix: a list of rows, one a state, of one expression an input");
+    ok = false;
+  } else if (!n.IsSequence()) {
+    diag.error(join(p, "g"), "expected a list, found " + describe(n),
+               "the input matrix: a list of rows, one a state, of one expression an input");
+    ok = false;
+  } else {
+    spec.g.resize(n.size());
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string rp = join(p, "g") + "." + std::to_string(i);
+      doc.record(rp, n[i]);
+      if (!n[i].IsSequence()) {
+        diag.error(rp, "expected a list, found " + describe(n[i]),
+                   "a row: one expression an input");
+        ok = false;
+        continue;
+      }
+      spec.g[i].resize(n[i].size());
+      for (std::size_t j = 0; j < n[i].size(); ++j) {
+        text_of(n[i][j], rp + "." + std::to_string(j), spec.g[i][j]);
+      }
+    }
+  }
+  if (m.get("position", n)) {
+    if (!n.IsSequence()) {
+      diag.error(join(p, "position"), "expected a list, found " + describe(n),
+                 "[X, Y]: the two state names of the planar position");
+      ok = false;
+    } else {
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        doc.record(join(p, "position") + "." + std::to_string(i), n[i]);
+        spec.position.push_back(n[i].IsScalar() ? n[i].Scalar() : std::string("?"));
+      }
+    }
+  }
+  if (m.get("speed", n)) text_of(n, join(p, "speed"), spec.speed);
+  if (!ok) return nullptr;
+
+  std::shared_ptr<const model::ExpressionSystemDefinition> definition;
+  if (auto e = model::build_expression_system(spec, definition)) {
+    const std::string key = e->key.empty() ? p : join(p, e->key);
+    if (e->column >= 0) {
+      for (const auto& [path, node] : texts) {
+        if (path == key) doc.record_inside(key, node, e->column);
+      }
+    }
+    diag.error(key, e->what, e->expected);
+    return nullptr;
+  }
+  return systems::make_expression_system(std::move(definition));
+}
+
 // model: {type, <parameters>}. Returns the entry of the system (null when the
 // type is unknown: then nothing keyed by the system's names can be read).
 const systems::SystemEntry* read_model(MapReader& root, Scenario& s) {
   std::vector<std::string> types;
   for (const auto& e : systems::system_entries()) types.push_back(e.type);
+  types.push_back(systems::kExpressionSystemType);
   const systems::SystemEntry* entry = systems::find_system(s.model);
   YAML::Node n;
   if (!root.has("model")) {
@@ -334,6 +485,19 @@ const systems::SystemEntry* read_model(MapReader& root, Scenario& s) {
       entry = nullptr;
       for (const auto& e : systems::system_entries()) {
         for (const auto& p : e.parameters) m.allow(p.name);
+      }
+      for (const char* k : {"states", "inputs", "parameters", "f", "g", "position", "speed"}) {
+        m.allow(k);
+      }
+      return;
+    }
+    if (t == static_cast<int>(types.size()) - 1) {
+      s.model = systems::kExpressionSystemType;
+      s.system = read_expression_model(m);
+      entry = nullptr;
+      if (s.system != nullptr) {
+        s.model_parameters = s.system->parameters();
+        entry = systems::find_expression_system(s.system->state_dim(), s.system->input_dim());
       }
       return;
     }
@@ -1248,12 +1412,23 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
     root.finish();
     return s;
   }
-  s.system = entry->make_model(s.model_parameters);
+  if (s.model != systems::kExpressionSystemType) s.system = entry->make_model(s.model_parameters);
   const model::System& sys = *s.system;
   if (s.model != "unicycle") apply_system_defaults(s, sys);
 
   sub_map(root, "initial_state", [&](MapReader& m) { read_state(m, sys, s.initial_state); });
   sub_map(root, "input_bounds", [&](MapReader& m) { read_input_bounds(m, sys, s.input_bounds); });
+  if (s.model == systems::kExpressionSystemType) {
+    // An expression system has no default bounds: every input needs its own.
+    YAML::Node bounds = root.has("input_bounds") ? document.root()["input_bounds"] : YAML::Node();
+    for (const auto& in : sys.inputs()) {
+      if (!bounds.IsMap() || !bounds[in.name].IsDefined()) {
+        diagnostics.error("input_bounds." + in.name, "missing",
+                          "[lo, hi] in " + (in.unit.empty() ? std::string("its unit") : in.unit) +
+                              " (an expression system has no default bounds)");
+      }
+    }
+  }
   sub_map(root, "simulation", [&](MapReader& m) { read_simulation(m, s.simulation); });
   read_obstacles(root, sys, s.obstacles);
   read_barriers(root, sys, s.initial_state, s.barriers);

@@ -1,7 +1,7 @@
 #pragma once
 // The box-constrained QP of one stage of box DDP:
 //   min_d 1/2 d'H d + g'd   s.t. lower <= d <= upper   (lower <= 0 <= upper),
-// H symmetric positive definite, d of the system's input dimension (1 to 3).
+// H symmetric positive definite, d of the system's input dimension (1 to kMaxInputDim = 4).
 // Solved exactly by enumerating the 3^m faces of the box: the minimiser of a
 // strictly convex QP over a box lies in the relative interior of one face,
 // where it is the unconstrained minimiser on that face's free coordinates; so
@@ -32,7 +32,7 @@ BoxQpSolution<M> solve_box_qp_by_faces(const Eigen::Matrix<double, M, M>& h,
                                        const Eigen::Matrix<double, M, 1>& g,
                                        const Eigen::Matrix<double, M, 1>& lower,
                                        const Eigen::Matrix<double, M, 1>& upper) {
-  static_assert(M >= 1 && M <= 3, "box QP by face enumeration: 1 to 3 inputs");
+  static_assert(M >= 1 && M <= 4, "box QP by face enumeration: 1 to 4 inputs (3^4 faces)");
   using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, M, M>;
   using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, M, 1>;
   BoxQpSolution<M> best;

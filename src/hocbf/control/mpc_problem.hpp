@@ -85,6 +85,9 @@ class MpcProblemT {
   /// Terminal cost on x_N.
   template <class S>
   S terminal_cost(const typename Sys::template StateT<S>& x) const;
+  /// The system's speed (0 for a system without one: never called then).
+  template <class S>
+  S speed_of(const typename Sys::template StateT<S>& x) const;
 
   // What a second-order solver (box_ddp.hpp) needs beyond evaluate().
   using StateMatrix = Eigen::Matrix<double, kN, kN>;
@@ -211,41 +214,58 @@ using MpcProblem = MpcProblemT<model::Unicycle>;
 
 template <class Sys>
 template <class S>
-S MpcProblemT<Sys>::state_cost_rate(const typename Sys::template StateT<S>& x) const {
-  if constexpr (model::kPlanar<Sys>) {
-    const S dx = x(Sys::kPositionX) - p_.goal.x();
-    const S dy = x(Sys::kPositionY) - p_.goal.y();
-    const S d2 = dx * dx + dy * dy;
-    if constexpr (model::kHasSpeed<Sys>) {
-      // The cost sees a heading only through the dynamics: no wrapping problem.
-      const S speed_error =
-          sys_.template speed<S>(x) - reference_speed<S>(d2, p_.speed_ref, p_.approach_distance);
-      return p_.weights.goal * goal_penalty<S>(d2, p_.approach_distance) +
-             p_.weights.speed * speed_error * speed_error;
-    } else {
-      return p_.weights.goal * goal_penalty<S>(d2, p_.approach_distance);
-    }
-  } else if constexpr (model::kHasSpeed<Sys>) {
-    const S speed_error = sys_.template speed<S>(x) - p_.speed_ref;
-    return p_.weights.speed * speed_error * speed_error;
+S MpcProblemT<Sys>::speed_of(const typename Sys::template StateT<S>& x) const {
+  if constexpr (model::kHasSpeed<Sys>) {
+    return sys_.template speed<S>(x);
   } else {
+    (void)x;
     return S(0.0);
   }
+}
+
+// model::planar(sys_) and model::has_speed(sys_) are constants for a compiled
+// system (system_traits.hpp), so its cost is the branch it always was; an
+// expression system says at run time.
+template <class Sys>
+template <class S>
+S MpcProblemT<Sys>::state_cost_rate(const typename Sys::template StateT<S>& x) const {
+  if constexpr (model::kPlanar<Sys>) {
+    if (model::planar(sys_)) {
+      const S dx = x(model::position_x(sys_)) - p_.goal.x();
+      const S dy = x(model::position_y(sys_)) - p_.goal.y();
+      const S d2 = dx * dx + dy * dy;
+      if (model::has_speed(sys_)) {
+        // The cost sees a heading only through the dynamics: no wrapping problem.
+        const S speed_error =
+            speed_of<S>(x) - reference_speed<S>(d2, p_.speed_ref, p_.approach_distance);
+        return p_.weights.goal * goal_penalty<S>(d2, p_.approach_distance) +
+               p_.weights.speed * speed_error * speed_error;
+      }
+      return p_.weights.goal * goal_penalty<S>(d2, p_.approach_distance);
+    }
+  }
+  if (model::has_speed(sys_)) {
+    const S speed_error = speed_of<S>(x) - p_.speed_ref;
+    return p_.weights.speed * speed_error * speed_error;
+  }
+  return S(0.0);
 }
 
 template <class Sys>
 template <class S>
 S MpcProblemT<Sys>::terminal_cost(const typename Sys::template StateT<S>& x) const {
   if constexpr (model::kPlanar<Sys>) {
-    const S dx = x(Sys::kPositionX) - p_.goal.x();
-    const S dy = x(Sys::kPositionY) - p_.goal.y();
-    return p_.weights.terminal * goal_penalty<S>(dx * dx + dy * dy, p_.approach_distance);
-  } else if constexpr (model::kHasSpeed<Sys>) {
-    const S speed_error = sys_.template speed<S>(x) - p_.speed_ref;
-    return p_.weights.terminal * speed_error * speed_error;
-  } else {
-    return S(0.0);
+    if (model::planar(sys_)) {
+      const S dx = x(model::position_x(sys_)) - p_.goal.x();
+      const S dy = x(model::position_y(sys_)) - p_.goal.y();
+      return p_.weights.terminal * goal_penalty<S>(dx * dx + dy * dy, p_.approach_distance);
+    }
   }
+  if (model::has_speed(sys_)) {
+    const S speed_error = speed_of<S>(x) - p_.speed_ref;
+    return p_.weights.terminal * speed_error * speed_error;
+  }
+  return S(0.0);
 }
 
 template <class Sys>

@@ -15,6 +15,7 @@
 #include "hocbf/expression/expression_limits.hpp"
 #include "hocbf/expression/program.hpp"
 #include "hocbf/math/dual.hpp"
+#include "hocbf/math/elementary_functions.hpp"
 
 #if defined(__GNUC__)
 #define HOCBF_EXPRESSION_INLINE __attribute__((always_inline)) inline
@@ -55,27 +56,17 @@ struct NoCheck {
   HOCBF_EXPRESSION_INLINE void operator()(int /*instruction*/, Op /*op*/, const S* /*arguments*/) {}
 };
 
+// Not forced inline: the scalars every component uses are compiled once, in
+// the expression layer (scalar_instances.hpp), not in every file that
+// evaluates a program; a call is nothing beside a program's instructions.
 template <class S, class Check>
-HOCBF_EXPRESSION_INLINE S run(const Program& program, const Variables<S>& variables,
-                              Check&& check) {
+S run(const Program& program, const Variables<S>& variables, Check&& check) {
   static_assert(std::is_trivially_destructible_v<S>, "the value stack never destroys its values");
+  // The functions of every scalar, Eigen's AutoDiffScalar included
+  // (elementary_functions.hpp).
+  namespace fn = math::elementary;
   using math::value_of;
-  using std::abs;
-  using std::acos;
-  using std::asin;
-  using std::atan;
-  using std::atan2;
-  using std::cos;
-  using std::cosh;
-  using std::exp;
-  using std::hypot;
-  using std::log;
-  using std::pow;
-  using std::sin;
-  using std::sinh;
-  using std::sqrt;
-  using std::tan;
-  using std::tanh;
+  using math::elementary::value_of;
   // Raw storage: an array of S would value-initialize all kMaxStackDepth
   // values (for a nested Dual, kilobytes) on every call. Every value is
   // constructed by a push before it is read.
@@ -106,44 +97,44 @@ HOCBF_EXPRESSION_INLINE S run(const Program& program, const Variables<S>& variab
         stack[top] = -stack[top];
         break;
       case Op::kSin:
-        stack[top] = sin(stack[top]);
+        stack[top] = fn::sin(stack[top]);
         break;
       case Op::kCos:
-        stack[top] = cos(stack[top]);
+        stack[top] = fn::cos(stack[top]);
         break;
       case Op::kTan:
-        stack[top] = tan(stack[top]);
+        stack[top] = fn::tan(stack[top]);
         break;
       case Op::kAsin:
-        stack[top] = asin(stack[top]);
+        stack[top] = fn::asin(stack[top]);
         break;
       case Op::kAcos:
-        stack[top] = acos(stack[top]);
+        stack[top] = fn::acos(stack[top]);
         break;
       case Op::kAtan:
-        stack[top] = atan(stack[top]);
+        stack[top] = fn::atan(stack[top]);
         break;
       case Op::kSinh:
-        stack[top] = sinh(stack[top]);
+        stack[top] = fn::sinh(stack[top]);
         break;
       case Op::kCosh:
-        stack[top] = cosh(stack[top]);
+        stack[top] = fn::cosh(stack[top]);
         break;
       case Op::kTanh:
-        stack[top] = tanh(stack[top]);
+        stack[top] = fn::tanh(stack[top]);
         break;
       case Op::kExp:
-        stack[top] = exp(stack[top]);
+        stack[top] = fn::exp(stack[top]);
         break;
       case Op::kLog:
-        stack[top] = log(stack[top]);
+        stack[top] = fn::log(stack[top]);
         break;
       case Op::kSqrt:
-        stack[top] = sqrt(stack[top]);
+        stack[top] = fn::sqrt(stack[top]);
         break;
       case Op::kAbs:
         check(i, in.op, stack + top);
-        stack[top] = abs(stack[top]);
+        stack[top] = fn::abs(stack[top]);
         break;
       default: {
         // The binary operations: a below b, the result replaces a.
@@ -163,17 +154,17 @@ HOCBF_EXPRESSION_INLINE S run(const Program& program, const Variables<S>& variab
             lhs = lhs / rhs;
             break;
           case Op::kPower:
-            lhs = pow(lhs, rhs);
+            lhs = fn::pow(lhs, rhs);
             break;
           case Op::kPowerFixedExponent:
-            lhs = pow(lhs, value_of(rhs));
+            lhs = fn::pow_number(lhs, value_of(rhs));
             break;
           case Op::kAtan2:
-            lhs = atan2(lhs, rhs);
+            lhs = fn::atan2(lhs, rhs);
             break;
           case Op::kHypot:
             check(i, in.op, stack + top - 1);
-            lhs = hypot(lhs, rhs);
+            lhs = fn::hypot(lhs, rhs);
             break;
           case Op::kMin:
             check(i, in.op, stack + top - 1);
@@ -209,3 +200,5 @@ std::optional<NonSmoothSite> find_non_smooth_point(const Program& program,
                                                    const Variables<double>& variables);
 
 }  // namespace hocbf::expression
+
+#include "hocbf/expression/scalar_instances.hpp"

@@ -85,6 +85,8 @@ typename BarrierSafetyFilterT<Sys>::InputFixed BarrierSafetyFilterT<Sys>::fallba
       return u_box;
     case OnInfeasible::kBrake:
       if constexpr (model::kHasSpeed<Sys>) {
+        // (an expression system has speed<S>() but may declare no speed)
+        if (!model::has_speed(sys_)) return cascade_.solver().clip(InputFixed::Zero());
         // Bring the speed s to 0 within one control period with the least
         // input: s' = Lf s + Lg s u = -s / period (the unicycle: a = -v /
         // period, omega = 0), clipped to the box.

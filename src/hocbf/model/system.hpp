@@ -16,6 +16,8 @@
 //   explicit Sys(const std::vector<double>& parameters);  // parameter_info() order
 //   template <class S> StateT<S> drift(const StateT<S>& x) const;
 //   template <class S> InputMatrixT<S> input_matrix(const StateT<S>& x) const;
+//   (state_info(), input_info() and parameter_info() may be members instead:
+//   an expression system's names are its definition's, expression_system.hpp)
 //   std::vector<double> default_initial_state() const;       // state_info() order
 //   std::vector<double> default_input_lower() const, default_input_upper() const;
 //   std::vector<int> default_error_components() const;       // what sensing errors touch
@@ -40,6 +42,7 @@
 #include <vector>
 
 #include "hocbf/math/dual.hpp"
+#include "hocbf/model/system_traits.hpp"
 #include "hocbf/model/variable_info.hpp"
 #include "hocbf/types.hpp"
 
@@ -65,6 +68,8 @@ class System {
   virtual int position_x() const = 0;
   virtual int position_y() const = 0;
   bool planar() const { return position_x() >= 0 && position_y() >= 0; }
+  /// Whether the MPC's speed term and clf_qp have a speed to track.
+  virtual bool has_speed() const = 0;
 
   /// x' = f(x) + g(x) u at (x, u); arrays of state_dim() and input_dim() values.
   virtual void dynamics(const double* x, const double* u, double* x_dot) const = 0;
@@ -115,11 +120,13 @@ class SystemModel final : public System {
   using StateFixed = typename Sys::template StateT<double>;
   using InputFixed = typename Sys::template InputT<double>;
 
-  explicit SystemModel(const std::vector<double>& parameters)
-      : sys_(parameters),
-        states_(Sys::state_info()),
-        inputs_(Sys::input_info()),
-        parameter_info_(Sys::parameter_info()),
+  explicit SystemModel(const std::vector<double>& parameters) : SystemModel(Sys(parameters)) {}
+  /// A system struct already built (an expression system, from its definition).
+  explicit SystemModel(Sys sys)
+      : sys_(std::move(sys)),
+        states_(sys_.state_info()),
+        inputs_(sys_.input_info()),
+        parameter_info_(sys_.parameter_info()),
         parameters_(sys_.parameters()) {}
 
   /// The typed system, for the components templated on it.
@@ -132,8 +139,9 @@ class SystemModel final : public System {
   const std::vector<VariableInfo>& inputs() const override { return inputs_; }
   const std::vector<ParameterInfo>& parameter_info() const override { return parameter_info_; }
   const std::vector<double>& parameters() const override { return parameters_; }
-  int position_x() const override { return Sys::kPositionX; }
-  int position_y() const override { return Sys::kPositionY; }
+  int position_x() const override { return model::position_x(sys_); }
+  int position_y() const override { return model::position_y(sys_); }
+  bool has_speed() const override { return model::has_speed(sys_); }
 
   void dynamics(const double* x, const double* u, double* x_dot) const override {
     const Eigen::Map<const StateFixed> xs(x);

@@ -1,13 +1,17 @@
 #include "hocbf/systems/system_registry.hpp"
 
+#include <iterator>
 #include <stdexcept>
+#include <string>
 
 #include "hocbf/control/controller_types.hpp"
 #include "hocbf/control/mpc_algorithm.hpp"
 #include "hocbf/model/adaptive_cruise.hpp"
 #include "hocbf/model/double_integrator.hpp"
 #include "hocbf/model/dubins_car.hpp"
+#include "hocbf/model/expression_system_model.hpp"
 #include "hocbf/model/unicycle.hpp"
+#include "hocbf/systems/expression_entries.hpp"
 #include "hocbf/systems/system_components.hpp"
 
 namespace hocbf::systems {
@@ -27,6 +31,23 @@ const std::vector<SystemEntry>& system_entries() {
   return entries;
 }
 
+const std::vector<SystemEntry>& expression_system_entries() {
+  static const std::vector<SystemEntry> entries = [] {
+    std::vector<SystemEntry> all;
+    for (auto some : {expression_entries_with_states<4>(), expression_entries_with_states<8>(),
+                      expression_entries_with_states<12>()}) {
+      for (auto& e : some) all.push_back(std::move(e));
+    }
+    return all;
+  }();
+  static_assert(std::size(model::kExpressionStateCapacities) == 3 &&
+                    model::kExpressionStateCapacities[0] == 4 &&
+                    model::kExpressionStateCapacities[1] == 8 &&
+                    model::kExpressionStateCapacities[2] == 12,
+                "one expression_entries_with_states<NX> per capacity");
+  return entries;
+}
+
 const SystemEntry* find_system(const std::string& type) {
   for (const auto& e : system_entries()) {
     if (e.type == type) return &e;
@@ -34,7 +55,31 @@ const SystemEntry* find_system(const std::string& type) {
   return nullptr;
 }
 
+const SystemEntry* find_expression_system(int states, int inputs) {
+  const int capacity = model::expression_state_capacity(states);
+  if (capacity == 0 || inputs < 1 || inputs > kMaxInputDim) return nullptr;
+  std::size_t c = 0;
+  while (model::kExpressionStateCapacities[c] != capacity) ++c;
+  return &expression_system_entries()[c * kMaxInputDim + static_cast<std::size_t>(inputs - 1)];
+}
+
+std::shared_ptr<const model::System> make_expression_system(
+    std::shared_ptr<const model::ExpressionSystemDefinition> definition) {
+  if (find_expression_system(definition->state_dim(), definition->input_dim()) == nullptr) {
+    throw std::invalid_argument("an expression system of " +
+                                std::to_string(definition->state_dim()) + " states and " +
+                                std::to_string(definition->input_dim()) + " inputs");
+  }
+  return std::make_shared<const model::ExpressionSystemModel>(std::move(definition));
+}
+
 const SystemEntry& entry_for(const config::Scenario& scenario) {
+  if (scenario.model == kExpressionSystemType) {
+    const model::System& sys = scenario.system_model();
+    const SystemEntry* e = find_expression_system(sys.state_dim(), sys.input_dim());
+    if (e == nullptr) throw std::invalid_argument("no expression system of these dimensions");
+    return *e;
+  }
   const SystemEntry* e = find_system(scenario.model);
   if (e == nullptr) throw std::invalid_argument("no registered system '" + scenario.model + "'");
   return *e;
@@ -92,7 +137,8 @@ void validate_controller(const config::Scenario& s, Diagnostics& d) {
   control::validate_controller(s.controller, s.system_model(), d);
   const control::ControllerTypeInfo& info = control::controller_type_info(s.controller.type);
   const auto supported = [&](const control::ControllerTypeInfo& t) {
-    return (!t.needs_goal_law || e.has_go_to_goal) && (!t.needs_speed || e.has_speed);
+    return (!t.needs_goal_law || e.has_go_to_goal) &&
+           (!t.needs_speed || s.system_model().has_speed());
   };
   if (!supported(info)) {
     std::string others;

@@ -17,6 +17,7 @@
 #include "hocbf/filter/filter_problem.hpp"
 #include "hocbf/filter/named_barrier.hpp"
 #include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/model/expression_system.hpp"
 #include "hocbf/model/system.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
 
@@ -27,11 +28,12 @@ struct SystemEntry {
   std::string summary;  ///< one line for --help and the README
   std::vector<model::VariableInfo> states, inputs;
   std::vector<model::ParameterInfo> parameters;
-  /// Which controller types the system supports (mpc always; go_to_goal when
-  /// it has a law; clf_qp when it has a speed).
+  /// Whether the system has a go-to-goal law (controller go_to_goal). Whether
+  /// it has a speed (clf_qp) the built model says (model::System::has_speed).
   bool has_go_to_goal = false;
-  bool has_speed = false;
 
+  /// A compiled system from its parameters (null for the expression systems:
+  /// make_expression_system).
   std::function<std::shared_ptr<const model::System>(const std::vector<double>& parameters)>
       make_model;
   std::function<std::unique_ptr<filter::FilterProblem>(const config::Scenario&)>
@@ -45,10 +47,18 @@ struct SystemEntry {
   std::function<barrier::RelativeDegree(const config::Scenario&, int)> relative_degree;
 };
 
-/// Every registered system, in registration order.
+/// Every registered compiled system, in registration order.
 const std::vector<SystemEntry>& system_entries();
-/// The entry for TYPE, or null.
+/// The compiled system's entry for TYPE, or null.
 const SystemEntry* find_system(const std::string& type);
+/// The model.type of expression systems (model/expression_system.hpp).
+inline constexpr const char* kExpressionSystemType = "expression";
+/// The entry whose components run an expression system of STATES states
+/// and INPUTS inputs (null outside 1..kMaxStateDim, 1..kMaxInputDim).
+const SystemEntry* find_expression_system(int states, int inputs);
+/// An expression system built from its definition.
+std::shared_ptr<const model::System> make_expression_system(
+    std::shared_ptr<const model::ExpressionSystemDefinition> definition);
 /// The entry of the scenario's model.type (std::invalid_argument if none).
 const SystemEntry& entry_for(const config::Scenario& scenario);
 

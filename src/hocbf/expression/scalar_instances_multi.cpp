@@ -1,0 +1,5 @@
+// The evaluator for the scalars of HOCBF_EXPRESSION_SCALARS_MULTI (scalar_instances.hpp).
+#define HOCBF_EXPRESSION_INSTANTIATING
+#include "hocbf/expression/evaluator.hpp"
+
+HOCBF_EXPRESSION_SCALARS_MULTI(HOCBF_EXPRESSION_INSTANTIATE_RUN)

@@ -22,6 +22,10 @@ int run_command_line(int argc, char** argv) {
   for (const auto& entry : hocbf::systems::system_entries()) {
     systems += "\n  " + entry.type + ": " + entry.summary;
   }
+  systems += "\n  " + std::string(hocbf::systems::kExpressionSystemType) +
+             ": your own x' = f(x) + g(x) u, written as expressions in model: {states, inputs, "
+             "parameters, f, g, position, speed} (1 to 12 states, 1 to 4 inputs; "
+             "docs/extending.md)";
   CLI::App app{
       "hocbf-sim: closed-loop simulation of a control-affine system whose controller sees only a "
       "biased or noisy state estimate, with CBF / HOCBF / MR-CBF / HO-MR-CBF safety filters.\n" +

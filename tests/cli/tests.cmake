@@ -22,3 +22,9 @@ hocbf_add_test(test_cli_expression_barrier cli/test_cli_expression_barrier.cpp)
 add_dependencies(test_cli_expression_barrier hocbf-sim hocbf-csv-compare)
 target_compile_definitions(test_cli_expression_barrier PRIVATE
   HOCBF_CSV_COMPARE="$<TARGET_FILE:hocbf-csv-compare>")
+
+# Expression systems end to end (issue 23, item 1): its own program.
+hocbf_add_test(test_cli_expression_system cli/test_cli_expression_system.cpp)
+add_dependencies(test_cli_expression_system hocbf-sim hocbf-csv-compare)
+target_compile_definitions(test_cli_expression_system PRIVATE
+  HOCBF_CSV_COMPARE="$<TARGET_FILE:hocbf-csv-compare>")

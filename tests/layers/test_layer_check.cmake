@@ -90,7 +90,7 @@ expect_offence("barrier/ includes the reader"
 fresh_copy()
 plant_line("${h}/control/rk4.hpp" 5 "#  include <hocbf/barrier/class_k.hpp>")
 expect_offence("control/ includes barrier/ (a sibling)"
-  "${h}/control/rk4.hpp:6: error: #include <hocbf/barrier/class_k.hpp>: layer 'control' may not include layer 'barrier' (it may include: base, model, control;")
+  "${h}/control/rk4.hpp:6: error: #include <hocbf/barrier/class_k.hpp>: layer 'control' may not include layer 'barrier' (it may include: base, expression, model, control;")
 
 # Within one folder: config/scenario.hpp (layer scenario) is below the reader.
 fresh_copy()

@@ -1,8 +1,8 @@
 # The paper's wheeled robot (eq. 17) written as an expression system, in the
 # Fig. 2 scenario (configs/paper/fig2_homrcbf.yaml): HO-MR-CBF under a
-# constant 1 m position bias. It reproduces the compiled unicycle's run (with
-# the same sampled Lipschitz constants) to rounding
-# (tests/systems/test_expression_system_runs.cpp).
+# constant 1 m position bias. It reproduces the compiled unicycle's run with
+# the same sampled Lipschitz constants (--set filter.lipschitz.mode=sampled)
+# to rounding: states within 1e-5, inputs within 1e-4 (docs/extending.md).
 model:
   type: expression
   states:

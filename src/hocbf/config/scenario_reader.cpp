@@ -12,6 +12,7 @@
 #include "hocbf/filter/filter_types.hpp"
 #include "hocbf/io/number_format.hpp"
 #include "hocbf/model/expression_system_builder.hpp"
+#include "hocbf/model/expression_system_model.hpp"
 #include "hocbf/printable_text.hpp"
 #include "hocbf/sensing/measurement_model.hpp"
 #include "hocbf/sensing/sensing_model.hpp"
@@ -464,6 +465,37 @@ std::shared_ptr<const model::System> read_expression_model(MapReader& m) {
     return nullptr;
   }
   return systems::make_expression_system(std::move(definition));
+}
+
+// f and g of an expression system finite at the initial state x0: a NaN or an
+// infinity there (log(0), a division by a state that starts at 0) is reported
+// at the entry's key, before any run.
+void check_expression_model_at(Diagnostics& diag, const model::System& sys, const StateVector& x0) {
+  const auto* e = dynamic_cast<const model::ExpressionSystemModel*>(&sys);
+  if (e == nullptr || x0.size() != sys.state_dim()) return;
+  const model::ExpressionSystemDefinition& d = e->definition();
+  const auto check = [&](const model::ExpressionEntry& entry, const std::string& key) {
+    const double v = model::detail::evaluate_entry<double>(entry, x0.data(), d.parameters.data());
+    if (std::isfinite(v)) return true;
+    diag.error("model." + key,
+               "'" + shortened(entry.text) + "' is " + (std::isnan(v) ? "NaN" : "not finite") +
+                   " at the initial state",
+               "an expression finite at initial_state");
+    return false;
+  };
+  const int n = d.state_dim(), m = d.input_dim();
+  for (int i = 0; i < n; ++i) {
+    if (!check(d.f[static_cast<std::size_t>(i)], "f." + std::to_string(i))) return;
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < m; ++j) {
+      if (!check(d.g[static_cast<std::size_t>(i * m + j)],
+                 "g." + std::to_string(i) + "." + std::to_string(j))) {
+        return;
+      }
+    }
+  }
+  if (d.has_speed) check(d.speed, "speed");
 }
 
 // model: {type, <parameters>}. Returns the entry of the system (null when the
@@ -1419,6 +1451,7 @@ Scenario read_scenario(YamlDocument& document, Diagnostics& diagnostics) {
   sub_map(root, "initial_state", [&](MapReader& m) { read_state(m, sys, s.initial_state); });
   sub_map(root, "input_bounds", [&](MapReader& m) { read_input_bounds(m, sys, s.input_bounds); });
   if (s.model == systems::kExpressionSystemType) {
+    check_expression_model_at(diagnostics, sys, s.initial_state);
     // An expression system has no default bounds: every input needs its own.
     YAML::Node bounds = root.has("input_bounds") ? document.root()["input_bounds"] : YAML::Node();
     for (const auto& in : sys.inputs()) {

@@ -3,6 +3,7 @@
 // and m inputs: what the integrator, the sensing, the estimators and the
 // outputs see. The components are compiled for a padded struct
 // (expression_system.hpp) and reach these same expressions through it.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
@@ -80,6 +81,31 @@ class ExpressionSystemModel final : public System {
       const D r = detail::evaluate_entry<D>(def_->f[static_cast<std::size_t>(i)], xd, p) + gu;
       out[i] = r.d;
     }
+  }
+
+  std::string explain_non_finite(const double* x, const double* u) const override {
+    const int n = state_dim(), m = input_dim();
+    const double* p = def_->parameters.data();
+    const auto bad = [](double v) { return std::isnan(v) ? "NaN" : "not finite"; };
+    for (int i = 0; i < n; ++i) {
+      const ExpressionEntry& e = def_->f[static_cast<std::size_t>(i)];
+      const double v = detail::evaluate_entry<double>(e, x, p);
+      if (!std::isfinite(v)) {
+        return "model.f." + std::to_string(i) + " '" + e.text + "' is " + bad(v);
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < m; ++j) {
+        const ExpressionEntry& e = def_->g[static_cast<std::size_t>(i * m + j)];
+        const double v = detail::evaluate_entry<double>(e, x, p);
+        if (!std::isfinite(v) || !std::isfinite(v * u[j])) {
+          return "model.g." + std::to_string(i) + "." + std::to_string(j) + " '" + e.text +
+                 "' times " + def_->inputs[static_cast<std::size_t>(j)].name + " is " +
+                 bad(v * u[j]);
+        }
+      }
+    }
+    return {};
   }
 
   StateVector default_initial_state() const override {

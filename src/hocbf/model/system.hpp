@@ -81,6 +81,15 @@ class System {
   virtual void dynamics_jvp(const double* x, const double* u, const double* v,
                             double* out) const = 0;
 
+  /// Which term of f(x) + g(x) u is not finite at (x, u), for the
+  /// integrator's failure message ("model.f.2 'log(x - 3)' is NaN"); empty
+  /// when the system cannot say (a compiled system's f and g have no names).
+  virtual std::string explain_non_finite(const double* x, const double* u) const {
+    (void)x;
+    (void)u;
+    return {};
+  }
+
   virtual StateVector default_initial_state() const = 0;
   virtual InputVector default_input_lower() const = 0;
   virtual InputVector default_input_upper() const = 0;

@@ -104,15 +104,32 @@ struct CvodeIntegrator::Impl {
   StateVector muted_at;
   StateVector started_at;  // the state CVODE last (re)started from
 
+  // "non-finite state derivative at t = T s, state (x = .., y = ..)", with the
+  // term of f or g that is not finite where the system can name it.
+  std::string non_finite_derivative(double t, const double* x) const {
+    std::string what =
+        "CVODE right-hand side: non-finite state derivative at t = " + format_time(t) + ", state (";
+    const auto& states = system->states();
+    for (int i = 0; i < n; ++i) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%.9g", x[i]);
+      what += (i ? ", " : "") + states[static_cast<std::size_t>(i)].name + " = " + value;
+    }
+    what += ")";
+    const std::string term = system->explain_non_finite(x, u.data());
+    if (!term.empty()) what += ": " + term;
+    return what;
+  }
+
   // --- C callbacks -------------------------------------------------------
-  static int rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) noexcept {
+  static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) noexcept {
     auto* self = static_cast<Impl*>(user_data);
     try {
       const double* x = N_VGetArrayPointer(y);
       double* dx = N_VGetArrayPointer(ydot);
       self->system->dynamics(x, self->u.data(), dx);
       if (!Eigen::Map<const Eigen::VectorXd>(dx, self->n).allFinite()) {
-        throw RuntimeFailure("CVODE right-hand side: non-finite state derivative");
+        throw RuntimeFailure(self->non_finite_derivative(t, x));
       }
       return 0;
     } catch (...) {

@@ -32,19 +32,18 @@ const std::vector<SystemEntry>& system_entries() {
 }
 
 const std::vector<SystemEntry>& expression_system_entries() {
-  static const std::vector<SystemEntry> entries = [] {
-    std::vector<SystemEntry> all;
-    for (auto some : {expression_entries_with_states<4>(), expression_entries_with_states<8>(),
-                      expression_entries_with_states<12>()}) {
-      for (auto& e : some) all.push_back(std::move(e));
-    }
-    return all;
-  }();
-  static_assert(std::size(model::kExpressionStateCapacities) == 3 &&
+  // By capacity, then inputs (find_expression_system).
+  static const std::vector<SystemEntry> entries = {
+      expression_entry<4, 1>(),  expression_entry<4, 2>(),  expression_entry<4, 3>(),
+      expression_entry<4, 4>(),  expression_entry<8, 1>(),  expression_entry<8, 2>(),
+      expression_entry<8, 3>(),  expression_entry<8, 4>(),  expression_entry<12, 1>(),
+      expression_entry<12, 2>(), expression_entry<12, 3>(), expression_entry<12, 4>(),
+  };
+  static_assert(kMaxInputDim == 4 && std::size(model::kExpressionStateCapacities) == 3 &&
                     model::kExpressionStateCapacities[0] == 4 &&
                     model::kExpressionStateCapacities[1] == 8 &&
                     model::kExpressionStateCapacities[2] == 12,
-                "one expression_entries_with_states<NX> per capacity");
+                "one expression_entry<NX, NU> per capacity and input count");
   return entries;
 }
 

@@ -1,0 +1,98 @@
+// Expression systems (model: {type: expression, ...}, issue 23, item 1) end
+// to end through hocbf-sim: the paper's robot written as expressions
+// reproduces the compiled unicycle's Fig. 2 run within the MPC's tolerance,
+// and a non-finite f is refused at the initial state (exit 2, at its key) or
+// reported during a run naming the expression, the time and the state (exit 1).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace hocbf::testing {
+namespace {
+
+const std::string kSource = HOCBF_SOURCE_DIR;
+const std::string kExpressionUnicycle = kSource + "/configs/examples/expression/unicycle.yaml";
+
+int compare(const std::filesystem::path& a, const std::filesystem::path& b,
+            const std::string& tolerances, const std::filesystem::path& dir) {
+  const std::string command = "'" + std::string(HOCBF_CSV_COMPARE) + "' '" + a.string() + "' '" +
+                              b.string() + "' " + tolerances + " > '" + (dir / "cmp.txt").string() +
+                              "' 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A two-state system whose f reaches the square root of a negative number at t = 1:
+// x' = sqrt(1 - y), y' = 1.
+const char* kSqrtSystem = R"yaml(model:
+  type: expression
+  states: [x, y]
+  inputs: [u]
+  f: ["sqrt(1 - y)", "1"]
+  g: [[1], [0]]
+initial_state: {x: 0, y: 0}
+input_bounds: {u: [-1, 1]}
+simulation: {duration: 2, control_period: 0.05}
+controller: {type: mpc}
+filter: {type: none}
+)yaml";
+
+TEST(CliExpressionSystem, TheUnicycleAsExpressionsReproducesTheCompiledFig2Run) {
+  const auto dir = fresh_dir("cli-expression-system-fig2");
+  ASSERT_EQ(run_cli("run '" + kFig2 + "' -o compiled -q --set filter.lipschitz.mode=sampled", dir)
+                .exit_code,
+            0);
+  const CliResult r = run_cli("run '" + kExpressionUnicycle + "' -o expression -q", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Not bit for bit: the compiled unicycle's MPC skips the states its dynamics
+  // and cost do not read (control/unread_states.hpp), which changes the order of
+  // the arithmetic, and the MPC converges to its own tolerance. Measured: states
+  // within 5e-6, inputs within 3e-5, h within 4e-5 (m^2); checked at 1e-4 and
+  // 2e-4 for h, and never closer than 1e-7 (the two differ at all).
+  EXPECT_EQ(compare(dir / "compiled/trajectory.csv", dir / "expression/trajectory.csv",
+                    "--abs 1e-4 --rel 0 --column h:2e-4:0 --column h_hat:2e-4:0", dir),
+            0)
+      << read_text(dir / "cmp.txt");
+  EXPECT_EQ(compare(dir / "compiled/trajectory.csv", dir / "expression/trajectory.csv",
+                    "--abs 1e-9 --rel 0", dir),
+            1)
+      << "bit for bit: the test would not see a difference in the arithmetic";
+  // The paper's claim holds with the expression unicycle: no collision.
+  EXPECT_NE(read_text(dir / "expression/summary.yaml").find("collided: false"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliExpressionSystem, AnFNotFiniteAtTheInitialStateIsRefusedAtItsKey) {
+  const auto dir = fresh_dir("cli-expression-system-initial");
+  std::string text = kSqrtSystem;
+  text.replace(text.find("initial_state: {x: 0, y: 0}"), 27, "initial_state: {x: 0, y: 2}");
+  write_text(dir / "s.yaml", text);
+  const CliResult r = run_cli("run s.yaml -o out", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err,
+            "s.yaml:5:7: model.f.0: 'sqrt(1 - y)' is NaN at the initial state (an expression "
+            "finite at initial_state)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliExpressionSystem, ANonFiniteFDuringARunNamesTheExpressionTheTimeAndTheState) {
+  const auto dir = fresh_dir("cli-expression-system-run");
+  write_text(dir / "s.yaml", kSqrtSystem);
+  const CliResult r = run_cli("run s.yaml -o out", dir);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("hocbf-sim: failure: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("non-finite state derivative at t = 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("state (x = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("y = 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("model.f.0 'sqrt(1 - y)' is NaN"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hocbf::testing

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "cli_runner.hpp"
 
@@ -91,6 +92,73 @@ TEST(CliExpressionSystem, ANonFiniteFDuringARunNamesTheExpressionTheTimeAndTheSt
   EXPECT_NE(r.err.find("y = 1"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("model.f.0 'sqrt(1 - y)' is NaN"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+// Every example runs to its end with no collision (the comment of each says
+// what it shows).
+TEST(CliExpressionSystem, EveryExampleRunsWithoutCollision) {
+  const auto dir = fresh_dir("cli-expression-system-examples");
+  int count = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(kSource + "/configs/examples/expression")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
+    const std::string name = entry.path().stem().string();
+    const CliResult r = run_cli("run '" + entry.path().string() + "' -o " + name + " -q", dir);
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    EXPECT_NE(read_text(dir / name / "summary.yaml").find("collided: false"), std::string::npos)
+        << name;
+  }
+  EXPECT_EQ(count, 8);
+  std::filesystem::remove_all(dir);
+}
+
+// The examples' filters matter: without them, the pole falls and the point
+// mass hits the moving obstacle.
+TEST(CliExpressionSystem, WithoutTheFilterTheCartPoleAndTheMovingObstacleExamplesCollide) {
+  const auto dir = fresh_dir("cli-expression-system-unfiltered");
+  for (const std::string name : {"cart_pole", "moving_obstacle"}) {
+    const CliResult r = run_cli("run '" + kSource + "/configs/examples/expression/" + name +
+                                    ".yaml' -o " + name + " -q --set filter.type=none",
+                                dir);
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    EXPECT_NE(read_text(dir / name / "summary.yaml").find("collided: true"), std::string::npos)
+        << name;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// The twins of the compiled benchmark systems reproduce their runs. Measured:
+// double integrator 2e-4 (h), acc the same doubles, Dubins car 4e-3 (h) with
+// the MPC on both (the compiled car's go-to-goal law has no expression twin).
+TEST(CliExpressionSystem, TheTwinsOfTheCompiledBenchmarksReproduceTheirRuns) {
+  const auto dir = fresh_dir("cli-expression-system-twins");
+  struct Twin {
+    std::string name, compiled, sets, tolerance;
+  };
+  const std::vector<Twin> twins = {
+      {"double_integrator", "double_integrator.yaml", "--set filter.lipschitz.mode=sampled",
+       "--abs 1e-3 --rel 0"},
+      {"acc", "acc.yaml", "", "--abs 1e-9 --rel 1e-12"},
+      {"dubins_car", "dubins_car.yaml", "--set controller.type=mpc", "--abs 1e-2 --rel 0"},
+  };
+  for (const Twin& t : twins) {
+    ASSERT_EQ(run_cli("run '" + kSource + "/configs/benchmarks/" + t.compiled + "' -o " + t.name +
+                          "_compiled -q " + t.sets,
+                      dir)
+                  .exit_code,
+              0)
+        << t.name;
+    const CliResult r = run_cli("run '" + kSource + "/configs/examples/expression/" + t.name +
+                                    ".yaml' -o " + t.name + " -q",
+                                dir);
+    ASSERT_EQ(r.exit_code, 0) << t.name << ": " << r.err;
+    EXPECT_EQ(compare(dir / (t.name + "_compiled") / "trajectory.csv",
+                      dir / t.name / "trajectory.csv", t.tolerance, dir),
+              0)
+        << t.name << ": " << read_text(dir / "cmp.txt");
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -13,7 +13,8 @@ if(NOT HOCBF_PYTHON_FOUND)
 endif()
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest"
                 RESULT_VARIABLE hocbf_no_pytest OUTPUT_QUIET ERROR_QUIET)
-foreach(python_test filter run sweep errors inputs example estimator hostile threads scenario_sources)
+foreach(python_test filter run sweep errors inputs example estimator hostile threads scenario_sources
+    expression_scenarios)
   set(file ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${python_test}.py)
   if(hocbf_no_pytest)
     set(command ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_plain.py ${file})

@@ -95,6 +95,34 @@ TEST(CliExpressionSystem, ANonFiniteFDuringARunNamesTheExpressionTheTimeAndTheSt
   std::filesystem::remove_all(dir);
 }
 
+// Names and terms f and g may not hold: each one line at its key, the column
+// at the name inside the text.
+TEST(CliExpressionSystem, ATimeOrAnInputInFAndAStateNamedTAreRefusedWhereTheyAre) {
+  const auto dir = fresh_dir("cli-expression-system-names");
+  const auto refused = [&](const std::string& from, const std::string& to) {
+    std::string text = kSqrtSystem;
+    text.replace(text.find(from), from.size(), to);
+    write_text(dir / "s.yaml", text);
+    const CliResult r = run_cli("validate s.yaml", dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    return r.err;
+  };
+  EXPECT_EQ(refused("\"1\"]", "\"1 + u\"]"),
+            "s.yaml:5:27: model.f.1: f and g cannot use the inputs (x' = f(x) + g(x) u: an "
+            "input's coefficient goes in g) (an expression of the states and parameters)\n");
+  EXPECT_EQ(refused("\"1\"]", "\"1 + t\"]"),
+            "s.yaml:5:27: model.f.1: the dynamics cannot depend on the time t (a barrier can) (an "
+            "expression of the states and parameters)\n");
+  // (before the fix: "model.time.0: time: 't' is already declared")
+  EXPECT_EQ(refused("states: [x, y]", "states: [x, t]"),
+            "s.yaml:3:15: model.states.1: 't' clashes with the time t (usable in a barrier's h) "
+            "(a name distinct from the others, t, pi and the functions)\n");
+  EXPECT_EQ(refused("states: [x, y]", "states: [x, sin]"),
+            "s.yaml:3:15: model.states.1: states[1]: 'sin' clashes with the function sin() (a "
+            "name distinct from the others, t, pi and the functions)\n");
+  std::filesystem::remove_all(dir);
+}
+
 // Every example runs to its end with no collision (the comment of each says
 // what it shows).
 TEST(CliExpressionSystem, EveryExampleRunsWithoutCollision) {

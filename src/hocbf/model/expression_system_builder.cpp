@@ -20,6 +20,15 @@ bool reads_states(const expression::Program& p) {
   });
 }
 
+// The column of the first instruction OP in the text (-1 when folded away),
+// so that a refused name is pointed at inside the expression.
+int first_column(const expression::Program& p, expression::Op op) {
+  for (std::size_t i = 0; i < p.code.size() && i < p.columns.size(); ++i) {
+    if (p.code[i].op == op) return p.columns[i];
+  }
+  return -1;
+}
+
 // One entry of f, g or the speed: compiled, then a constant when it reads no
 // state (a number or a function of parameters, computed once).
 std::optional<ExpressionSystemError> compile(const std::string& key, const std::string& text,
@@ -34,12 +43,14 @@ std::optional<ExpressionSystemError> compile(const std::string& key, const std::
   }
   if (out.program.uses_time) {
     return ExpressionSystemError{key, "the dynamics cannot depend on the time t (a barrier can)",
-                                 "an expression of the states and parameters", -1};
+                                 "an expression of the states and parameters",
+                                 first_column(out.program, expression::Op::kTime)};
   }
   if (out.program.uses_inputs) {
     return ExpressionSystemError{
         key, "f and g cannot use the inputs (x' = f(x) + g(x) u: an input's coefficient goes in g)",
-        "an expression of the states and parameters", -1};
+        "an expression of the states and parameters",
+        first_column(out.program, expression::Op::kInput)};
   }
   out.constant = !reads_states(out.program);
   if (out.constant) {
@@ -68,6 +79,26 @@ std::optional<ExpressionSystemError> build_expression_system(
         "inputs",
         std::to_string(m) + " inputs, outside the limits 1.." + std::to_string(kMaxInputDim),
         "a list of 1 to " + std::to_string(kMaxInputDim) + " input names"};
+  }
+  // The time is declared after the names (the symbol table would report a
+  // state called t as a duplicate of the time, keyed by neither list).
+  const auto time_clash = [](const std::string& list, int index) {
+    return ExpressionSystemError{list + "." + std::to_string(index),
+                                 "'t' clashes with the time t (usable in a barrier's h)",
+                                 "a name distinct from the others, t, pi and the functions"};
+  };
+  for (int i = 0; i < n; ++i) {
+    if (spec.states[static_cast<std::size_t>(i)].name == "t") return time_clash("states", i);
+  }
+  for (int j = 0; j < m; ++j) {
+    if (spec.inputs[static_cast<std::size_t>(j)].name == "t") return time_clash("inputs", j);
+  }
+  for (const auto& [name, value] : spec.parameters) {
+    if (name == "t") {
+      return ExpressionSystemError{
+          "parameters.t", "'t' clashes with the time t",
+          "a name distinct from the states, inputs, t, pi and the functions"};
+    }
   }
   expression::Declarations decl;
   for (const auto& s : spec.states) decl.states.push_back(s.name);

@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "hocbf/io/csv_table.hpp"
 
 namespace hocbf::testing {
 namespace {
@@ -154,6 +156,32 @@ TEST(CliExpressionSystem, WithoutTheFilterTheCartPoleAndTheMovingObstacleExample
     EXPECT_NE(read_text(dir / name / "summary.yaml").find("collided: true"), std::string::npos)
         << name;
   }
+  std::filesystem::remove_all(dir);
+}
+
+// The moving-obstacle example's true clearance, recomputed from
+// trajectory.csv and the obstacle's path c(t) = (10, -6) + (0, 1.5) t (the
+// numbers of the file), never negative with HOCBF and no error; and it does
+// come close (the obstacle crosses the path), so the check has something to see.
+TEST(CliExpressionSystem, TheMovingObstacleExampleKeepsItsTrueClearanceFromTheCsv) {
+  const auto dir = fresh_dir("cli-expression-system-moving");
+  const CliResult r = run_cli(
+      "run '" + kSource + "/configs/examples/expression/moving_obstacle.yaml' -o out -q", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::CsvTable csv = io::read_csv((dir / "out/trajectory.csv").string());
+  const int t = csv.column("t"), x = csv.column("x"), y = csv.column("y");
+  ASSERT_GE(t, 0);
+  ASSERT_GE(x, 0);
+  ASSERT_GE(y, 0);
+  double closest = 1e300;
+  for (const auto& row : csv.rows) {
+    const double dx = row[static_cast<std::size_t>(x)] - 10.0;
+    const double dy =
+        row[static_cast<std::size_t>(y)] - (-6.0 + 1.5 * row[static_cast<std::size_t>(t)]);
+    closest = std::min(closest, std::sqrt(dx * dx + dy * dy) - 1.5);
+  }
+  EXPECT_GE(closest, 0.0);
+  EXPECT_LT(closest, 0.5) << "the obstacle never came near: the example checks nothing";
   std::filesystem::remove_all(dir);
 }
 

@@ -185,6 +185,42 @@ TEST(CliExpressionSystem, TheMovingObstacleExampleKeepsItsTrueClearanceFromTheCs
   std::filesystem::remove_all(dir);
 }
 
+// bound-map and filter take an expression system as a compiled one: the
+// expression unicycle's map and filtered inputs are the compiled unicycle's
+// (the same sampled constants) to 1e-9. The held speed is given: the compiled
+// unicycle's map holds v = 10 (the paper's Fig. 4), an expression system's
+// holds its default initial state (0).
+TEST(CliExpressionSystem, BoundMapAndFilterGiveTheCompiledUnicyclesNumbers) {
+  const auto dir = fresh_dir("cli-expression-system-map");
+  const std::string grid =
+      " -q --set 'bound_map.x=[0, 20, 11]' --set 'bound_map.y=[2, 22, 11]' --set bound_map.v=10 "
+      "--set bound_map.theta=0";
+  ASSERT_EQ(run_cli("bound-map '" + kFig2 + "' -o compiled" + grid +
+                        " --set filter.lipschitz.mode=sampled",
+                    dir)
+                .exit_code,
+            0);
+  const CliResult map =
+      run_cli("bound-map '" + kExpressionUnicycle + "' -o expression" + grid, dir);
+  ASSERT_EQ(map.exit_code, 0) << map.err;
+  EXPECT_EQ(compare(dir / "compiled/bound_map.csv", dir / "expression/bound_map.csv",
+                    "--abs 1e-9 --rel 1e-9", dir),
+            0)
+      << read_text(dir / "cmp.txt");
+  const std::string states = kSource + "/tests/regression/fixtures/filter_states.csv";
+  ASSERT_EQ(run_cli("filter '" + kFig2 + "' --states '" + states +
+                        "' -o compiled.csv --set filter.lipschitz.mode=sampled",
+                    dir)
+                .exit_code,
+            0);
+  const CliResult f = run_cli(
+      "filter '" + kExpressionUnicycle + "' --states '" + states + "' -o expression.csv", dir);
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  EXPECT_EQ(compare(dir / "compiled.csv", dir / "expression.csv", "--abs 1e-9 --rel 1e-9", dir), 0)
+      << read_text(dir / "cmp.txt");
+  std::filesystem::remove_all(dir);
+}
+
 // The twins of the compiled benchmark systems reproduce their runs. Measured:
 // double integrator 2e-4 (h), acc the same doubles, Dubins car 4e-3 (h) with
 // the MPC on both (the compiled car's go-to-goal law has no expression twin).

@@ -38,7 +38,6 @@ std::string text_without_nul(const py::handle& text, const std::string& what) {
   return out;
 }
 
-
 // How a Python value becomes YAML text: the rules an override value and a
 // scenario dict share (numpy, bytes, numbers, depth, cycles), and the one
 // they do not: a str is YAML text in an override (as --set reads VALUE) and

@@ -72,4 +72,18 @@ inline void write_text(const std::filesystem::path& p, const std::string& text) 
   std::ofstream(p, std::ios::binary) << text;
 }
 
+#ifdef HOCBF_CSV_COMPARE
+/// hocbf-csv-compare A B TOLERANCES, its output in DIR/cmp.txt: its exit code
+/// (0 match, 1 mismatch, 2 bad input). For the programs that define
+/// HOCBF_CSV_COMPARE (tests/cli/tests.cmake).
+inline int compare(const std::filesystem::path& a, const std::filesystem::path& b,
+                   const std::string& tolerances, const std::filesystem::path& dir) {
+  const std::string command = "'" + std::string(HOCBF_CSV_COMPARE) + "' '" + a.string() + "' '" +
+                              b.string() + "' " + tolerances + " > '" + (dir / "cmp.txt").string() +
+                              "' 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+#endif
+
 }  // namespace hocbf::testing

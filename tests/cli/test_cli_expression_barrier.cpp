@@ -42,15 +42,6 @@ const std::string kFig2Expression =
     "  class_k: {type: linear, penalty: 1.5}\n"
     "  lipschitz: {mode: sampled}\n";
 
-int compare(const std::filesystem::path& a, const std::filesystem::path& b,
-            const std::string& tolerances, const std::filesystem::path& dir) {
-  const std::string command = "'" + std::string(HOCBF_CSV_COMPARE) + "' '" + a.string() + "' '" +
-                              b.string() + "' " + tolerances + " > '" + (dir / "cmp.txt").string() +
-                              "' 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // The trajectory without its h and h_hat columns: the expression's h is the
 // same function, but AnyBarrier::distance (the summary's min_distance) is h
 // itself for an expression, not metres.

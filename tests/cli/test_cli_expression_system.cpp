@@ -19,15 +19,6 @@ namespace {
 const std::string kSource = HOCBF_SOURCE_DIR;
 const std::string kExpressionUnicycle = kSource + "/configs/examples/expression/unicycle.yaml";
 
-int compare(const std::filesystem::path& a, const std::filesystem::path& b,
-            const std::string& tolerances, const std::filesystem::path& dir) {
-  const std::string command = "'" + std::string(HOCBF_CSV_COMPARE) + "' '" + a.string() + "' '" +
-                              b.string() + "' " + tolerances + " > '" + (dir / "cmp.txt").string() +
-                              "' 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // A two-state system whose f reaches the square root of a negative number at t = 1:
 // x' = sqrt(1 - y), y' = 1.
 const char* kSqrtSystem = R"yaml(model:

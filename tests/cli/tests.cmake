@@ -28,3 +28,8 @@ hocbf_add_test(test_cli_expression_system cli/test_cli_expression_system.cpp)
 add_dependencies(test_cli_expression_system hocbf-sim hocbf-csv-compare)
 target_compile_definitions(test_cli_expression_system PRIVATE
   HOCBF_CSV_COMPARE="$<TARGET_FILE:hocbf-csv-compare>")
+
+# Bad expression systems (issue 23, item 7): one line at the key, the column
+# inside the expression, exit 2 and nothing written.
+hocbf_add_test(test_cli_expression_errors cli/test_cli_expression_errors.cpp)
+add_dependencies(test_cli_expression_errors hocbf-sim)

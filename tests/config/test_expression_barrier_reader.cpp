@@ -8,6 +8,7 @@
 
 #include "hocbf/config/scenario_reader.hpp"
 #include "hocbf/config/yaml_document.hpp"
+#include "hocbf/systems/system_registry.hpp"
 
 namespace hocbf::config {
 namespace {
@@ -28,7 +29,7 @@ Outcome read_text(const std::string& text) {
   return out;
 }
 
-const std::string kExpected = " (an expression of the states of unicycle, t, pi and parameters)";
+const std::string kExpected = " (an expression of the system's states, t, pi and the parameters)";
 const std::string kKnown =
     "(known: states: x, y, v, theta; inputs: none; parameters: k; time: t; constants: pi; "
     "functions: sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, abs, "
@@ -131,7 +132,29 @@ TEST(ExpressionBarrierReader, BadParametersAndAMissingH) {
   EXPECT_EQ(read_text("obstacles: []\nbarriers: [{type: expression}]\n").errors,
             "x.yaml:2:12: barriers.0.h: missing (an expression of the system's states, t, pi and "
             "the parameters, safe where >= 0)");
+  // h cannot read an input: to it, the input's name is unknown.
   EXPECT_EQ(read_text("obstacles: []\nbarriers: [{type: expression, h: \"a + 1\"}]\n").ok, false);
+}
+
+TEST(ExpressionBarrierReader, HReadsTheSystemsParametersByName) {
+  // The Dubins car's constant speed (model.speed):
+  // h = x + speed + 9 is 12 at x = 1 with the scenario's speed 2.
+  const std::string dubins =
+      "model: {type: dubins_car, speed: 2.0}\nobstacles: []\n"
+      "controller: {type: mpc}\n";
+  const Outcome r = read_text(dubins + "barriers: [{type: expression, h: \"x + speed + 9\"}]\n");
+  ASSERT_TRUE(r.ok) << r.errors;
+  const auto problem = systems::make_filter_problem(r.scenario);
+  StateVector x(3);
+  x << 1.0, 0.0, 0.0;
+  EXPECT_EQ(problem->barrier_value(0, x), 12.0);
+  // A barrier parameter of the same name would shadow it: refused at the key.
+  EXPECT_EQ(read_text(dubins +
+                      "barriers: [{type: expression, h: \"x + speed\", parameters: {speed: 3}}]\n")
+                .errors,
+            "x.yaml:4:60: barriers.0.parameters.speed: 'speed' is already a parameter of the "
+            "system (a name distinct from the system's parameters (speed), which h reads as "
+            "they are)");
 }
 
 }  // namespace hocbf::config

@@ -6,3 +6,9 @@ hocbf_add_test(test_systems systems/test_conformance.cpp)
 # bound-map on the command line.
 hocbf_add_test(test_benchmarks systems/test_benchmarks.cpp)
 add_dependencies(test_benchmarks hocbf-sim)
+# Expression systems (issue 23): the compiled systems' expression twins
+# against the compiled runs, the examples' claims, and the conformance checks
+# over expression systems (the examples and random smooth systems).
+hocbf_add_test(test_expression_systems systems/test_expression_system_runs.cpp
+  systems/test_expression_conformance.cpp)
+add_dependencies(test_expression_systems hocbf-sim)

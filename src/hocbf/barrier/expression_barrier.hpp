@@ -95,21 +95,45 @@ struct ExpressionBarrier {
              model::ParameterRule::kAny,
              false,
              {},
-             "{name: number, ...} usable in h"}};
+             "{name: number, ...} usable in h (beside the system's own parameters)"}};
+  }
+
+  static std::string parameter_names(const model::System& sys) {
+    std::string names;
+    for (const auto& p : sys.parameter_info()) names += (names.empty() ? "" : ", ") + p.name;
+    return names;
   }
 
   static std::optional<BuildError> make(const FieldValues& v, const model::System& sys,
                                         ExpressionBarrier& out) {
+    // h reads the system's states and, by name, the barrier's own parameters
+    // and then the system's (model.parameters of an expression system, the
+    // physical parameters of a compiled one). The inputs are not declared: h
+    // cannot read them, and a barrier's parameter may share an input's name
+    // (the ellipse's semi-axis a beside the unicycle's acceleration a).
     expression::Declarations d;
     for (const auto& s : sys.states()) d.states.push_back(s.name);
     d.time = "t";
     std::vector<double> values;
+    int index = 0;
     for (const auto& [name, value] : v.table("parameters")) {
+      for (const auto& p : sys.parameter_info()) {
+        if (p.name == name) {
+          return BuildError{"parameters", "'" + name + "' is already a parameter of the system",
+                            "a name distinct from the system's parameters (" +
+                                parameter_names(sys) + "), which h reads as they are",
+                            index};
+        }
+      }
       d.parameters.push_back(name);
       values.push_back(value);
+      ++index;
     }
-    const std::string expected =
-        "an expression of the states of " + std::string(sys.type()) + ", t, pi and parameters";
+    for (std::size_t i = 0; i < sys.parameter_info().size(); ++i) {
+      d.parameters.push_back(sys.parameter_info()[i].name);
+      values.push_back(sys.parameters()[i]);
+    }
+    const std::string expected = "an expression of the system's states, t, pi and the parameters";
     try {
       const expression::SymbolTable symbols(d);
       const std::string& text = v.name("h");
@@ -125,7 +149,7 @@ struct ExpressionBarrier {
     } catch (const expression::ParseError& e) {
       return BuildError{"h", e.message(), expected, e.column()};
     } catch (const expression::NameError& e) {
-      if (e.list() == "parameters") {
+      if (e.list() == "parameters" && e.index() < index) {
         return BuildError{"parameters", e.what(),
                           "names distinct from the states, t, pi and "
                           "the functions",

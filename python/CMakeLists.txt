@@ -63,7 +63,8 @@ pybind11_add_module(hocbf_python MODULE NO_EXTRAS
   scenario_run.cpp
   safety_filter.cpp
   sweep_bound_map.cpp
-  estimator.cpp)
+  estimator.cpp
+  expression_objects.cpp)
 set_target_properties(hocbf_python PROPERTIES
   OUTPUT_NAME hocbf
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python

@@ -7,7 +7,12 @@
 #include <pybind11/pybind11.h>
 
 #include <functional>
+#include <optional>
 #include <string>
+
+namespace hocbf::model {
+class System;
+}
 
 namespace hocbf::python {
 
@@ -36,10 +41,24 @@ py::str text_of(const std::string& bytes);
 /// Python exception is raised. Exceptions of WORK are rethrown here.
 void run_interruptible(const std::function<void()>& work);
 
+/// SCENARIO, a dict of the scenario file's keys, as the YAML text
+/// Scenario.from_dict reads (Scenario.dict_to_yaml).
+std::string scenario_yaml(const py::handle& scenario);
+
+/// A hocbf.System or hocbf.Barrier as the scenario entry it stands for (its
+/// to_dict()), so that a scenario dict or an override may hold the object;
+/// nothing for any other value.
+std::optional<py::object> expression_object_dict(const py::handle& value);
+
+/// The scenario's expression system as a hocbf.System (its texts and
+/// values as read, overrides applied); None for a compiled system.
+py::object system_object(const model::System& system);
+
 void bind_errors(py::module_& m);
 void bind_scenario_and_run(py::module_& m);
 void bind_safety_filter(py::module_& m);
 void bind_sweep_and_bound_map(py::module_& m);
 void bind_estimator(py::module_& m);
+void bind_expression_objects(py::module_& m);
 
 }  // namespace hocbf::python

@@ -171,4 +171,5 @@ PYBIND11_MODULE(hocbf, m) {
   hp::bind_safety_filter(m);
   hp::bind_sweep_and_bound_map(m);
   hp::bind_estimator(m);
+  hp::bind_expression_objects(m);
 }

@@ -55,6 +55,7 @@ struct ValueRules {
 // it holds.
 py::object without_numpy(const py::handle& original) {
   py::object value = py::reinterpret_borrow<py::object>(original);
+  if (auto entry = expression_object_dict(value)) return *entry;  // hocbf.System, hocbf.Barrier
   if (py::isinstance<py::array>(value)) return value.attr("tolist")();
   if (py::isinstance(value, py::module_::import("numpy").attr("generic"))) {
     return value.attr("item")();
@@ -321,6 +322,10 @@ std::vector<std::string> assignments(const py::object& overrides) {
 }
 
 }  // namespace
+
+std::string scenario_yaml(const py::handle& scenario) {
+  return DocumentWriter().document(scenario);
+}
 
 std::string utf8_of(const py::handle& text) {
   PyObject* bytes = PyUnicode_AsEncodedString(text.ptr(), "utf-8", "surrogateescape");
@@ -591,7 +596,7 @@ Scenario from_yaml(const py::object& text, const py::object& overrides, const py
   return load_text(text_without_nul(text, "text"), display_name(name), overrides);
 }
 
-std::string dict_to_yaml(const py::object& scenario) { return DocumentWriter().document(scenario); }
+std::string dict_to_yaml(const py::object& scenario) { return scenario_yaml(scenario); }
 
 Scenario from_dict(const py::object& scenario, const py::object& overrides) {
   return load_text(dict_to_yaml(scenario), "<dict>", overrides);
@@ -729,6 +734,11 @@ void bind_scenario_and_run(py::module_& m) {
       .def_property_readonly(
           "input_units",
           [](const ScenarioHandle& h) { return units(h.loaded.scenario.system_model().inputs()); })
+      .def_property_readonly(
+          "system",
+          [](const ScenarioHandle& h) { return system_object(h.loaded.scenario.system_model()); },
+          "The expression system (model: {type: expression, ...}) as a hocbf.System, with its "
+          "texts and parameter values as read (overrides applied); None for a compiled system")
       .def_property_readonly(
           "control_period",
           [](const ScenarioHandle& h) { return h.loaded.scenario.simulation.control_period; },

@@ -2,7 +2,8 @@
 # Installs exactly the Debian packages hocbf-sim needs; does nothing when they are present.
 #   scripts/setup.sh           the build, test and plot packages, and the Python module's
 #                              (pybind11, headers, pytest; scipy for scripts/bench_python.py;
-#                              venv, pip, setuptools for its pip install, docs/python.md)
+#                              venv, pip, setuptools for its pip install; sympy for
+#                              hocbf.System and hocbf.Barrier from sympy, docs/python.md)
 #   scripts/setup.sh --slurm   also Slurm and munge, for scripts/slurm_local.sh (ctest -L slurm)
 set -euo pipefail
 PACKAGES=(
@@ -12,6 +13,7 @@ PACKAGES=(
   clang-14 libclang-rt-14-dev
   python3 python3-matplotlib python3-numpy python3-yaml parallel
   pybind11-dev python3-dev python3-pytest python3-scipy python3-venv python3-pip python3-setuptools
+  python3-sympy
 )
 for arg in "$@"; do
   case "$arg" in

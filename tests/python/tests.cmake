@@ -14,12 +14,12 @@ endif()
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest"
                 RESULT_VARIABLE hocbf_no_pytest OUTPUT_QUIET ERROR_QUIET)
 foreach(python_test filter run sweep errors inputs example estimator hostile threads scenario_sources
-    expression_scenarios)
+    expression_scenarios expressions)
   set(file ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${python_test}.py)
   if(hocbf_no_pytest)
     set(command ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_plain.py ${file})
   else()
-    set(command ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    set(command ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${file})
   endif()
   add_test(NAME python.${python_test} COMMAND ${command})
   set_tests_properties(python.${python_test} PROPERTIES

@@ -167,7 +167,7 @@ class SympyPrinter {
       return {text, text[0] == '-' ? kSigned : kAtom};
     }
     if (flag(e, "is_NumberSymbol")) {  // GoldenRatio, EulerGamma, Catalan: their double
-      const std::string text = number_text(py::float_(e), where_);
+      const std::string text = number_text(e.cast<double>(), where_);
       return {text, kAtom};
     }
     if (flag(e, "is_Add")) return sum(e);
@@ -209,15 +209,15 @@ class SympyPrinter {
   }
 
   Printed integer(const py::handle& e) const {
-    const py::int_ value(e);
+    const auto value = py::reinterpret_steal<py::object>(PyNumber_Long(e.ptr()));
+    if (!value) throw py::error_already_set();
+    const std::string text = py::str(value);
     // The grammar reads the digits as the nearest double: refuse what has none.
     const double v = PyLong_AsDouble(value.ptr());
     if (v == -1.0 && PyErr_Occurred()) {
       PyErr_Clear();
-      refuse("the integer " + std::string(py::str(value)).substr(0, 20) +
-             "... is too large for a double");
+      refuse("the integer " + text.substr(0, 20) + "... is too large for a double");
     }
-    const std::string text = py::str(value);
     return {text, text[0] == '-' ? kSigned : kAtom};
   }
 

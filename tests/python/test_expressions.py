@@ -195,11 +195,11 @@ def test_a_sweep_over_an_expression_scenario_is_the_command_lines():
         sweep = os.path.join(tmp, "sweep.yaml")
         with open(sweep, "w") as f:
             f.write("base: base.yaml\ngrid:\n  filter.epsilon: [0.0, 1.0]\n"
-                    "  model.parameters: ['{}']\nseeds: 1\n")
+                    "  filter.class_k.penalty: [1.0, 2.0]\nseeds: 1\nseed: 1\n")
         table = hocbf.sweep(sweep, jobs=2)
         cli("sweep", sweep, "-o", os.path.join(tmp, "out"), "-q", "-j", "2")
         assert table.csv.encode() == read(os.path.join(tmp, "out", "sweep.csv"))
-    assert table.failed == 0 and len(table) == 2
+    assert table.failed == 0 and len(table) == 4
 
 
 # --- sympy --------------------------------------------------------------------
@@ -474,3 +474,57 @@ def test_a_number_is_an_expression():
     assert hocbf.expression_text(1e-8) == "1e-08"
     system = hocbf.System(states=["x"], inputs=["u"], f=[-1.5], g=[[2]])
     assert system.f == ["-1.5"] and system.g == [["2"]]
+
+
+# --- docs/python.md -----------------------------------------------------------
+
+@needs_sympy
+def test_the_docs_example_runs():
+    # The block after the marker, run from the source folder; what it prints
+    # is the "It printed:" block after it.
+    import contextlib
+    import io
+    with open(os.path.join(SOURCE_DIR, "docs", "python.md")) as f:
+        doc = f.read()
+    after = doc.split("(test_the_docs_example_runs)", 1)[1]
+    code = after.split("```python\n", 1)[1].split("```\n", 1)[0]
+    printed = after.split("It printed:\n\n```text\n", 1)[1].split("```\n", 1)[0]
+    out = io.StringIO()
+    cwd = os.getcwd()
+    try:
+        os.chdir(SOURCE_DIR)
+        with contextlib.redirect_stdout(out):
+            exec(compile(code, "docs/python.md", "exec"), {})
+    finally:
+        os.chdir(cwd)
+    assert out.getvalue() == printed
+
+
+def test_uninitialised_and_hostile_objects_raise_in_a_fresh_interpreter():
+    from test_hostile import outcomes
+    lines = outcomes(
+        "s = hocbf.System.__new__(hocbf.System)\nb = hocbf.Barrier.__new__(hocbf.Barrier)\n"
+        "class Evil:\n    def __float__(self): raise ZeroDivisionError('no')\n"
+        "class BadList(list):\n    def __iter__(self): raise KeyError('no')\n"
+        "d = {}\nd['a'] = d\n",
+        ["s.to_dict()", "s.f", "s.states", "repr(s)", "b.h", "b.to_dict()",
+         "hocbf.Scenario.from_dict({'model': s})", "hocbf.Scenario.from_dict({'barriers': [b]})",
+         "hocbf.Barrier(h='x', system=s)",
+         "hocbf.System(states=['x'], inputs=['u'], f=['0'], g=[['1']], parameters={'a': Evil()})",
+         "hocbf.System(states=BadList(['x']), inputs=['u'], f=['0'], g=[['1']])",
+         "hocbf.System(states=['x'], inputs=['u'], f=[d], g=[['1']])",
+         "hocbf.System(states=['x'], inputs=['u'], f=['0'], g=[[d]])",
+         "hocbf.System(states=[d], inputs=['u'], f=['0'], g=[['1']])",
+         "hocbf.Barrier(h='x', parameters={'a': Evil()})",
+         "hocbf.expression_text('x' * 100000)",
+         "hocbf.Barrier(h='(' * 100000)",
+         "hocbf.System(states=['x'] * 100000, inputs=['u'], f=['0'], g=[['1']])"])
+    kinds = [line.split(":")[0] for line in lines]
+    assert kinds[:9] == ["TypeError"] * 9, lines
+    assert all("never initialised" in line for line in lines[:9]), lines
+    assert kinds[9] == "TypeError" and kinds[10] == "KeyError", lines
+    assert kinds[11:14] == ["TypeError"] * 3, lines
+    assert kinds[14] == "TypeError", lines
+    assert lines[15].startswith("ok: "), lines  # a str is taken as written
+    assert kinds[16] == "ScenarioError" and ": h: " in lines[16], lines
+    assert kinds[17] == "ScenarioError" and "model.states" in lines[17], lines

@@ -81,13 +81,17 @@ py::object sympy_module() {
   return *module;
 }
 
+// A sympy expression, relation, set or matrix (a Matrix is no Basic): what
+// the printer takes or refuses with its own message.
 bool is_sympy_object(const py::handle& value) {
   const py::object sympy = sympy_module();
-  return !sympy.is_none() && py::isinstance(value, sympy.attr("Basic"));
+  return !sympy.is_none() && (py::isinstance(value, sympy.attr("Basic")) ||
+                              py::isinstance(value, sympy.attr("matrices").attr("MatrixBase")));
 }
 
 bool flag(const py::handle& object, const char* name) {
-  return object.attr(name).ptr() == Py_True;  // sympy's fuzzy flags: True, False or None
+  // sympy's fuzzy flags: True, False or None (and absent on a Matrix)
+  return py::getattr(object, name, py::none()).ptr() == Py_True;
 }
 
 // A double as the grammar's number: the shortest text that reads back as it

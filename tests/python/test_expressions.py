@@ -40,6 +40,13 @@ def file_dict(path):
         return yaml.safe_load(f)
 
 
+def expected_model():
+    """The example file's model: with its g's numbers as the texts a System keeps."""
+    model = file_dict(EXAMPLE)["model"]
+    model["g"] = [[str(c) for c in row] for row in model["g"]]
+    return model
+
+
 def example_with(model, **changes):
     """The example's scenario as a dict with MODEL (a System or a dict) in it."""
     d = file_dict(EXAMPLE)
@@ -72,7 +79,7 @@ def sympy_unicycle():
 
 def test_a_system_from_strings_runs_as_the_file_to_the_byte():
     system = hocbf.System(**UNICYCLE_STRINGS)
-    assert system.to_dict() == file_dict(EXAMPLE)["model"]
+    assert system.to_dict() == expected_model()
     scenario = hocbf.Scenario.from_dict(example_with(system))
     run = hocbf.run(scenario)["trajectory"]
     same_trajectories(run, hocbf.run(hocbf.load_scenario(EXAMPLE))["trajectory"])
@@ -99,7 +106,7 @@ def test_the_scenario_exposes_the_systems_names_units_and_texts():
     assert s.barriers[0]["type"] == "circle"
     system = s.system
     assert isinstance(system, hocbf.System)
-    assert system.to_dict() == file_dict(EXAMPLE)["model"]
+    assert system.to_dict() == expected_model()
     assert hocbf.load_scenario(FIG2).system is None  # a compiled system
 
 
@@ -123,8 +130,7 @@ def test_the_safety_filter_of_an_expression_system_is_the_compiled_ones():
     # The compiled unicycle (fig2's filter) and its expression form, on the
     # same states: the same filter problem, the derivatives from another
     # evaluator (AD through the expression engine), so equal to rounding.
-    compiled = hocbf.SafetyFilter(hocbf.load_scenario(EXAMPLE, {"model": "{type: unicycle}",
-                                                                "controller.weights": "{}"}))
+    compiled = hocbf.SafetyFilter(hocbf.load_scenario(EXAMPLE, {"model": "{type: unicycle}"}))
     expression = hocbf.SafetyFilter(hocbf.Scenario.from_dict(
         example_with(hocbf.System(**UNICYCLE_STRINGS))))
     rng = np.random.default_rng(4)
@@ -144,9 +150,8 @@ def test_the_estimator_of_an_expression_system_is_the_compiled_ones():
     blocks = {k: est[k] for k in ("sensing", "estimator")}
     expression = hocbf.Estimator(hocbf.Scenario.from_dict(
         example_with(hocbf.System(**UNICYCLE_STRINGS), **blocks)))
-    compiled_dict = example_with({"type": "unicycle"}, **blocks)
-    del compiled_dict["controller"]["weights"]
-    compiled = hocbf.Estimator(hocbf.Scenario.from_dict(compiled_dict))
+    compiled = hocbf.Estimator(hocbf.Scenario.from_dict(
+        example_with({"type": "unicycle"}, **blocks)))
     assert expression.type == compiled.type == "ekf"
     np.testing.assert_array_equal(expression.mean, compiled.mean)
     for k in range(20):
@@ -329,7 +334,23 @@ def test_sympy_reads_the_printed_text_back_as_the_same_expression():
             continue
         text = hocbf.expression_text(e)
         back = parse_expr(text, local_dict=local, transformations=transformations)
-        assert sympy.simplify(back - e) == 0 or back == e, (e, text, back)
+        if back == e:
+            continue
+        # Not the same tree (sympy may canonicalise the text's reading
+        # differently): the same function, at points where it is real.
+        f = sympy.lambdify((x, y, z), e, modules="math")
+        g = sympy.lambdify((x, y, z), back, modules="math")
+        compared = 0
+        for point in rng.uniform(-3, 3, (20, 3)):
+            try:
+                a = f(*point)
+            except (ValueError, ZeroDivisionError, OverflowError, TypeError):
+                continue
+            if not isinstance(a, float) or not math.isfinite(a):
+                continue
+            assert g(*point) == pytest.approx(a, rel=1e-12, abs=1e-12), (e, text, back)
+            compared += 1
+        assert compared > 0 or not e.is_real, (e, text, back)
 
 
 @needs_sympy

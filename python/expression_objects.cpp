@@ -69,13 +69,15 @@ std::string text_argument(const py::handle& text, const std::string& where) {
 // sympy when it can be imported (python3-sympy), else None. Imported on
 // first use only: a caller of strings never pays for it.
 py::object sympy_module() {
-  static std::optional<py::object> module;
-  if (!module) {
+  // Leaked on purpose: a static py::object would be released after the
+  // interpreter has finalised, at the process's exit (a crash).
+  static py::object* module = nullptr;
+  if (module == nullptr) {
     try {
-      module = py::module_::import("sympy");
+      module = new py::object(py::module_::import("sympy"));
     } catch (const py::error_already_set& e) {
       if (!e.matches(PyExc_ImportError)) throw;
-      module = py::none();
+      module = new py::object(py::none());
     }
   }
   return *module;

@@ -213,13 +213,13 @@ def test_a_sweep_over_an_expression_scenario_is_the_command_lines():
 def test_sympy_and_strings_give_the_same_filter_outputs():
     x, y, r = sympy.symbols("x y r")
     from_sympy = hocbf.Barrier(h=(x - 10)**2 + (y - 12)**2 - r**2, parameters={r: 2.0})
-    assert from_sympy.h == "(x - 10)^2 + (y - 12)^2 - r^2"
+    assert from_sympy.h == "-r^2 + (x - 10)^2 + (y - 12)^2"  # sympy's str() order
     system = hocbf.System(**sympy_unicycle())
     assert system.to_dict() == hocbf.System(**UNICYCLE_STRINGS).to_dict()
     filters = []
     for model, barrier in ((system, from_sympy),
                            (hocbf.System(**UNICYCLE_STRINGS),
-                            hocbf.Barrier(h="(x - 10)^2 + (y - 12)^2 - r^2",
+                            hocbf.Barrier(h="-r^2 + (x - 10)^2 + (y - 12)^2",
                                           parameters={"r": 2.0}))):
         d = example_with(model, obstacles=[], barriers=[barrier])
         filters.append(hocbf.SafetyFilter(hocbf.Scenario.from_dict(d)))
@@ -230,6 +230,14 @@ def test_sympy_and_strings_give_the_same_filter_outputs():
     a, info_a = filters[0].batch(X, U)
     b, info_b = filters[1].batch(X, U)
     assert np.array_equal(a, b) and np.array_equal(info_a["margins"], info_b["margins"])
+    # The text in another order of terms is the same function, rounded
+    # differently: the same inputs and margins to rounding.
+    other = example_with(hocbf.System(**UNICYCLE_STRINGS), obstacles=[],
+                         barriers=[hocbf.Barrier(h="(x - 10)^2 + (y - 12)^2 - r^2",
+                                                 parameters={"r": 2.0})])
+    c, info_c = hocbf.SafetyFilter(hocbf.Scenario.from_dict(other)).batch(X, U)
+    np.testing.assert_allclose(c, a, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(info_c["margins"], info_a["margins"], rtol=1e-12, atol=1e-9)
     for row in range(5):  # the object's own calls too
         ua, ia = filters[0](X[row], U[row])
         ub, ib = filters[1](X[row], U[row])
@@ -288,7 +296,9 @@ def test_the_printed_text_is_the_same_function_for_sympy_and_for_the_engine():
         (x - 10)**2 + (y - 12)**2 - 4,
         sympy.sqrt(x**2 + 1) / (v + 3) - sympy.Rational(2, 7) * sympy.exp(-t) * sympy.cos(theta),
         sympy.atan2(y, x + 20) + sympy.tanh(v) * sympy.sinh(theta / 3) - x**sympy.Rational(3, 2),
-        sympy.log(y) ** 2 - sympy.Abs(theta) + sympy.Max(x, 2 * v, 1) - sympy.Min(y, 3) / 4,
+        # (abs at theta = 0.3, off the start's theta = 0: the reader refuses a
+        # kink at the initial state)
+        sympy.log(y) ** 2 - sympy.Abs(theta - 0.3) + sympy.Max(x, 2 * v, 1) - sympy.Min(y, 3) / 4,
         sympy.asin(sympy.sin(theta) / 2) + sympy.acos(sympy.cos(theta) / 3) * sympy.atan(v)
         - sympy.tan(theta / 4) + sympy.cosh(v / 5) + sympy.pi * sympy.sec(theta / 5),
         (v + 1) ** (-3) * x - (x + 1) ** (y / 20) + 1 / (x + 2) - sympy.E ** (-v),
@@ -332,6 +342,8 @@ def test_sympy_reads_the_printed_text_back_as_the_same_expression():
         e = random_expression(int(rng.integers(1, 5)))
         if not e.free_symbols or e.has(sympy.zoo, sympy.nan, sympy.oo, sympy.I):
             continue
+        if e.atoms(sympy.re, sympy.im, sympy.arg, sympy.sign):
+            continue  # sympy's own rewriting (Abs of a power) left the grammar
         text = hocbf.expression_text(e)
         back = parse_expr(text, local_dict=local, transformations=transformations)
         if back == e:
@@ -386,15 +398,15 @@ def test_what_the_grammar_cannot_say_is_refused():
 def test_a_deep_sympy_expression_is_refused_not_a_crash():
     x = sympy.Symbol("x")
     e = x
-    for _ in range(1000):
-        e = sympy.sin(e)
+    for _ in range(1000):  # unevaluated: sympy's own assumptions recurse on a deep tree
+        e = sympy.sin(e, evaluate=False)
     with pytest.raises(ValueError) as caught:
         hocbf.expression_text(e)
     assert "nests deeper than" in str(caught.value)
     # within the printer's depth, beyond the grammar's: the parser's own limit
     e = x
     for _ in range(100):
-        e = sympy.sin(e)
+        e = sympy.sin(e, evaluate=False)
     with pytest.raises(hocbf.ScenarioError) as caught:
         hocbf.Barrier(h=e)
     assert caught.value.key == "h"
@@ -543,8 +555,11 @@ def test_uninitialised_and_hostile_objects_raise_in_a_fresh_interpreter():
     kinds = [line.split(":")[0] for line in lines]
     assert kinds[:9] == ["TypeError"] * 9, lines
     assert all("never initialised" in line for line in lines[:9]), lines
-    assert kinds[9] == "TypeError" and kinds[10] == "KeyError", lines
-    assert kinds[11:14] == ["TypeError"] * 3, lines
+    # A list subclass whose __iter__ raises: pybind11 reads a list's items
+    # directly, so it is taken as the list it is (no crash either way).
+    assert kinds[9] == "TypeError" and kinds[10] in ("KeyError", "ok"), lines
+    assert kinds[11:13] == ["TypeError"] * 2, lines
+    assert kinds[13] == "ValueError" and "unknown key 'a'" in lines[13], lines  # a dict state
     assert kinds[14] == "TypeError", lines
     assert lines[15].startswith("ok: "), lines  # a str is taken as written
     assert kinds[16] == "ScenarioError" and ": h: " in lines[16], lines

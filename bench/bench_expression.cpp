@@ -10,6 +10,7 @@
 //   build/bin/bench_expression --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -18,7 +19,9 @@
 #include "hocbf/expression/evaluator.hpp"
 #include "hocbf/expression/parser.hpp"
 #include "hocbf/math/dual.hpp"
+#include "hocbf/model/expression_system_model.hpp"
 #include "hocbf/model/unicycle.hpp"
+#include "hocbf/sim/scenario_loading.hpp"
 
 namespace hx = hocbf::expression;
 using hocbf::math::Dual;
@@ -340,5 +343,86 @@ void BM_SevenStateEvaluateDual2(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SevenStateEvaluateDual2);
+
+// The 7-state system as a whole scenario, in YAML: f and g quoted, the
+// parameters by name (kBicycleParameters), an obstacle ahead, the MPC and
+// the HOCBF (relative degree 2: F and the steering rate reach the position's
+// second derivative). What loading means for issue 23's 0.5 s: the text read,
+// the expressions parsed and checked, the relative degree found, every check
+// of hocbf-sim run's loading (sim::load_scenario_text).
+std::string quoted(const std::string& e) { return "\"" + e + "\""; }
+
+std::string bicycle_scenario_yaml() {
+  const ExpressionSystemText text = bicycle_text();
+  std::string y = "model:\n  type: expression\n  states: [";
+  for (std::size_t i = 0; i < text.names.states.size(); ++i) {
+    y += (i ? ", " : "") + text.names.states[i];
+  }
+  y += "]\n  inputs: [F, ddelta]\n  parameters: {";
+  for (std::size_t i = 0; i < text.names.parameters.size(); ++i) {
+    y += (i ? ", " : "") + text.names.parameters[i] + ": " + std::to_string(kBicycleParameters[i]);
+  }
+  y += "}\n  f:\n";
+  for (const std::string& e : text.f) y += "    - " + quoted(e) + "\n";
+  y += "  g:\n";
+  for (const auto& row : text.g) y += "    - [" + quoted(row[0]) + ", " + quoted(row[1]) + "]\n";
+  y += "  position: [x, y]\n  speed: vx\n";
+  y += "initial_state: {x: 0.0, y: 0.0, psi: 0.0, vx: 12.0, vy: 0.0, r: 0.0, delta: 0.0}\n";
+  y += "input_bounds: {F: [-6000.0, 3000.0], ddelta: [-0.5, 0.5]}\n";
+  y += "simulation: {duration: 5.0, control_period: 0.05}\n";
+  y += "obstacles:\n  - {center: [40.0, 1.0], radius: 2.0}\n";
+  y += "controller: {type: mpc, goal: [80.0, 0.0], speed_ref: 12.0}\n";
+  y += "filter: {type: hocbf, class_k: {type: linear, penalty: 1.0}}\n";
+  return y;
+}
+
+void BM_SevenStateLoadScenario(benchmark::State& state) {
+  const std::string yaml = bicycle_scenario_yaml();
+  for (auto _ : state) {
+    const hocbf::sim::LoadedScenario loaded =
+        hocbf::sim::load_scenario_text(yaml, "bicycle.yaml", {});
+    benchmark::DoNotOptimize(&loaded.scenario);
+  }
+}
+BENCHMARK(BM_SevenStateLoadScenario)->Unit(benchmark::kMillisecond);
+
+// One f + g evaluation of the loaded scenario's system, through the runtime
+// face the integrator and the estimators use (ExpressionSystemModel::drift
+// and input_matrix), checked against the bare programs above.
+void BM_SevenStateModelDriftInputMatrix(benchmark::State& state) {
+  const hocbf::config::Scenario scenario =
+      hocbf::sim::load_scenario_text(bicycle_scenario_yaml(), "bicycle.yaml", {}).scenario;
+  const auto* model =
+      dynamic_cast<const hocbf::model::ExpressionSystemModel*>(&scenario.system_model());
+  if (model == nullptr) {
+    state.SkipWithError("the scenario's system is not an expression system");
+    return;
+  }
+  double x[7];
+  std::copy(std::begin(kBicycleState), std::end(kBicycleState), x);
+  double f[7], g[14];
+  {
+    const CompiledSystem s = compile(bicycle_text(), kBicycleParameters);
+    double flat[21];
+    evaluate_system(s, x, flat);
+    model->drift(x, f);
+    model->input_matrix(x, g);
+    for (int i = 0; i < 7; ++i) {
+      // flat: f, then g row-major; g here: column-major
+      if (f[i] != flat[i] || g[i] != flat[7 + 2 * i] || g[7 + i] != flat[8 + 2 * i]) {
+        state.SkipWithError("the loaded model and the bare programs disagree");
+        return;
+      }
+    }
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    model->drift(x, f);
+    model->input_matrix(x, g);
+    benchmark::DoNotOptimize(f);
+    benchmark::DoNotOptimize(g);
+  }
+}
+BENCHMARK(BM_SevenStateModelDriftInputMatrix);
 
 }  // namespace

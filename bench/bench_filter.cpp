@@ -19,11 +19,14 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "filter_bench_cases.hpp"
 #include "hocbf/filter/projection_cascade.hpp"
 #include "hocbf/filter/safety_filter.hpp"
+#include "hocbf/sim/scenario_loading.hpp"
 #include "hocbf/systems/system_registry.hpp"
 
 namespace cfg = hocbf::config;
@@ -47,11 +50,8 @@ void report_times(benchmark::State& state, std::vector<double>& us) {
   state.counters["max_us"] = us.back();
 }
 
-void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subset,
-         hf::FilterSolver solver = hf::FilterSolver::kSlsqp) {
-  cfg::Scenario s;
-  s.filter.type = type;
-  s.filter.epsilon = eps;
+void run_scenario(benchmark::State& state, cfg::Scenario s, Subset subset,
+                  hf::FilterSolver solver = hf::FilterSolver::kSlsqp) {
   std::vector<Case> cases = make_cases(4096);
   if (subset == Subset::kActiveFeasible) {
     // keep the solves where SLSQP has to run and a solution exists (judged by
@@ -91,6 +91,42 @@ void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subse
   state.counters["slsqp_frac"] = static_cast<double>(slsqp) / solves;
   state.counters["active_frac"] = static_cast<double>(active) / solves;
   state.counters["infeasible_frac"] = static_cast<double>(infeasible) / solves;
+}
+
+void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subset,
+         hf::FilterSolver solver = hf::FilterSolver::kSlsqp) {
+  cfg::Scenario s;
+  s.filter.type = type;
+  s.filter.epsilon = eps;
+  run_scenario(state, std::move(s), subset, solver);
+}
+
+// Issue 23's side by side: the filter of the paper's Fig. 2 scenario with the
+// compiled unicycle (configs/paper/fig2_homrcbf.yaml) and with the unicycle
+// written as an expression system (configs/examples/expression/unicycle.yaml),
+// both with sampled Lipschitz constants (the only automatic ones an
+// expression system has), on the same estimates as above (target:
+// expression / compiled <= 2 per solve). OVERRIDES are --set lines.
+void run_file(benchmark::State& state, const char* file, std::vector<std::string> overrides) {
+  overrides.push_back("filter.lipschitz.mode=sampled");
+  run_scenario(state,
+               hocbf::sim::load_scenario(std::string(HOCBF_SOURCE_DIR) + "/" + file, overrides)
+                   .scenario,
+               Subset::kAll);
+}
+constexpr const char* kFig2Compiled = "configs/paper/fig2_homrcbf.yaml";
+constexpr const char* kFig2Expression = "configs/examples/expression/unicycle.yaml";
+void BM_FilterFig2HocbfCompiled(benchmark::State& state) {
+  run_file(state, kFig2Compiled, {"filter.type=hocbf"});
+}
+void BM_FilterFig2HocbfExpression(benchmark::State& state) {
+  run_file(state, kFig2Expression, {"filter.type=hocbf"});
+}
+void BM_FilterFig2HoMrCbfCompiled(benchmark::State& state) {
+  run_file(state, kFig2Compiled, {});
+}
+void BM_FilterFig2HoMrCbfExpression(benchmark::State& state) {
+  run_file(state, kFig2Expression, {});
 }
 
 void BM_FilterHocbf(benchmark::State& state) {
@@ -179,3 +215,7 @@ BENCHMARK(BM_FilterHocbfActiveExact);
 BENCHMARK(BM_FilterHoMrCbfExact);
 BENCHMARK(BM_FilterHoMrCbfActiveExact);
 BENCHMARK(BM_CascadeOneInput);
+BENCHMARK(BM_FilterFig2HocbfCompiled);
+BENCHMARK(BM_FilterFig2HocbfExpression);
+BENCHMARK(BM_FilterFig2HoMrCbfCompiled);
+BENCHMARK(BM_FilterFig2HoMrCbfExpression);

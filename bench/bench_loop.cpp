@@ -158,6 +158,20 @@ void BM_ClosedLoopStepFig2Slsqp(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosedLoopStepFig2Slsqp);
 
+// Issue 23's side by side: the unicycle written as an expression system
+// (configs/examples/expression/unicycle.yaml: the Fig. 2 scenario with the
+// compiled unicycle's MPC weights and sampled Lipschitz constants, which an
+// expression system needs) against the compiled unicycle in the same scenario
+// with the same sampled constants (target: expression / compiled <= 2).
+void BM_ClosedLoopStepFig2Sampled(benchmark::State& state) {
+  closed_loop_step(state, "configs/paper/fig2_homrcbf.yaml", {"filter.lipschitz.mode=sampled"});
+}
+BENCHMARK(BM_ClosedLoopStepFig2Sampled);
+void BM_ClosedLoopStepFig2Expression(benchmark::State& state) {
+  closed_loop_step(state, "configs/examples/expression/unicycle.yaml");
+}
+BENCHMARK(BM_ClosedLoopStepFig2Expression);
+
 // The same step on each benchmark scenario of configs/benchmarks/
 // (docs/benchmarks.md): per system, without and with its sensing error.
 BENCHMARK_CAPTURE(closed_loop_step, unicycle, "configs/benchmarks/unicycle.yaml");

@@ -446,7 +446,46 @@ def block_expression(r):
              f"{x(r.ratio('BM_UnicycleExpressionDual', 'BM_UnicycleCompiledDual'))} in `Dual`; "
              "flat program / tree, 7-state system: "
              f"{x(r.ratio('BM_SevenStateEvaluateDouble', 'BM_SevenStateEvaluateTreeDouble'))}.")
-    return text, "bench_expression"
+    return text + "\n\n" + expression_targets(r), "bench_expression, bench_loop, bench_filter"
+
+
+# Issue 23's speed targets, side by side: (label, expression run, compiled
+# run, the key compared, the most the ratio may be).
+EXPRESSION_SIDE_BY_SIDE = [
+    ("one warm closed-loop step of Fig. 2 (`bench_loop`), wall",
+     "BM_ClosedLoopStepFig2Expression", "BM_ClosedLoopStepFig2Sampled", "real_time"),
+    ("one HOCBF filter solve, 4096 estimates (`bench_filter`), median",
+     "BM_FilterFig2HocbfExpression", "BM_FilterFig2HocbfCompiled", "median_us"),
+    ("one HO-MR-CBF filter solve (eps = 1), 4096 estimates, median",
+     "BM_FilterFig2HoMrCbfExpression", "BM_FilterFig2HoMrCbfCompiled", "median_us"),
+]
+# (label, run, key, its unit, the most it may be in that unit)
+EXPRESSION_ABSOLUTE = [
+    ("loading the 7-state, 2-input scenario (`sim::load_scenario_text`)",
+     "BM_SevenStateLoadScenario", "real_time", "ms", 500.0),
+    ("one f + g evaluation of its `ExpressionSystemModel` (`drift` + `input_matrix`)",
+     "BM_SevenStateModelDriftInputMatrix", "real_time", "us", 5.0),
+]
+
+
+def expression_targets(r):
+    """The side-by-side ratios and the absolute times against issue 23's targets."""
+    rows = []
+    for label, expr, compiled, key in EXPRESSION_SIDE_BY_SIDE:
+        ratio = r.ratio(expr, compiled, key)
+        rows.append([label, fmt(r.value(compiled, key)), fmt(r.value(expr, key)),
+                     f"**{x(ratio)}**", "yes" if ratio <= 2.0 else "**no**"])
+    text = ("The unicycle written as an expression system (`configs/examples/expression/"
+            "unicycle.yaml`) against the compiled unicycle in the same Fig. 2 scenario, both with "
+            "`filter.lipschitz.mode: sampled` (target: at most 2x):\n\n")
+    text += table(["what", "compiled (us)", "expression (us)", "ratio", "within 2x"], rows)
+    rows = []
+    for label, name, key, unit, most in EXPRESSION_ABSOLUTE:
+        v = r.value(name, key) / (1e3 if unit == "ms" else 1.0)
+        rows.append([label, f"{fmt(v)} {unit}", f"{fmt(most)} {unit}",
+                     "yes" if v <= most else "**no**"])
+    text += "\n\n" + table(["7-state system", "measured", "target", "within"], rows)
+    return text
 
 
 BLOCKS = {
@@ -674,7 +713,7 @@ def self_test():
         "never closed": ("<!-- bench-report: filter -->\n" + good_header + "\n", True),
         "two runs": (block + block.replace("03:04 UTC", "05:06 UTC"), True),
     }
-    failures = []
+    failures = expression_self_test()
     with tempfile.TemporaryDirectory(prefix="bench_report_selftest.") as tmp:
         for name, (text, should_fail) in cases.items():
             with open(os.path.join(tmp, "docs.md"), "w") as f:
@@ -687,6 +726,31 @@ def self_test():
         print("bench_report selftest: " + f, file=sys.stderr)
     print(f"bench_report selftest: {len(cases) - len(failures)} of {len(cases)} cases as expected")
     return 1 if failures else 0
+
+
+def expression_self_test():
+    """expression_targets on planted results: the ratio is taken repetition by
+    repetition on the key named, and each verdict follows its target."""
+    r = Results()
+    planted = {  # name -> (real_time per repetition in ns, median_us per repetition)
+        "BM_ClosedLoopStepFig2Sampled": ([100e3, 200e3, 100e3], [0, 0, 0]),
+        "BM_ClosedLoopStepFig2Expression": ([150e3, 300e3, 150e3], [0, 0, 0]),  # 1.5x
+        "BM_FilterFig2HocbfCompiled": ([1e3] * 3, [10.0, 20.0, 10.0]),
+        "BM_FilterFig2HocbfExpression": ([1e3] * 3, [25.0, 50.0, 25.0]),  # 2.5x on the median
+        "BM_FilterFig2HoMrCbfCompiled": ([1e3] * 3, [10.0] * 3),
+        "BM_FilterFig2HoMrCbfExpression": ([9e3] * 3, [20.0] * 3),  # exactly 2x: holds
+        "BM_SevenStateLoadScenario": ([600e6] * 3, [0] * 3),  # 600 ms: misses 500 ms
+        "BM_SevenStateModelDriftInputMatrix": ([1e3] * 3, [0] * 3),  # 1 us: holds
+    }
+    r.add({"benchmarks": [
+        {"run_name": name, "repetition_index": i, "time_unit": "ns", "real_time": t[i],
+         "cpu_time": t[i], "median_us": m[i]}
+        for name, (t, m) in planted.items() for i in range(3)]})
+    text = expression_targets(r)
+    expected = ["| **1.50x** | yes |", "| **2.50x** | **no** |", "| **2.00x** | yes |",
+                "| 600 ms | 500 ms | **no** |", "| 1.00 us | 5.00 us | yes |"]
+    return [f"expression targets: '{e}' not in the planted block:\n{text}"
+            for e in expected if e not in text]
 
 
 def main():

@@ -4,8 +4,11 @@
 // chain's Lie derivative along f); and a 7-state, 2-input system (a dynamic
 // bicycle with Pacejka tyres, every intermediate written out, as an
 // expression system without local names has to) whose f and g hold several
-// hundred operations: its parse time and one f + g evaluation. Issue 23's
-// targets: parse + load of such a system <= 0.5 s, one f + g evaluation <= 5 us.
+// hundred operations: its parse time and one f + g evaluation; and the same
+// system as a whole scenario in YAML text, loaded (BM_SevenStateLoadScenario)
+// and evaluated through the loaded ExpressionSystemModel
+// (BM_SevenStateModelDriftInputMatrix). Issue 23's targets: loading such a
+// scenario <= 0.5 s, one f + g evaluation <= 5 us.
 //
 //   build/bin/bench_expression --benchmark_min_time=1
 #include <benchmark/benchmark.h>

@@ -109,10 +109,10 @@ void run(benchmark::State& state, cfg::FilterType type, double eps, Subset subse
 // expression / compiled <= 2 per solve). OVERRIDES are --set lines.
 void run_file(benchmark::State& state, const char* file, std::vector<std::string> overrides) {
   overrides.push_back("filter.lipschitz.mode=sampled");
-  run_scenario(state,
-               hocbf::sim::load_scenario(std::string(HOCBF_SOURCE_DIR) + "/" + file, overrides)
-                   .scenario,
-               Subset::kAll);
+  run_scenario(
+      state,
+      hocbf::sim::load_scenario(std::string(HOCBF_SOURCE_DIR) + "/" + file, overrides).scenario,
+      Subset::kAll);
 }
 constexpr const char* kFig2Compiled = "configs/paper/fig2_homrcbf.yaml";
 constexpr const char* kFig2Expression = "configs/examples/expression/unicycle.yaml";
@@ -122,9 +122,7 @@ void BM_FilterFig2HocbfCompiled(benchmark::State& state) {
 void BM_FilterFig2HocbfExpression(benchmark::State& state) {
   run_file(state, kFig2Expression, {"filter.type=hocbf"});
 }
-void BM_FilterFig2HoMrCbfCompiled(benchmark::State& state) {
-  run_file(state, kFig2Compiled, {});
-}
+void BM_FilterFig2HoMrCbfCompiled(benchmark::State& state) { run_file(state, kFig2Compiled, {}); }
 void BM_FilterFig2HoMrCbfExpression(benchmark::State& state) {
   run_file(state, kFig2Expression, {});
 }

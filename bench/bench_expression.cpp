@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -370,7 +371,7 @@ std::string bicycle_scenario_yaml() {
   y += "  g:\n";
   for (const auto& row : text.g) y += "    - [" + quoted(row[0]) + ", " + quoted(row[1]) + "]\n";
   y += "  position: [x, y]\n  speed: vx\n";
-  y += "initial_state: {x: 0.0, y: 0.0, psi: 0.0, vx: 12.0, vy: 0.0, r: 0.0, delta: 0.0}\n";
+  y += "initial_state: {x: 0.0, y: 0.0, psi: 0.0, vx: 12.0, vy: 0.4, r: 0.1, delta: 0.05}\n";
   y += "input_bounds: {F: [-6000.0, 3000.0], ddelta: [-0.5, 0.5]}\n";
   y += "simulation: {duration: 5.0, control_period: 0.05}\n";
   y += "obstacles:\n  - {center: [40.0, 1.0], radius: 2.0}\n";
@@ -379,8 +380,21 @@ std::string bicycle_scenario_yaml() {
   return y;
 }
 
+// The scenario, or a skipped benchmark naming what the reader refused (a
+// throw would end the whole program, and every other benchmark with it).
+bool loads(benchmark::State& state, const std::string& yaml) {
+  try {
+    hocbf::sim::load_scenario_text(yaml, "bicycle.yaml", {});
+    return true;
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return false;
+  }
+}
+
 void BM_SevenStateLoadScenario(benchmark::State& state) {
   const std::string yaml = bicycle_scenario_yaml();
+  if (!loads(state, yaml)) return;
   for (auto _ : state) {
     const hocbf::sim::LoadedScenario loaded =
         hocbf::sim::load_scenario_text(yaml, "bicycle.yaml", {});
@@ -393,6 +407,7 @@ BENCHMARK(BM_SevenStateLoadScenario)->Unit(benchmark::kMillisecond);
 // face the integrator and the estimators use (ExpressionSystemModel::drift
 // and input_matrix), checked against the bare programs above.
 void BM_SevenStateModelDriftInputMatrix(benchmark::State& state) {
+  if (!loads(state, bicycle_scenario_yaml())) return;
   const hocbf::config::Scenario scenario =
       hocbf::sim::load_scenario_text(bicycle_scenario_yaml(), "bicycle.yaml", {}).scenario;
   const auto* model =

@@ -7,14 +7,18 @@
 // operations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
+#include <unsupported/Eigen/AutoDiff>
 #include <vector>
 
 #include "hocbf/expression/evaluator.hpp"
+#include "hocbf/expression/joint_program.hpp"
 #include "hocbf/expression/parser.hpp"
 #include "hocbf/math/multi_dual.hpp"
 
@@ -330,6 +334,138 @@ TEST(ExpressionRandom, EngineAndTreeAgreeBitForBitInDoubleDualAndMultiDual) {
   }
   // The comparison means something only if most cases have a value.
   EXPECT_GT(finite, cases / 3);
+}
+
+// Joint programs (joint_program.hpp): groups of random texts joined into
+// one program give, for every text, the bits its own program gives, in
+// double, nested Dual and MultiDual (alone and under a Dual). The texts
+// share subexpressions on purpose (a pool of sin, cos and products of the
+// states, and whole texts repeated), so that the sharing and the fused sine
+// and cosine are exercised.
+template <class S>
+std::vector<S> joint_values(const JointProgram& joint, const Point<S>& at, std::size_t count) {
+  std::vector<S> out(count);
+  std::vector<std::int32_t> target(count);
+  for (std::size_t i = 0; i < count; ++i) target[i] = static_cast<std::int32_t>(count - 1 - i);
+  evaluate_joint(joint, Variables<S>{at.state, nullptr, &at.parameter, at.time}, out.data(),
+                 target.data());
+  std::reverse(out.begin(), out.end());  // the targets wrote them in reverse
+  return out;
+}
+
+TEST(ExpressionRandom, JointProgramsGiveEachProgramsBitsInDoubleDualAndMultiDual) {
+  using D1 = math::Dual<double>;
+  using D2 = math::Dual<D1>;
+  using M3 = math::MultiDual<3>;
+  using Mixed = math::Dual<math::MultiDual<2>>;
+  const char* const pool[] = {"sin(theta)", "cos(theta)", "v*cos(theta)", "sin(x*y)",
+                              "cos(x*y)",   "x*y",        "exp(-v)",      "cos(2*theta + L)"};
+  Generator gen(1224);
+  int joined = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const int count = 1 + gen.pick(12);
+    std::vector<std::string> texts;
+    for (int i = 0; i < count; ++i) {
+      const int kind = gen.pick(4);
+      if (kind == 0 && !texts.empty()) {
+        texts.push_back(texts[static_cast<std::size_t>(gen.pick(static_cast<int>(texts.size())))]);
+      } else {
+        int precedence = 0;
+        std::string text = gen.print(*gen.tree(1 + gen.pick(4)), &precedence);
+        if (kind <= 2) text = "(" + text + ") * " + pool[gen.pick(8)] + " - " + pool[gen.pick(8)];
+        texts.push_back(text);
+      }
+    }
+    std::vector<Program> programs;
+    for (const auto& t : texts) programs.push_back(parse(t, symbols()));
+    std::vector<const Program*> pointers;
+    std::size_t separate_length = 0;
+    for (const auto& p : programs) {
+      pointers.push_back(&p);
+      separate_length += p.code.size();
+    }
+    const std::optional<JointProgram> joint = join_programs(pointers);
+    ASSERT_TRUE(joint.has_value());
+    ASSERT_LE(joint->steps.size(), separate_length);
+    ASSERT_LE(joint->slots, kMaxJointSlots);
+    ++joined;
+
+    Point<double> at;
+    for (double& v : at.state) v = gen.uniform(-2.0, 2.0);
+    at.time = gen.uniform(0.0, 3.0);
+    at.parameter = gen.uniform(0.1, 2.0);
+    Point<D2> at2;
+    Point<M3> at3;
+    Point<Mixed> at4;
+    for (int i = 0; i < 4; ++i) {
+      at2.state[i] = D2(D1(at.state[i], 0.5 - i), D1(i % 2, 0.25));
+      at3.state[i] = M3(at.state[i]);
+      at3.state[i].d = {1.0 * (i == 0), 0.25 * i, -1.0 * (i == 3)};
+      math::MultiDual<2> value(at.state[i]);
+      value.d = {1.0 * (i == 1), 0.5 * (i == 2)};
+      at4.state[i] = Mixed(value, math::MultiDual<2>(0.25 * i));
+    }
+    at2.time = D2(D1(at.time, 1.0), D1(1.0, 0.0));
+    at3.time = M3(at.time);
+    at4.time = Mixed(math::MultiDual<2>(at.time), math::MultiDual<2>(1.0));
+    at2.parameter = at3.parameter = at4.parameter = at.parameter;
+    const auto v1 = joint_values(*joint, at, texts.size());
+    const auto v2 = joint_values(*joint, at2, texts.size());
+    const auto v3 = joint_values(*joint, at3, texts.size());
+    const auto v4 = joint_values(*joint, at4, texts.size());
+    // Eigen's AutoDiffScalar, as the MPC's Jacobians use it.
+    using Ad = Eigen::AutoDiffScalar<Eigen::Vector2d>;
+    Point<Ad> at5;
+    for (int i = 0; i < 4; ++i) {
+      at5.state[i] = Ad(at.state[i], Eigen::Vector2d(1.0 * (i == 2), 0.5 - i));
+    }
+    at5.time = Ad(at.time, Eigen::Vector2d(0.0, 1.0));
+    at5.parameter = at.parameter;
+    const auto v5 = joint_values(*joint, at5, texts.size());
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+      SCOPED_TRACE(texts[i]);
+      ASSERT_TRUE(same_bits(v1[i], engine(programs[i], at))) << v1[i];
+      const D2 e2 = engine(programs[i], at2);
+      ASSERT_TRUE(same_bits(v2[i].v.v, e2.v.v) && same_bits(v2[i].v.d, e2.v.d) &&
+                  same_bits(v2[i].d.v, e2.d.v) && same_bits(v2[i].d.d, e2.d.d));
+      const M3 e3 = engine(programs[i], at3);
+      ASSERT_TRUE(same_bits(v3[i].v, e3.v));
+      for (int j = 0; j < 3; ++j) ASSERT_TRUE(same_bits(v3[i].d[j], e3.d[j])) << j;
+      const Mixed e4 = engine(programs[i], at4);
+      ASSERT_TRUE(same_bits(v4[i].v.v, e4.v.v) && same_bits(v4[i].d.v, e4.d.v));
+      for (int j = 0; j < 2; ++j) {
+        ASSERT_TRUE(same_bits(v4[i].v.d[j], e4.v.d[j]) && same_bits(v4[i].d.d[j], e4.d.d[j]));
+      }
+      const Ad e5 = engine(programs[i], at5);
+      ASSERT_TRUE(same_bits(v5[i].value(), e5.value()));
+      for (int j = 0; j < 2; ++j) {
+        ASSERT_TRUE(same_bits(v5[i].derivatives()(j), e5.derivatives()(j))) << j;
+      }
+    }
+  }
+  EXPECT_EQ(joined, 1500);
+}
+
+TEST(ExpressionRandom, AJointProgramSharesWhatItsProgramsShare) {
+  // The unicycle's f: v and theta loaded once, their sine and cosine one
+  // step, the two products: 5 steps for 2 programs of 4 instructions.
+  const Program a = parse("v*cos(theta)", symbols()), b = parse("v*sin(theta)", symbols());
+  const std::optional<JointProgram> joint = join_programs({&a, &b});
+  ASSERT_TRUE(joint.has_value());
+  EXPECT_EQ(joint->steps.size(), 5u);
+  int fused = 0;
+  for (const JointStep& s : joint->steps) fused += s.out_cos >= 0 ? 1 : 0;
+  EXPECT_EQ(fused, 1);
+  // Too many values held at once: refused, and the caller evaluates the
+  // programs one by one. kMaxJointSlots + 1 distinct states... only 4 here:
+  // distinct constants held until the sum at the end, as one program each.
+  std::vector<Program> many;
+  for (int i = 0; i <= kMaxJointSlots; ++i) {
+    many.push_back(parse("x + " + std::to_string(i + 1) + ".5", symbols()));
+  }
+  std::vector<const Program*> pointers;
+  for (const auto& p : many) pointers.push_back(&p);
+  EXPECT_FALSE(join_programs(pointers).has_value());
 }
 
 }  // namespace

@@ -13,6 +13,9 @@
 #include <type_traits>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "hocbf/math/dual.hpp"
+#include "hocbf/math/multi_dual.hpp"
+
 namespace hocbf::math::elementary {
 
 // The generic forms: std's for double, the scalar's friends otherwise.
@@ -38,6 +41,26 @@ HOCBF_ELEMENTARY_UNARY(log)
 HOCBF_ELEMENTARY_UNARY(sqrt)
 HOCBF_ELEMENTARY_UNARY(abs)
 #undef HOCBF_ELEMENTARY_UNARY
+
+/// sin(a) and cos(a) together, the same values as the two calls: a
+/// joint program's fused step (expression/joint_program.hpp). For double the
+/// compiler makes the pair one libm sincos; for a nested Dual the pair
+/// recurses, so the whole nesting costs one sincos of the innermost double
+/// instead of a sin and a cos at every level.
+template <class S>
+void sin_cos(const S& a, S& s, S& c);
+template <class T>
+void sin_cos(const Dual<T>& a, Dual<T>& s, Dual<T>& c);
+template <int K>
+void sin_cos(const MultiDual<K>& a, MultiDual<K>& s, MultiDual<K>& c);
+template <class D>
+void sin_cos(const Eigen::AutoDiffScalar<D>& a, Eigen::AutoDiffScalar<D>& s,
+             Eigen::AutoDiffScalar<D>& c);
+/// A Dual's sin or cos through the pair: every level needs both anyway.
+template <class T>
+Dual<T> sin(const Dual<T>& a);
+template <class T>
+Dual<T> cos(const Dual<T>& a);
 
 #define HOCBF_ELEMENTARY_BINARY(NAME)                              \
   template <class S>                                               \
@@ -191,6 +214,52 @@ Eigen::AutoDiffScalar<D> hypot(const Eigen::AutoDiffScalar<D>& a,
   const Real da = a.value() / h;
   const Real db = b.value() / h;
   return Eigen::AutoDiffScalar<D>(h, a.derivatives() * da + b.derivatives() * db);
+}
+
+template <class S>
+void sin_cos(const S& a, S& s, S& c) {
+  s = elementary::sin(a);
+  c = elementary::cos(a);
+}
+template <class T>
+void sin_cos(const Dual<T>& a, Dual<T>& s, Dual<T>& c) {
+  // Dual's own sin and cos: {sin v, cos(v) d} and {cos v, -sin(v) d}.
+  T sv, cv;
+  elementary::sin_cos(a.v, sv, cv);
+  s = Dual<T>(sv, cv * a.d);
+  c = Dual<T>(cv, -sv * a.d);
+}
+template <int K>
+void sin_cos(const MultiDual<K>& a, MultiDual<K>& s, MultiDual<K>& c) {
+  // MultiDual's own sin and cos, tangent by tangent.
+  const double sv = std::sin(a.v), cv = std::cos(a.v), ms = -sv;
+  s = MultiDual<K>(sv);
+  c = MultiDual<K>(cv);
+  for (int k = 0; k < K; ++k) {
+    s.d[k] = cv * a.d[k];
+    c.d[k] = ms * a.d[k];
+  }
+}
+template <class D>
+void sin_cos(const Eigen::AutoDiffScalar<D>& a, Eigen::AutoDiffScalar<D>& s,
+             Eigen::AutoDiffScalar<D>& c) {
+  using Real = typename Eigen::AutoDiffScalar<D>::Real;
+  Real sv, cv;
+  elementary::sin_cos(a.value(), sv, cv);
+  s = detail::chain(a, sv, cv);
+  c = detail::chain(a, cv, Real(-sv));
+}
+template <class T>
+Dual<T> sin(const Dual<T>& a) {
+  Dual<T> s, c;
+  elementary::sin_cos(a, s, c);
+  return s;
+}
+template <class T>
+Dual<T> cos(const Dual<T>& a) {
+  Dual<T> s, c;
+  elementary::sin_cos(a, s, c);
+  return c;
 }
 
 }  // namespace hocbf::math::elementary

@@ -19,14 +19,18 @@
 // see them through systems/padded_components.hpp; the rest of the simulator
 // sees the n states only, through ExpressionSystemModel).
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <new>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "hocbf/expression/evaluator.hpp"
+#include "hocbf/expression/joint_program.hpp"
 #include "hocbf/expression/program.hpp"
 #include "hocbf/model/variable_info.hpp"
 #include "hocbf/types.hpp"
@@ -52,6 +56,15 @@ struct ExpressionEntry {
   std::string text;
 };
 
+/// The entries of f, or of g, that are not constants, as one program
+/// (expression/joint_program.hpp: what they share computed once), and the
+/// entry each of its values fills. No program when the join was refused:
+/// the entries are then evaluated one by one, to the same values.
+struct JointEntries {
+  std::optional<expression::JointProgram> program;
+  std::vector<std::int32_t> entries;
+};
+
 /// Everything an expression system is, checked and compiled
 /// (build_expression_system in expression_system_builder.hpp makes it).
 struct ExpressionSystemDefinition {
@@ -60,6 +73,7 @@ struct ExpressionSystemDefinition {
   std::vector<double> parameters;  ///< parameter_info() order: the programs' slots
   std::vector<ExpressionEntry> f;  ///< one a state
   std::vector<ExpressionEntry> g;  ///< row-major: g[i * inputs + j] is g(x)_ij
+  JointEntries f_joint, g_joint;
   int position_x = -1, position_y = -1;
   bool has_speed = false;
   ExpressionEntry speed;
@@ -102,7 +116,15 @@ struct ExpressionSystemT {
   using InputMatrixT = Eigen::Matrix<S, kStateDim, kInputDim>;
 
   explicit ExpressionSystemT(std::shared_ptr<const ExpressionSystemDefinition> definition)
-      : def_(std::move(definition)), n_(def_->state_dim()) {}
+      : def_(std::move(definition)), n_(def_->state_dim()) {
+    // Where each joint value of g goes in this capacity's column-major
+    // InputMatrixT (the definition's entries are row-major over n states).
+    const auto& entries = def_->g_joint.entries;
+    for (std::size_t k = 0; k < entries.size() && k < g_target_.size(); ++k) {
+      const int i = entries[k] / NU, j = entries[k] % NU;
+      g_target_[k] = j * NX + i;
+    }
+  }
 
   const ExpressionSystemDefinition& definition() const { return *def_; }
   const std::shared_ptr<const ExpressionSystemDefinition>& shared_definition() const {
@@ -127,6 +149,17 @@ struct ExpressionSystemT {
     StateT<S> f;
     const double* p = def_->parameters.data();
     for (int i = n_; i < NX; ++i) f(i) = S(0.0);  // padding
+    if (const auto& joint = def_->f_joint; joint.program) {
+      for (int i = 0; i < n_; ++i) {
+        const ExpressionEntry& e = def_->f[static_cast<std::size_t>(i)];
+        if (e.constant) f(i) = S(e.value);
+      }
+      expression::Variables<S> v;
+      v.state = x.data();
+      v.parameters = p;
+      expression::evaluate_joint(*joint.program, v, f.data(), joint.entries.data());
+      return f;
+    }
     for (int i = 0; i < n_; ++i) {
       f(i) = detail::evaluate_entry<S>(def_->f[static_cast<std::size_t>(i)], x.data(), p);
     }
@@ -139,6 +172,19 @@ struct ExpressionSystemT {
     const double* p = def_->parameters.data();
     for (int i = n_; i < NX; ++i) {
       for (int j = 0; j < NU; ++j) g(i, j) = S(0.0);  // padding
+    }
+    if (const auto& joint = def_->g_joint; joint.program) {
+      for (int i = 0; i < n_; ++i) {
+        for (int j = 0; j < NU; ++j) {
+          const ExpressionEntry& e = def_->g[static_cast<std::size_t>(i * NU + j)];
+          if (e.constant) g(i, j) = S(e.value);
+        }
+      }
+      expression::Variables<S> v;
+      v.state = x.data();
+      v.parameters = p;
+      expression::evaluate_joint(*joint.program, v, g.data(), g_target_.data());
+      return g;
     }
     for (int i = 0; i < n_; ++i) {
       for (int j = 0; j < NU; ++j) {
@@ -164,7 +210,8 @@ struct ExpressionSystemT {
 
  private:
   std::shared_ptr<const ExpressionSystemDefinition> def_;
-  int n_;  ///< the definition's states; NX - n_ are padding
+  int n_;                                         ///< the definition's states; NX - n_ are padding
+  std::array<std::int32_t, NX * NU> g_target_{};  ///< see the constructor
 };
 
 }  // namespace hocbf::model

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "hocbf/expression/evaluator.hpp"
+#include "hocbf/expression/joint_program.hpp"
 #include "hocbf/expression/parser.hpp"
 
 namespace hocbf::model {
@@ -192,6 +193,20 @@ std::optional<ExpressionSystemError> build_expression_system(
     }
     d->has_speed = true;
   }
+
+  // f's and g's entries that read a state, each as one joint program.
+  auto join = [](const std::vector<ExpressionEntry>& entries, JointEntries& joint) {
+    std::vector<const expression::Program*> programs;
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      if (entries[k].constant) continue;
+      programs.push_back(&entries[k].program);
+      joint.entries.push_back(static_cast<std::int32_t>(k));
+    }
+    joint.program = expression::join_programs(programs);
+    if (!joint.program) joint.entries.clear();
+  };
+  join(d->f, d->f_joint);
+  join(d->g, d->g_joint);
 
   d->initial_state.assign(static_cast<std::size_t>(n), 0.0);
   if (d->position_x >= 0) {

@@ -473,29 +473,12 @@ std::shared_ptr<const model::System> read_expression_model(MapReader& m) {
 void check_expression_model_at(Diagnostics& diag, const model::System& sys, const StateVector& x0) {
   const auto* e = dynamic_cast<const model::ExpressionSystemModel*>(&sys);
   if (e == nullptr || x0.size() != sys.state_dim()) return;
-  const model::ExpressionSystemDefinition& d = e->definition();
-  const auto check = [&](const model::ExpressionEntry& entry, const std::string& key) {
-    const double v = model::detail::evaluate_entry<double>(entry, x0.data(), d.parameters.data());
-    if (std::isfinite(v)) return true;
-    diag.error("model." + key,
-               "'" + shortened(entry.text) + "' is " + (std::isnan(v) ? "NaN" : "not finite") +
-                   " at the initial state",
-               "an expression finite at initial_state");
-    return false;
-  };
-  const int n = d.state_dim(), m = d.input_dim();
-  for (int i = 0; i < n; ++i) {
-    if (!check(d.f[static_cast<std::size_t>(i)], "f." + std::to_string(i))) return;
-  }
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < m; ++j) {
-      if (!check(d.g[static_cast<std::size_t>(i * m + j)],
-                 "g." + std::to_string(i) + "." + std::to_string(j))) {
-        return;
-      }
-    }
-  }
-  if (d.has_speed) check(d.speed, "speed");
+  const auto bad = e->definition().first_non_finite(x0.data(), nullptr, true);
+  if (!bad) return;
+  diag.error("model." + bad->key,
+             "'" + shortened(bad->entry->text) + "' is " +
+                 (std::isnan(bad->value) ? "NaN" : "not finite") + " at the initial state",
+             "an expression finite at initial_state");
 }
 
 // model: {type, <parameters>}. Returns the entry of the system (null when the

@@ -20,6 +20,7 @@
 // sees the n states only, through ExpressionSystemModel).
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <new>
@@ -36,6 +37,10 @@
 #include "hocbf/types.hpp"
 
 namespace hocbf::model {
+
+/// The `model.type` of an expression system (the one spelling: the struct's
+/// kType, the runtime face's type() and the registry's name are this).
+inline constexpr const char* kExpressionType = "expression";
 
 /// The state capacities the expression systems are compiled for.
 inline constexpr int kExpressionStateCapacities[] = {4, 8, kMaxStateDim};
@@ -83,6 +88,29 @@ struct ExpressionSystemDefinition {
 
   int state_dim() const { return static_cast<int>(states.size()); }
   int input_dim() const { return static_cast<int>(inputs.size()); }
+
+  /// An entry that is not finite at a state.
+  struct NonFinite {
+    std::string key;  ///< under model: ("f.2", "g.1.0", "speed")
+    const ExpressionEntry* entry = nullptr;
+    double value = 0.0;  ///< the entry's value (for g with inputs: times the input)
+    int input = -1;      ///< for g with inputs: the input it multiplies
+  };
+  /// The first entry of f, then g (row by row), then the speed when
+  /// WITH_SPEED, that is not finite at X; with inputs U, a g entry counts
+  /// when its product with its input is not finite. Nothing when all are.
+  /// The reader's check at the initial state and the integrator's failure
+  /// message (ExpressionSystemModel::explain_non_finite) both ask it.
+  std::optional<NonFinite> first_non_finite(const double* x, const double* u,
+                                            bool with_speed) const;
+
+  /// f at X (state_dim() values), and g at X row-major (g[i * inputs + j]):
+  /// through the joint programs when there are, else entry by entry (the
+  /// same values either way).
+  template <class S>
+  void evaluate_f(const S* x, S* out) const;
+  template <class S>
+  void evaluate_g(const S* x, S* out) const;
 };
 
 namespace detail {
@@ -97,11 +125,69 @@ HOCBF_EXPRESSION_INLINE S evaluate_entry(const ExpressionEntry& e, const S* x,
 }
 }  // namespace detail
 
+namespace detail {
+template <class S>
+void evaluate_entries(const std::vector<ExpressionEntry>& entries, const JointEntries& joint,
+                      const S* x, const double* parameters, S* out) {
+  if (joint.program) {
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      if (entries[k].constant) out[k] = S(entries[k].value);
+    }
+    expression::Variables<S> v;
+    v.state = x;
+    v.parameters = parameters;
+    expression::evaluate_joint(*joint.program, v, out, joint.entries.data());
+    return;
+  }
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    out[k] = evaluate_entry<S>(entries[k], x, parameters);
+  }
+}
+}  // namespace detail
+
+template <class S>
+void ExpressionSystemDefinition::evaluate_f(const S* x, S* out) const {
+  detail::evaluate_entries(f, f_joint, x, parameters.data(), out);
+}
+template <class S>
+void ExpressionSystemDefinition::evaluate_g(const S* x, S* out) const {
+  detail::evaluate_entries(g, g_joint, x, parameters.data(), out);
+}
+
+inline std::optional<ExpressionSystemDefinition::NonFinite>
+ExpressionSystemDefinition::first_non_finite(const double* x, const double* u,
+                                             bool with_speed) const {
+  const int n = state_dim(), m = input_dim();
+  const double* p = parameters.data();
+  for (int i = 0; i < n; ++i) {
+    const ExpressionEntry& e = f[static_cast<std::size_t>(i)];
+    const double v = detail::evaluate_entry<double>(e, x, p);
+    if (!std::isfinite(v)) return NonFinite{"f." + std::to_string(i), &e, v, -1};
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < m; ++j) {
+      const ExpressionEntry& e = g[static_cast<std::size_t>(i * m + j)];
+      const double v = detail::evaluate_entry<double>(e, x, p);
+      const std::string key = "g." + std::to_string(i) + "." + std::to_string(j);
+      if (u == nullptr) {
+        if (!std::isfinite(v)) return NonFinite{key, &e, v, -1};
+      } else if (!std::isfinite(v) || !std::isfinite(v * u[j])) {
+        return NonFinite{key, &e, v * u[j], j};
+      }
+    }
+  }
+  if (with_speed && has_speed) {
+    const double v = detail::evaluate_entry<double>(speed, x, p);
+    if (!std::isfinite(v)) return NonFinite{"speed", &speed, v, -1};
+  }
+  return std::nullopt;
+}
+
 template <int NX, int NU>
 struct ExpressionSystemT {
   static_assert(NX >= 1 && NX <= kMaxStateDim && NU >= 1 && NU <= kMaxInputDim,
                 "an expression system holds 1..kMaxStateDim states and 1..kMaxInputDim inputs");
-  static constexpr const char* kType = "expression";
+  static constexpr const char* kType = kExpressionType;
   static constexpr int kStateDim = NX;
   static constexpr int kInputDim = NU;
   /// The position is the definition's (position_x() below); components ask
@@ -126,43 +212,20 @@ struct ExpressionSystemT {
     }
   }
 
-  const ExpressionSystemDefinition& definition() const { return *def_; }
+  /// The definition it evaluates (the runtime face, ExpressionSystemModel,
+  /// holds the same one: names, units, parameters and defaults are its).
   const std::shared_ptr<const ExpressionSystemDefinition>& shared_definition() const {
     return def_;
   }
-
-  const std::vector<VariableInfo>& state_info() const { return def_->states; }
-  const std::vector<VariableInfo>& input_info() const { return def_->inputs; }
-  const std::vector<ParameterInfo>& parameter_info() const { return def_->parameter_info; }
-  std::vector<double> parameters() const { return def_->parameters; }
   int position_x() const { return def_->position_x; }
   int position_y() const { return def_->position_y; }
   bool has_speed() const { return def_->has_speed; }
 
-  std::vector<double> default_initial_state() const { return def_->initial_state; }
-  std::vector<double> default_input_lower() const { return def_->input_lower; }
-  std::vector<double> default_input_upper() const { return def_->input_upper; }
-  std::vector<int> default_error_components() const { return def_->error_components; }
-
   template <class S>
   StateT<S> drift(const StateT<S>& x) const {
     StateT<S> f;
-    const double* p = def_->parameters.data();
     for (int i = n_; i < NX; ++i) f(i) = S(0.0);  // padding
-    if (const auto& joint = def_->f_joint; joint.program) {
-      for (int i = 0; i < n_; ++i) {
-        const ExpressionEntry& e = def_->f[static_cast<std::size_t>(i)];
-        if (e.constant) f(i) = S(e.value);
-      }
-      expression::Variables<S> v;
-      v.state = x.data();
-      v.parameters = p;
-      expression::evaluate_joint(*joint.program, v, f.data(), joint.entries.data());
-      return f;
-    }
-    for (int i = 0; i < n_; ++i) {
-      f(i) = detail::evaluate_entry<S>(def_->f[static_cast<std::size_t>(i)], x.data(), p);
-    }
+    def_->evaluate_f(x.data(), f.data());         // the first n_ entries
     return f;
   }
 

@@ -25,7 +25,7 @@ class ExpressionSystemModel final : public System {
     return def_;
   }
 
-  const char* type() const override { return "expression"; }
+  const char* type() const override { return kExpressionType; }
   int state_dim() const override { return def_->state_dim(); }
   int input_dim() const override { return def_->input_dim(); }
   const std::vector<VariableInfo>& states() const override { return def_->states; }
@@ -40,72 +40,46 @@ class ExpressionSystemModel final : public System {
   /// product first, then the sum), so the same expressions give the same doubles.
   void dynamics(const double* x, const double* u, double* x_dot) const override {
     const int n = state_dim(), m = input_dim();
-    const double* p = def_->parameters.data();
+    double f[kMaxStateDim], g[kMaxStateDim * kMaxInputDim];
+    def_->evaluate_f(x, f);
+    def_->evaluate_g(x, g);
     for (int i = 0; i < n; ++i) {
       double gu = 0.0;
-      for (int j = 0; j < m; ++j) {
-        gu += detail::evaluate_entry<double>(def_->g[static_cast<std::size_t>(i * m + j)], x, p) *
-              u[j];
-      }
-      x_dot[i] = detail::evaluate_entry<double>(def_->f[static_cast<std::size_t>(i)], x, p) + gu;
+      for (int j = 0; j < m; ++j) gu += g[i * m + j] * u[j];
+      x_dot[i] = f[i] + gu;
     }
   }
-  void drift(const double* x, double* f) const override {
-    const double* p = def_->parameters.data();
-    for (int i = 0; i < state_dim(); ++i) {
-      f[i] = detail::evaluate_entry<double>(def_->f[static_cast<std::size_t>(i)], x, p);
-    }
-  }
+  void drift(const double* x, double* f) const override { def_->evaluate_f(x, f); }
   void input_matrix(const double* x, double* g) const override {
     const int n = state_dim(), m = input_dim();
-    const double* p = def_->parameters.data();
+    double row_major[kMaxStateDim * kMaxInputDim];
+    def_->evaluate_g(x, row_major);
     for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < m; ++j) {
-        g[j * n + i] =  // column-major
-            detail::evaluate_entry<double>(def_->g[static_cast<std::size_t>(i * m + j)], x, p);
-      }
+      for (int j = 0; j < m; ++j) g[j * n + i] = row_major[i * m + j];  // column-major
     }
   }
   void dynamics_jvp(const double* x, const double* u, const double* v, double* out) const override {
     using D = math::Dual<double>;
     const int n = state_dim(), m = input_dim();
-    const double* p = def_->parameters.data();
-    D xd[kMaxStateDim];
+    D xd[kMaxStateDim], f[kMaxStateDim], g[kMaxStateDim * kMaxInputDim];
     for (int i = 0; i < n; ++i) xd[i] = D(x[i], v[i]);
+    def_->evaluate_f(xd, f);
+    def_->evaluate_g(xd, g);
     for (int i = 0; i < n; ++i) {
       D gu(0.0, 0.0);
-      for (int j = 0; j < m; ++j) {
-        gu = gu + detail::evaluate_entry<D>(def_->g[static_cast<std::size_t>(i * m + j)], xd, p) *
-                      D(u[j], 0.0);
-      }
-      const D r = detail::evaluate_entry<D>(def_->f[static_cast<std::size_t>(i)], xd, p) + gu;
+      for (int j = 0; j < m; ++j) gu = gu + g[i * m + j] * D(u[j], 0.0);
+      const D r = f[i] + gu;
       out[i] = r.d;
     }
   }
 
   std::string explain_non_finite(const double* x, const double* u) const override {
-    const int n = state_dim(), m = input_dim();
-    const double* p = def_->parameters.data();
-    const auto bad = [](double v) { return std::isnan(v) ? "NaN" : "not finite"; };
-    for (int i = 0; i < n; ++i) {
-      const ExpressionEntry& e = def_->f[static_cast<std::size_t>(i)];
-      const double v = detail::evaluate_entry<double>(e, x, p);
-      if (!std::isfinite(v)) {
-        return "model.f." + std::to_string(i) + " '" + e.text + "' is " + bad(v);
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < m; ++j) {
-        const ExpressionEntry& e = def_->g[static_cast<std::size_t>(i * m + j)];
-        const double v = detail::evaluate_entry<double>(e, x, p);
-        if (!std::isfinite(v) || !std::isfinite(v * u[j])) {
-          return "model.g." + std::to_string(i) + "." + std::to_string(j) + " '" + e.text +
-                 "' times " + def_->inputs[static_cast<std::size_t>(j)].name + " is " +
-                 bad(v * u[j]);
-        }
-      }
-    }
-    return {};
+    const auto bad = def_->first_non_finite(x, u, false);
+    if (!bad) return {};
+    const char* what = std::isnan(bad->value) ? "NaN" : "not finite";
+    if (bad->input < 0) return "model." + bad->key + " '" + bad->entry->text + "' is " + what;
+    return "model." + bad->key + " '" + bad->entry->text + "' times " +
+           def_->inputs[static_cast<std::size_t>(bad->input)].name + " is " + what;
   }
 
   StateVector default_initial_state() const override {

@@ -52,7 +52,7 @@ const std::vector<SystemEntry>& system_entries();
 /// The compiled system's entry for TYPE, or null.
 const SystemEntry* find_system(const std::string& type);
 /// The model.type of expression systems (model/expression_system.hpp).
-inline constexpr const char* kExpressionSystemType = "expression";
+inline constexpr const char* kExpressionSystemType = model::kExpressionType;
 /// The entry whose components run an expression system of STATES states
 /// and INPUTS inputs (null outside 1..kMaxStateDim, 1..kMaxInputDim).
 const SystemEntry* find_expression_system(int states, int inputs);

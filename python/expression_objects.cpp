@@ -206,6 +206,13 @@ class SympyPrinter {
       ok = ok &&
            ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_');
     }
+    if (name == "pi") {
+      // The grammar reads pi as the constant: a free symbol of that name
+      // would silently become 3.14159...
+      refuse(
+          "the sympy symbol 'pi' would be read as the constant pi (write sympy.pi for the "
+          "constant, or give the symbol another name)");
+    }
     if (!ok) {
       refuse("the sympy symbol '" + name +
              "' is not a name of the expression language (ASCII letters, digits and _, not "
@@ -376,7 +383,10 @@ std::string expression_text(const py::handle& value, const std::string& where) {
       PyErr_Clear();
       throw py::value_error(where + ": the integer is too large for a double");
     }
-    return py::str(value);
+    // The int's own digits: a subclass's __str__ could say anything.
+    const auto exact = py::reinterpret_steal<py::object>(PyNumber_Long(value.ptr()));
+    if (!exact) throw py::error_already_set();
+    return py::str(exact);
   }
   if (PyFloat_Check(value.ptr())) return number_text(PyFloat_AS_DOUBLE(value.ptr()), where);
   if (is_sympy_object(value)) return SympyPrinter(sympy_module(), where).print(value);
@@ -436,25 +446,32 @@ Variable variable_of(const py::handle& value, const std::string& where) {
   }
   if (py::isinstance<py::dict>(value)) {
     const auto d = py::reinterpret_borrow<py::dict>(value);
-    for (const auto& item : d) {
-      const std::string key = py::isinstance<py::str>(item.first)
-                                  ? text_argument(item.first, where + ": a key")
-                                  : std::string();
+    // A snapshot of the items (owned references): reading a sympy name runs
+    // the user's code, which may change the dict under a live iteration.
+    const auto items = py::reinterpret_steal<py::list>(PyDict_Items(d.ptr()));
+    if (!items) throw py::error_already_set();
+    bool has_name = false;
+    for (const auto& pair : items) {
+      const auto item = py::reinterpret_borrow<py::tuple>(pair);
+      const py::object first = item[0], second = item[1];
+      const std::string key =
+          py::isinstance<py::str>(first) ? text_argument(first, where + ": a key") : std::string();
       std::string* field = key == "name"          ? &v.name
                            : key == "unit"        ? &v.unit
                            : key == "description" ? &v.description
                                                   : nullptr;
       if (field == nullptr) {
-        throw py::value_error(where + ": unknown key " + std::string(py::repr(item.first)) +
+        throw py::value_error(where + ": unknown key " + std::string(py::repr(first)) +
                               " (name, unit, description)");
       }
       const std::string at = where + "['" + key + "']";
-      if (key != "name" && !py::isinstance<py::str>(item.second)) {
-        throw py::type_error(at + ": a " + type_name(item.second) + ", expected a str");
+      if (key != "name" && !py::isinstance<py::str>(second)) {
+        throw py::type_error(at + ": a " + type_name(second) + ", expected a str");
       }
-      *field = key == "name" ? name_of(item.second, at) : text_argument(item.second, at);
+      *field = key == "name" ? name_of(second, at) : text_argument(second, at);
+      has_name = has_name || key == "name";
     }
-    if (!d.contains("name")) throw py::value_error(where + ": no 'name' key");
+    if (!has_name) throw py::value_error(where + ": no 'name' key");
     return v;
   }
   if (py::isinstance<py::tuple>(value) || py::isinstance<py::list>(value)) {
@@ -592,6 +609,9 @@ void check_document(const py::dict& document, const std::string& name,
     std::istringstream lines(e.what());
     std::string kept;
     for (std::string line; std::getline(lines, line);) {
+      // The scaffolding's start is all zeros, not the user's: the checks at
+      // the initial state (finite f, g and h, no kink) wait for the scenario.
+      if (line.find(" at the initial state") != std::string::npos) continue;
       const std::string key = problem_key(line, name);
       for (const auto& prefix : prefixes) {
         if (under(key, prefix)) {

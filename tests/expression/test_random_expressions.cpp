@@ -354,8 +354,8 @@ std::vector<S> joint_values(const JointProgram& joint, const Point<S>& at, std::
 }
 
 TEST(ExpressionRandom, JointProgramsGiveEachProgramsBitsInDoubleDualAndMultiDual) {
-  using D1 = math::Dual<double>;
-  using D2 = math::Dual<D1>;
+  using JointDual1 = math::Dual<double>;
+  using JointDual2 = math::Dual<JointDual1>;
   using M3 = math::MultiDual<3>;
   using Mixed = math::Dual<math::MultiDual<2>>;
   const char* const pool[] = {"sin(theta)", "cos(theta)", "v*cos(theta)", "sin(x*y)",
@@ -394,18 +394,18 @@ TEST(ExpressionRandom, JointProgramsGiveEachProgramsBitsInDoubleDualAndMultiDual
     for (double& v : at.state) v = gen.uniform(-2.0, 2.0);
     at.time = gen.uniform(0.0, 3.0);
     at.parameter = gen.uniform(0.1, 2.0);
-    Point<D2> at2;
+    Point<JointDual2> at2;
     Point<M3> at3;
     Point<Mixed> at4;
     for (int i = 0; i < 4; ++i) {
-      at2.state[i] = D2(D1(at.state[i], 0.5 - i), D1(i % 2, 0.25));
+      at2.state[i] = JointDual2(JointDual1(at.state[i], 0.5 - i), JointDual1(i % 2, 0.25));
       at3.state[i] = M3(at.state[i]);
       at3.state[i].d = {1.0 * (i == 0), 0.25 * i, -1.0 * (i == 3)};
       math::MultiDual<2> value(at.state[i]);
       value.d = {1.0 * (i == 1), 0.5 * (i == 2)};
       at4.state[i] = Mixed(value, math::MultiDual<2>(0.25 * i));
     }
-    at2.time = D2(D1(at.time, 1.0), D1(1.0, 0.0));
+    at2.time = JointDual2(JointDual1(at.time, 1.0), JointDual1(1.0, 0.0));
     at3.time = M3(at.time);
     at4.time = Mixed(math::MultiDual<2>(at.time), math::MultiDual<2>(1.0));
     at2.parameter = at3.parameter = at4.parameter = at.parameter;
@@ -425,7 +425,7 @@ TEST(ExpressionRandom, JointProgramsGiveEachProgramsBitsInDoubleDualAndMultiDual
     for (std::size_t i = 0; i < texts.size(); ++i) {
       SCOPED_TRACE(texts[i]);
       ASSERT_TRUE(same_bits(v1[i], engine(programs[i], at))) << v1[i];
-      const D2 e2 = engine(programs[i], at2);
+      const JointDual2 e2 = engine(programs[i], at2);
       ASSERT_TRUE(same_bits(v2[i].v.v, e2.v.v) && same_bits(v2[i].v.d, e2.v.d) &&
                   same_bits(v2[i].d.v, e2.d.v) && same_bits(v2[i].d.d, e2.d.d));
       const M3 e3 = engine(programs[i], at3);

@@ -414,6 +414,52 @@ def test_a_deep_sympy_expression_is_refused_not_a_crash():
 
 # --- bad input: the command line's messages -----------------------------------
 
+@needs_sympy
+def test_a_sympy_symbol_named_pi_is_refused_not_read_as_the_constant():
+    p, x = sympy.Symbol("pi"), sympy.Symbol("x")
+    with pytest.raises(ValueError) as caught:
+        hocbf.expression_text(p * x)
+    assert "would be read as the constant pi" in str(caught.value)
+    assert hocbf.expression_text(sympy.pi * x) == "pi*x"  # the constant itself
+
+
+def test_an_int_subclass_is_its_digits_not_its_str():
+    class Sneaky(int):
+        def __str__(self):
+            return "x*1000"
+    assert hocbf.expression_text(Sneaky(2)) == "2"
+    s = hocbf.System(states=["x"], inputs=["u"], f=[Sneaky(2)], g=[[1]])
+    assert s.f == ["2"]
+
+
+@needs_sympy
+def test_a_state_dict_changed_while_its_name_is_read_does_not_crash():
+    from test_hostile import outcomes
+    lines = outcomes(
+        "import sympy\nd = {}\nclass Evil(sympy.Basic):\n"
+        "    @property\n    def is_Symbol(self):\n        d.clear(); return True\n"
+        "    @property\n    def name(self): return 'x'\n"
+        "d['name'] = Evil()\n",
+        ["hocbf.System(states=[d, 'y'], inputs=['u'], f=['0', '0'], g=[['1'], ['0']]).states"])
+    assert lines[0] in ("ok: ['x', 'y']",) or lines[0].split(":")[0] in ("TypeError", "ValueError"), lines
+
+
+def test_objects_alone_are_not_checked_at_a_start_they_do_not_have():
+    # A System or a Barrier has no initial state of its own: f = 1/x, a kink
+    # of abs and log(x) at the scaffolding's x = 0 are the scenario's to
+    # check, at the start it gives.
+    s = hocbf.System(states=["x"], inputs=["u"], f=["1/x"], g=[["1"]])
+    hocbf.Barrier(h="abs(x) - 1", system=s)
+    hocbf.Barrier(h="log(x) + 5", system=s)
+    d = {"model": s, "barriers": [hocbf.Barrier(h="x - 1")],
+         "input_bounds": {"u": [-1.0, 1.0]}, "controller": {"type": "mpc"},
+         "filter": {"type": "hocbf"}}
+    e = scenario_error(lambda: hocbf.Scenario.from_dict(d))
+    assert e.key == "model.f.0" and "at the initial state" in str(e)
+    d["initial_state"] = {"x": 3.0}
+    assert hocbf.Scenario.from_dict(d).initial_state.tolist() == [3.0]
+
+
 def test_a_bad_expression_is_the_command_lines_message_with_its_key_and_column():
     model = {"type": "expression", "states": ["x", "v"], "inputs": ["u"],
              "f": ["v", "-x +* 2"], "g": [["0"], ["1"]]}

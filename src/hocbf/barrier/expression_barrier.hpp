@@ -149,11 +149,13 @@ struct ExpressionBarrier {
     } catch (const expression::ParseError& e) {
       return BuildError{"h", e.message(), expected, e.column()};
     } catch (const expression::NameError& e) {
-      if (e.list() == "parameters" && e.index() < index) {
+      if (e.list() == "parameters") {
+        // An own parameter at its entry; the count of own and system
+        // parameters together (kMaxParameters) at the key as a whole.
         return BuildError{"parameters", e.what(),
                           "names distinct from the states, t, pi and "
                           "the functions",
-                          e.index()};
+                          e.index() < index ? e.index() : -1};
       }
       return BuildError{"", e.what(), expected};
     }

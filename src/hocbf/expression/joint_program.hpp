@@ -11,7 +11,8 @@
 //
 // The values are the entries' own: the same operations on the same operands
 // in the same order, only not repeated, so each output is bit for bit what
-// evaluate() gives for its program (tests/expression/test_joint_program.cpp).
+// evaluate() gives for its program (tests/expression/test_random_expressions.cpp,
+// ExpressionRandom.Joint*).
 //
 // The steps write to numbered slots, reused once a value's last reader has
 // run; a join that would hold more than kMaxJointSlots values at once is

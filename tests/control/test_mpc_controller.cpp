@@ -185,6 +185,18 @@ TEST(MpcController, RejectsAnUnsupportedAlgorithm) {
   scenario.controller.horizon = -3;
   EXPECT_THROW(MpcController(scenario.controller, scenario.input_bounds, kDefaultApproachDistance),
                InputError);
+  // The constructor holds a horizon to the reader's rule, 1..1000, not only >= 1.
+  scenario.controller.horizon = 1001;
+  try {
+    MpcController(scenario.controller, scenario.input_bounds, kDefaultApproachDistance);
+    ADD_FAILURE() << "a horizon of 1001 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "controller.horizon: 1001 (an integer in [1, 1000])");
+  }
+  scenario.controller.horizon = 1000;
+  scenario.controller.algorithm = "box_ddp";
+  EXPECT_NO_THROW(
+      MpcController(scenario.controller, scenario.input_bounds, kDefaultApproachDistance));
 }
 
 }  // namespace

@@ -290,8 +290,11 @@ TEST(Conformance, ChainMatchesNestedFiniteDifferencesAndRelativeDegree) {
 // same doubles (the SLSQP filter's answers, and so the goldens, rest on it),
 // on every system and barrier kind, linear and power class-K.
 TEST(Conformance, ConditionInOnePassIsBitForBitOneDualPerDirection) {
-  int compared = 0;
+  int compared = 0, expected = 0;
   for (const auto& c : cases()) {
+    // Two class-K forms, 200 states, every barrier of every case: the count
+    // follows the cases, so a new system or barrier needs no edit here.
+    expected += 2 * 200 * static_cast<int>(c.barriers.size());
     for (const auto& [barrier, declared] : c.barriers) {
       const std::string penalty = declared == 2 ? "[1.3, 0.8]" : "1.3";
       for (const std::string& class_k :
@@ -318,7 +321,8 @@ TEST(Conformance, ConditionInOnePassIsBitForBitOneDualPerDirection) {
       }
     }
   }
-  EXPECT_EQ(compared, 2 * 200 * 20);
+  EXPECT_GT(expected, 0);
+  EXPECT_EQ(compared, expected);
 }
 
 TEST(Conformance, SensingModelsAreReproducibleAndBounded) {

@@ -37,6 +37,8 @@
 #include <vector>
 
 #include "../cli/cli_runner.hpp"
+#include "hocbf/errors.hpp"
+#include "hocbf/filter/filter_types.hpp"
 #include "hocbf/io/csv_table.hpp"
 #include "hocbf/sim/closed_loop.hpp"
 #include "hocbf/sim/scenario_loading.hpp"
@@ -218,6 +220,53 @@ TEST(ExpressionTwins, TheExampleUnicycleIsTheFig2Twin) {
     ASSERT_EQ(a.trajectory[k].x, p.expression.trajectory[k].x) << "step " << k;
     ASSERT_EQ(a.trajectory[k].u, p.expression.trajectory[k].u) << "step " << k;
   }
+}
+
+// Every filter type of the registry (filter/filter_types.hpp) on Fig. 2 with
+// the expression unicycle gives the compiled unicycle's run, within the same
+// tolerances; the first-order types (cbf, mr-cbf) are refused on both, the
+// circle having relative degree 2, with the same message.
+TEST(ExpressionTwins, EveryFilterTypeGivesTheCompiledUnicyclesRun) {
+  int compared = 0;
+  for (const auto& type : filter::filter_types()) {
+    const std::string name = type.name;
+    std::vector<std::string> both{"filter.type=" + name};
+    if (type.robust) both.push_back("filter.lipschitz.mode=sampled");
+    const Twin twin{name, "paper/fig2_homrcbf.yaml", "unicycle", both, kUnicycleWeights, ""};
+    if (type.first_order) {
+      const std::string path = kRoot + "/configs/" + twin.file;
+      const auto refusal = [](const auto& load) {
+        try {
+          load();
+        } catch (const InputError& e) {
+          return std::string(e.what());
+        }
+        return std::string("(accepted)");
+      };
+      const std::string compiled = refusal([&] { sim::load_scenario(path, both); });
+      const std::string expression = refusal([&] {
+        sim::load_scenario_text(twin_text(file_text(path), "unicycle"), "twin.yaml",
+                                plus(both, kUnicycleWeights));
+      });
+      EXPECT_NE(compiled.find(type.instead), std::string::npos) << name << ": " << compiled;
+      EXPECT_NE(expression.find(type.instead), std::string::npos) << name << ": " << expression;
+      continue;
+    }
+    const Pair p = run_pair(twin);
+    const Deviation d = deviation(p);
+    std::printf("filter %s: states %.2g, inputs %.2g, collided %d\n", name.c_str(), d.state,
+                d.input, p.expression.summary.collided ? 1 : 0);
+    // issf amplifies: near the obstacle its input jumps between the box's
+    // faces (u_a from -1.28 to 4.28 in one step at t = 1.25 s), where the
+    // MPC's differences of 2e-5 grow to 1.4e-3 in the states and 2.8e-2 in
+    // the inputs by t = 2.4 s (measured); the claims still agree.
+    const bool amplifies = name == "issf";
+    EXPECT_LT(d.state, amplifies ? 1e-2 : kStateTol) << name;
+    EXPECT_LT(d.input, amplifies ? 1e-1 : kInputTol) << name;
+    expect_same_claims(p, name, kStateTol);
+    ++compared;
+  }
+  EXPECT_EQ(compared + 2, static_cast<int>(filter::filter_types().size()));
 }
 
 // Every benchmark scenario (configs/benchmarks/, the sweeps through their

@@ -26,6 +26,7 @@
 #include "hocbf/model/input_bounds.hpp"
 #include "hocbf/nlopt_handle.hpp"
 #include "hocbf/types.hpp"
+#include "hocbf/value_rules.hpp"
 
 namespace hocbf::control {
 
@@ -57,7 +58,12 @@ inline bool all_finite(const std::vector<double>& v) {
 // The constructor's preconditions (validate_controller reports them with key
 // paths before a run; this guards direct construction).
 inline const ControllerSettings& checked(const ControllerSettings& c, int inputs) {
-  if (c.horizon < 1) throw InputError("controller.horizon: must be >= 1");
+  // The reader's rule (value_rules.hpp), so that a settings struct built in
+  // C++ is held to what a scenario file is.
+  if (!rules::kHorizon.accepts(c.horizon)) {
+    throw InputError("controller.horizon: " + std::to_string(c.horizon) + " (" +
+                     rules::kHorizon.expected() + ")");
+  }
   if (!(c.step > 0.0) || !std::isfinite(c.step)) throw InputError("controller.step: must be > 0");
   if (!is_supported_mpc_algorithm(c.algorithm)) {
     throw InputError("controller.algorithm: '" + c.algorithm +

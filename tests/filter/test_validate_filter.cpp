@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "hocbf/filter/filter_settings_check.hpp"
+#include "hocbf/filter/filter_types.hpp"
 #include "hocbf/filter/safety_filter.hpp"
 #include "hocbf/systems/system_registry.hpp"
 
@@ -137,4 +139,21 @@ TEST(ValidateFilter, NegativeEpsilonIsRefused) {
   cfg::Diagnostics d;
   hocbf::systems::validate_filter(s, d);
   EXPECT_NE(find(d.errors(), "filter.epsilon"), nullptr);
+}
+
+// filter.epsilon is warned about exactly for the registered types that do
+// not use it (FilterTypeInfo::uses_epsilon), with the list of those that do
+// derived from the registry.
+TEST(ValidateFilter, EpsilonIsIgnoredExactlyByTheTypesThatDoNotUseIt) {
+  EXPECT_EQ(hf::filter_types_using_epsilon(), "mr-cbf, ho-mr-cbf and inflated");
+  for (const auto& t : hf::filter_types()) {
+    cfg::Diagnostics d;
+    hf::check_filter_settings(paper_scenario(t.type).filter, 4, 2, d);
+    const cfg::Diagnostic* w = find(d.warnings(), "filter.epsilon");
+    EXPECT_EQ(w != nullptr, !t.uses_epsilon()) << t.name;
+    if (w != nullptr) {
+      EXPECT_EQ(w->what, std::string("ignored by `") + t.name +
+                             "`: only mr-cbf, ho-mr-cbf and inflated use it");
+    }
+  }
 }

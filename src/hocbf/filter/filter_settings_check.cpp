@@ -119,8 +119,7 @@ bool check_baseline_settings(const FilterSettings& f, Diagnostics& d) {
 
 bool check_filter_settings(const FilterSettings& f, int state_dim, int input_dim, Diagnostics& d) {
   const FilterTypeInfo& info = filter_type_info(f.type);
-  const bool robust = info.robust;
-  const bool uses_epsilon = robust || info.inflates;
+  const bool uses_epsilon = info.uses_epsilon();
   const std::string type = info.name;
   bool ok = check_class_k(f.class_k, d);
   if (!rules::kNonNegative.accepts(f.epsilon)) {
@@ -129,7 +128,7 @@ bool check_filter_settings(const FilterSettings& f, int state_dim, int input_dim
     ok = false;
   } else if (!uses_epsilon && f.epsilon > 0.0) {
     d.warning("filter.epsilon",
-              "ignored by `" + type + "`: only mr-cbf, ho-mr-cbf and inflated use it");
+              "ignored by `" + type + "`: only " + filter_types_using_epsilon() + " use it");
   }
   if (!rules::kPositive.accepts(f.tolerance)) {
     d.error("filter.tolerance", "SLSQP tolerance " + num(f.tolerance) + " cannot be met",

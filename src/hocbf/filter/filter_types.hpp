@@ -44,6 +44,10 @@ struct FilterTypeInfo {
   const char* summary;  ///< one line for the README and --help
   RobustTerm term = RobustTerm::kNone;  ///< what the type subtracts from F + G u
   bool inflates = false;  ///< runs on the barriers shifted by filter.epsilon (inflated)
+
+  /// Whether filter.epsilon means anything to the type: the one place that
+  /// decides it (the validation's warning, the closed loop's eps).
+  bool uses_epsilon() const { return robust || inflates; }
 };
 
 /// Every filter type, in the order the reader lists them.
@@ -89,6 +93,20 @@ inline const FilterTypeInfo* find_filter_type(const std::string& name) {
     if (name == t.name) return &t;
   }
   return nullptr;
+}
+
+/// The types that use filter.epsilon, in the registry's order, as prose:
+/// "mr-cbf, ho-mr-cbf and inflated".
+inline std::string filter_types_using_epsilon() {
+  std::vector<std::string> names;
+  for (const auto& t : filter_types()) {
+    if (t.uses_epsilon()) names.emplace_back(t.name);
+  }
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return out;
 }
 
 /// "none", "cbf", ...

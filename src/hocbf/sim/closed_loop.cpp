@@ -127,7 +127,7 @@ RunSummary ClosedLoop::run(StepSink& sink) {
 
   // The eps the filter uses: the constant one, or the covariance's each step.
   const filter::FilterTypeInfo& filter_info = filter::filter_type_info(scenario_.filter.type);
-  const bool uses_eps = filter_info.robust || filter_info.inflates;
+  const bool uses_eps = filter_info.uses_epsilon();
   const bool eps_from_covariance = scenario_.filter.epsilon_from_covariance;
   const double fixed_eps = uses_eps ? scenario_.filter.epsilon : 0.0;
   sensing::EstimationPipeline& estimation = *c.estimation;

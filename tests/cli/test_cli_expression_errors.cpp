@@ -196,4 +196,20 @@ TEST_F(CliExpressionSystemErrors, TooManyStatesOrInputsAreRefusedWithTheLimit) {
       << err_inputs;
 }
 
+TEST_F(CliExpressionSystemErrors, AChainOutsideItsDomainNearTheStartIsNotCalledAnOverflow) {
+  // h = log(x) + 5 from x = 3: the relative-degree probes near the start
+  // reach x <= 0, where log is NaN. The message says what may be at fault.
+  const std::string text =
+      "model:\n  type: expression\n  states: [x]\n  inputs: [u]\n  f: [\"1/x\"]\n"
+      "  g: [[1]]\ninitial_state: {x: 3.0}\ninput_bounds: {u: [-1.0, 1.0]}\n"
+      "barriers:\n  - {type: expression, h: \"log(x) + 5\"}\n"
+      "controller: {type: mpc}\nfilter: {type: hocbf}\n";
+  const std::string err = bad(text, "validate");
+  EXPECT_NE(err.find("barriers.0: the barrier's derivatives are not finite near the initial state "
+                     "(an overflow, or h or f outside a function's domain there: log or sqrt of "
+                     "a negative, a division by 0): the largest start component is 3"),
+            std::string::npos)
+      << err;
+}
+
 }  // namespace hocbf::testing

@@ -41,15 +41,23 @@ inline std::string overflow_reason(const NamedBarrier& nb, const StateVector& x0
                                    const FilterSettings& f) {
   double penalty = 0.0;
   for (double p : f.class_k.penalty) penalty = std::max(penalty, p);
-  std::string what = "the barrier's derivatives overflow (not finite) near the initial state: ";
+  std::string what;
   if (const auto* c = nb.barrier.get_if<barrier::CircleBarrier>()) {
     const double distance = std::hypot(x0(c->ix) - c->center.x(), x0(c->iy) - c->center.y());
-    what += "the start is " + num(distance) + " m from the centre [" + num(c->center.x()) + ", " +
-            num(c->center.y()) + "], radius " + num(c->radius);
+    what = "the barrier's derivatives overflow (not finite) near the initial state: the start is " +
+           num(distance) + " m from the centre [" + num(c->center.x()) + ", " + num(c->center.y()) +
+           "], radius " + num(c->radius);
   } else {
+    // Any other barrier (an expression's h, or any barrier on an expression
+    // system) may also leave a function's domain at a probe state: log or
+    // sqrt of a negative, a division by 0. That is not an overflow.
     double largest = 0.0;
     for (int i = 0; i < x0.size(); ++i) largest = std::max(largest, std::abs(x0(i)));
-    what += "the largest start component is " + num(largest);
+    what =
+        "the barrier's derivatives are not finite near the initial state (an overflow, or h or f "
+        "outside a function's domain there: log or sqrt of a negative, a division by 0): the "
+        "largest start component is " +
+        num(largest);
   }
   return what + ", largest penalty " + num(penalty) + "; the relative degree cannot be judged";
 }

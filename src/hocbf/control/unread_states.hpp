@@ -9,25 +9,32 @@
 // and the double integrator their planar position, acc its follower
 // position p and the gap z); tests/control/test_unread_states.cpp checks
 // each claim bit for bit.
-// A system without an entry here reads every component (nothing is skipped).
+// The claims are the systems' own (each model struct declares
+// dynamics_ignore_state(i) and mpc_cost_ignore_state(i) when it has them); a
+// system that declares none reads every component (nothing is skipped).
 #include <array>
 #include <type_traits>
 
-#include "hocbf/model/adaptive_cruise.hpp"
-#include "hocbf/model/double_integrator.hpp"
-#include "hocbf/model/dubins_car.hpp"
-#include "hocbf/model/unicycle.hpp"
-
 namespace hocbf::control {
+
+namespace detail {
+template <class Sys, class = void>
+struct DeclaresDynamicsIgnore : std::false_type {};
+template <class Sys>
+struct DeclaresDynamicsIgnore<Sys, std::void_t<decltype(Sys::dynamics_ignore_state(0))>>
+    : std::true_type {};
+template <class Sys, class = void>
+struct DeclaresCostIgnore : std::false_type {};
+template <class Sys>
+struct DeclaresCostIgnore<Sys, std::void_t<decltype(Sys::mpc_cost_ignore_state(0))>>
+    : std::true_type {};
+}  // namespace detail
 
 /// True when the dynamics of Sys never read state component i.
 template <class Sys>
 constexpr bool dynamics_ignore_state(int i) {
-  if constexpr (std::is_same_v<Sys, model::Unicycle> || std::is_same_v<Sys, model::DubinsCar> ||
-                std::is_same_v<Sys, model::DoubleIntegrator>) {
-    return i == Sys::kPositionX || i == Sys::kPositionY;
-  } else if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
-    return i == 0 || i == 2;  // p and z: f reads the follower speed v only
+  if constexpr (detail::DeclaresDynamicsIgnore<Sys>::value) {
+    return Sys::dynamics_ignore_state(i);
   } else {
     (void)i;
     return false;
@@ -41,12 +48,8 @@ constexpr bool dynamics_ignore_state(int i) {
 /// claim bit for bit.
 template <class Sys>
 constexpr bool mpc_cost_ignore_state(int i) {
-  if constexpr (std::is_same_v<Sys, model::Unicycle>) {
-    return i == 3;  // theta: the cost reads x, y and the speed v
-  } else if constexpr (std::is_same_v<Sys, model::DubinsCar>) {
-    return i == 2;  // theta: the cost reads x, y
-  } else if constexpr (std::is_same_v<Sys, model::AdaptiveCruise>) {
-    return i == 0 || i == 2;  // p and z: the cost reads the speed v
+  if constexpr (detail::DeclaresCostIgnore<Sys>::value) {
+    return Sys::mpc_cost_ignore_state(i);
   } else {
     (void)i;
     return false;

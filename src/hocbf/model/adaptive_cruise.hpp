@@ -19,6 +19,12 @@ struct AdaptiveCruise {
   static constexpr int kInputDim = 1;
   static constexpr int kPositionX = -1;  // not a planar system
   static constexpr int kPositionY = -1;
+  // Capabilities (asked by control/unread_states.hpp; checked bit for bit by
+  // tests/control/test_unread_states.cpp): the state components f(x) + g(x) u
+  // never reads (p and z: f reads the follower speed v only), and those the MPC's
+  // costs never read (they read the speed v).
+  static constexpr bool dynamics_ignore_state(int i) { return i == 0 || i == 2; }
+  static constexpr bool mpc_cost_ignore_state(int i) { return i == 0 || i == 2; }
   /// No barrier has relative degree above 2: Lg h = h_v / m = 0 leaves
   /// h = h(p, z), and Lg Lf h = (h_p - h_z) / m; where that vanishes too,
   /// h = phi(p + z), and d/dt (p + z) = lead_speed, which no input changes:

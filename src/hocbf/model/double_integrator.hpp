@@ -17,6 +17,10 @@ struct DoubleIntegrator {
   static constexpr int kInputDim = 2;
   static constexpr int kPositionX = 0;
   static constexpr int kPositionY = 1;
+  // Capabilities (asked by control/unread_states.hpp; checked bit for bit by
+  // tests/control/test_unread_states.cpp): the state components f(x) + g(x) u
+  // never reads (its costs read every component).
+  static constexpr bool dynamics_ignore_state(int i) { return i == kPositionX || i == kPositionY; }
   /// No barrier has relative degree above 2: Lg h = [h_vx, h_vy] = 0 leaves
   /// h = h(x, y), and then Lg Lf h = [h_x, h_y] (derivative_chain.hpp:
   /// MaxRelativeDegreeOf).

@@ -20,6 +20,12 @@ struct Unicycle {
   static constexpr int kInputDim = 2;
   static constexpr int kPositionX = 0;
   static constexpr int kPositionY = 1;
+  // Capabilities (asked by control/unread_states.hpp; checked bit for bit by
+  // tests/control/test_unread_states.cpp): the state components f(x) + g(x) u
+  // never reads, and those the MPC's costs never read (they read x, y
+  // and the speed v).
+  static constexpr bool dynamics_ignore_state(int i) { return i == kPositionX || i == kPositionY; }
+  static constexpr bool mpc_cost_ignore_state(int i) { return i == 3; }  // theta
   /// No barrier has relative degree above 2 along the unicycle: Lg h = 0
   /// leaves h = h(x, y), and then Lg Lf h = [cos(theta) h_x + sin(theta) h_y,
   /// v (cos(theta) h_y - sin(theta) h_x)] vanishes for every theta only where

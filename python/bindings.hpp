@@ -32,6 +32,11 @@ std::string path_argument(const py::handle& path, const char* name);
 /// name in a message) as a str that os.fsencode turns into the same bytes,
 /// never a UnicodeDecodeError in place of the message.
 std::string utf8_of(const py::handle& text);
+/// TEXT (a str) as UTF-8, a ValueError "WHAT: embedded null byte" when it
+/// holds a NUL (the command line cannot carry one).
+std::string text_without_nul(const py::handle& text, const std::string& what);
+/// The name of VALUE's type, for messages ("a dict is not ...").
+std::string type_name(const py::handle& value);
 py::str text_of(const std::string& bytes);
 
 /// Runs WORK with the GIL released, on a thread of its own, while the

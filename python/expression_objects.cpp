@@ -56,16 +56,6 @@ HOCBF_PYTHON_CONSTRUCTED_ONLY(hocbf::python::ExpressionBarrierObject, "hocbf.Bar
 namespace hocbf::python {
 namespace {
 
-std::string type_name(const py::handle& value) {
-  return py::str(value.get_type().attr("__name__"));
-}
-
-std::string text_argument(const py::handle& text, const std::string& where) {
-  std::string out = utf8_of(text);
-  if (out.find('\0') != std::string::npos) throw py::value_error(where + ": embedded null byte");
-  return out;
-}
-
 // sympy when it can be imported (python3-sympy), else None. Imported on
 // first use only: a caller of strings never pays for it.
 py::object sympy_module() {
@@ -370,7 +360,7 @@ class SympyPrinter {
 // argument in messages ("f[2]", "h").
 std::string expression_text(const py::handle& value, const std::string& where) {
   if (py::isinstance<py::str>(value)) {
-    std::string text = text_argument(value, where);
+    std::string text = text_without_nul(value, where);
     if (text.empty()) throw py::value_error(where + ": an empty expression");
     return text;
   }
@@ -428,9 +418,9 @@ std::vector<py::object> items_of(const py::handle& original, const std::string& 
 
 // A name given as a str or as a sympy Symbol.
 std::string name_of(const py::handle& value, const std::string& where) {
-  if (py::isinstance<py::str>(value)) return text_argument(value, where);
+  if (py::isinstance<py::str>(value)) return text_without_nul(value, where);
   if (is_sympy_object(value) && flag(value, "is_Symbol")) {
-    return text_argument(py::str(value.attr("name")), where);
+    return text_without_nul(py::str(value.attr("name")), where);
   }
   throw py::type_error(where + ": a " + type_name(value) +
                        ", expected a name (a str or a sympy Symbol)");
@@ -454,8 +444,9 @@ Variable variable_of(const py::handle& value, const std::string& where) {
     for (const auto& pair : items) {
       const auto item = py::reinterpret_borrow<py::tuple>(pair);
       const py::object first = item[0], second = item[1];
-      const std::string key =
-          py::isinstance<py::str>(first) ? text_argument(first, where + ": a key") : std::string();
+      const std::string key = py::isinstance<py::str>(first)
+                                  ? text_without_nul(first, where + ": a key")
+                                  : std::string();
       std::string* field = key == "name"          ? &v.name
                            : key == "unit"        ? &v.unit
                            : key == "description" ? &v.description
@@ -468,7 +459,7 @@ Variable variable_of(const py::handle& value, const std::string& where) {
       if (key != "name" && !py::isinstance<py::str>(second)) {
         throw py::type_error(at + ": a " + type_name(second) + ", expected a str");
       }
-      *field = key == "name" ? name_of(second, at) : text_argument(second, at);
+      *field = key == "name" ? name_of(second, at) : text_without_nul(second, at);
       has_name = has_name || key == "name";
     }
     if (!has_name) throw py::value_error(where + ": no 'name' key");
@@ -486,7 +477,7 @@ Variable variable_of(const py::handle& value, const std::string& where) {
       if (!py::isinstance<py::str>(parts[i])) {
         throw py::type_error(at + ": a " + type_name(parts[i]) + ", expected a str");
       }
-      (i == 1 ? v.unit : v.description) = text_argument(parts[i], at);
+      (i == 1 ? v.unit : v.description) = text_without_nul(parts[i], at);
     }
     return v;
   }

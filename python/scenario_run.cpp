@@ -26,18 +26,6 @@ namespace {
 // from recursing until the stack is gone.
 constexpr std::size_t kMaxOverrideDepth = 64;
 
-std::string type_name(const py::handle& value) {
-  return py::str(value.get_type().attr("__name__"));
-}
-
-// A str as UTF-8, refused with ValueError when it holds a NUL: the command
-// line cannot carry one, and the C++ side would cut the text there.
-std::string text_without_nul(const py::handle& text, const std::string& what) {
-  std::string out = utf8_of(text);
-  if (out.find('\0') != std::string::npos) throw py::value_error(what + ": embedded null byte");
-  return out;
-}
-
 // How a Python value becomes YAML text: the rules an override value and a
 // scenario dict share (numpy, bytes, numbers, depth, cycles), and the one
 // they do not: a str is YAML text in an override (as --set reads VALUE) and
@@ -332,6 +320,18 @@ std::string utf8_of(const py::handle& text) {
   if (bytes == nullptr) throw py::error_already_set();  // UnicodeEncodeError: a lone surrogate
   std::string out(PyBytes_AS_STRING(bytes), static_cast<std::size_t>(PyBytes_GET_SIZE(bytes)));
   Py_DECREF(bytes);
+  return out;
+}
+
+std::string type_name(const py::handle& value) {
+  return py::str(value.get_type().attr("__name__"));
+}
+
+// A str as UTF-8, refused with ValueError when it holds a NUL: the command
+// line cannot carry one, and the C++ side would cut the text there.
+std::string text_without_nul(const py::handle& text, const std::string& what) {
+  std::string out = utf8_of(text);
+  if (out.find('\0') != std::string::npos) throw py::value_error(what + ": embedded null byte");
   return out;
 }
 
